@@ -43,7 +43,7 @@ static const char *const card_name[NCARD] = {
 static const int card_repeat[NCARD] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 0, 0 };
 
 /* Value ranges, shared by the cards and the SWEEP values. */
-enum { R_ANY, R_POS, R_NONNEG, R_E0, R_NU, R_GROWTH, R_CUTOFF };
+enum { R_ANY, R_POS, R_NONNEG, R_E0, R_NU, R_GROWTH, R_CUTOFF, R_FRAC };
 
 /* The names SWEEP accepts and the range of their values. */
 static const struct {
@@ -275,6 +275,7 @@ static int rng_ok(int k, double v)
     case R_NU:     return v > -1 && v < 0.5;
     case R_GROWTH: return v >= 1 && v <= 2;
     case R_CUTOFF: return v == 0 || v > 1.2;
+    case R_FRAC:   return v > 0 && v < 1;
     default:       return 1;
     }
 }
@@ -289,6 +290,7 @@ static void rng_text(int k, const char *name, char *buf, size_t size)
     case R_NU:     snprintf(buf, size, "-1 < %s < 0.5", name); break;
     case R_GROWTH: snprintf(buf, size, "1 <= %s <= 2", name); break;
     case R_CUTOFF: snprintf(buf, size, "%s = 0 (auto) or %s > 1.2", name, name); break;
+    case R_FRAC:   snprintf(buf, size, "0 < %s < 1", name); break;
     default:       snprintf(buf, size, "a finite number"); break;
     }
 }
@@ -491,7 +493,7 @@ static void card_mesh(reader *r, deck_t *d, const cardline *c)
     }
 }
 
-/* SOLVER  PATH  EPSABS  EPSREL  MAXIT  NCUT */
+/* SOLVER  PATH  EPSABS  EPSREL  MAXIT  NCUT  ETA */
 static void card_solver(reader *r, deck_t *d, const cardline *c)
 {
     int ok;
@@ -500,7 +502,8 @@ static void card_solver(reader *r, deck_t *d, const cardline *c)
     ok &= getr(r, c, 2, "EPSREL", 0, 1e-8, R_NONNEG, &d->epsrel);
     geti(r, c, 3, "MAXIT", 0, 50, 1, &d->maxit);
     geti(r, c, 4, "NCUT", 0, 8, 0, &d->ncut);
-    blank_from(r, c, 5);
+    getr(r, c, 5, "ETA", 0, 1e-4, R_FRAC, &d->eta);
+    blank_from(r, c, 6);
     if (ok && d->epsabs == 0 && d->epsrel == 0)
         fld_err(r, c, 2, "EPSREL", "EPSREL > 0 when EPSABS = 0 "
                 "(Newton needs a tolerance)");
@@ -1014,6 +1017,7 @@ void deck_defaults(deck_t *d)
     d->epsrel = 1e-8;
     d->maxit = 50;
     d->ncut = 8;
+    d->eta = 1e-4;
     d->every = 1;
 }
 
@@ -1369,13 +1373,14 @@ void deck_echo(const deck_t *d, FILE *out)
     }
     {
         static const char *const nm[] = { "PATH", "EPSABS", "EPSREL", "MAXIT",
-                                          "NCUT" };
+                                          "NCUT", "ETA" };
         strcpy(v[0], w_path[d->solver == DECK_FULL]);
         fmt_real(d->epsabs, v[1]);
         fmt_real(d->epsrel, v[2]);
         snprintf(v[3], sizeof v[3], "%d", d->maxit);
         snprintf(v[4], sizeof v[4], "%d", d->ncut);
-        put_card(out, "SOLVER", 5, nm, v);
+        fmt_real(d->eta, v[5]);
+        put_card(out, "SOLVER", 6, nm, v);
     }
     {
         static const char *const snap[] = { "WHAT", "T_HAT", "T_HAT", "T_HAT",

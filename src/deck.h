@@ -77,6 +77,8 @@ typedef struct {
     double epsabs, epsrel;     /* Newton test |du| <= epsabs + epsrel |u|; 1e-10, 1e-8 */
     int maxit;                 /* Newton iterations per step; default 50 */
     int ncut;                  /* step bisections before giving up; default 8 */
+    double eta;                /* surface path: each linear solve to ETA times the
+                                  Newton residual (inexact Newton); default 1e-4 */
 
     /* OUTPUT  what  values...   (repeatable) */
     int nsnap;                 /* OUTPUT SNAP t1 ...: t_hat after a reversal */

@@ -25,6 +25,11 @@ void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv,
 void dgetrs_(const char *trans, const int *n, const int *nrhs, const double *a,
              const int *lda, const int *ipiv, double *b, const int *ldb,
              int *info);
+void sgetrf_(const int *m, const int *n, float *a, const int *lda, int *ipiv,
+             int *info);
+void sgetrs_(const char *trans, const int *n, const int *nrhs, const float *a,
+             const int *lda, const int *ipiv, float *b, const int *ldb,
+             int *info);
 void dgemv_(const char *trans, const int *m, const int *n, const double *alpha,
             const double *a, const int *lda, const double *x, const int *incx,
             const double *beta, double *y, const int *incy);

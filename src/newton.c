@@ -25,14 +25,22 @@ struct newton_work {
     int cap;          /* order jac can hold */
     int i0;           /* idx is i0, i0+1, ...: G's block is a submatrix (-1: not) */
     int win;          /* half-width of the interacting window, in nodes */
-    int lu_n;         /* order of the LU factor held in jac (0: none) */
+    float *luf;       /* [lucap^2] single-precision LU of an LJ tangent */
+    float *zf;        /* [lucap] */
+    int lucap;
+    int lu_n;         /* order of the LU factor held in luf (0: none) */
     int lu_force;     /* it was bordered by the force equation */
     double *gm;       /* GMRES work, (NGM+1)*(cap+1) + (NGM+1)*(NGM+4) */
     int gmcap;
     long nlu, ngm;    /* factorizations and GMRES solves done */
+    long ngmit;       /* GMRES iterations, all solves */
+    int lastit;       /* iterations of the last GMRES solve */
 };
 
 #define NGM 30        /* GMRES iterations before a fresh factorization */
+#define NREF 6        /* a solve that took more: factor the next tangent (a
+                         factor costs about 20 iterations at n = 1000, and
+                         a stale one costs many: doc/performance.md) */
 
 newton_work *newton_alloc(model_t *m, surf_t *sf)
 {
@@ -58,10 +66,11 @@ newton_work *newton_alloc(model_t *m, surf_t *sf)
     return w;
 }
 
-void newton_stats(const newton_work *w, long *nlu, long *ngm)
+void newton_stats(const newton_work *w, long *nlu, long *ngm, long *ngmit)
 {
     *nlu = w->nlu;
     *ngm = w->ngm;
+    *ngmit = w->ngmit;
 }
 
 newton_work *newton_free(newton_work *w)
@@ -78,6 +87,8 @@ newton_work *newton_free(newton_work *w)
     free(w->idx);
     free(w->ipiv);
     free(w->jac);
+    free(w->luf);
+    free(w->zf);
     free(w->vec);
     free(w->gm);
     free(w);
@@ -96,6 +107,33 @@ static int newton_reserve(newton_work *w, int n)
     return 0;
 }
 
+/* Room for an n-by-n single-precision LU factor. */
+static int newton_reserve_lu(newton_work *w, int n)
+{
+    float *a, *z;
+    if (n <= w->lucap) return 0;
+    a = realloc(w->luf, (size_t)n * (size_t)n * sizeof(float));
+    if (!a) return -1;
+    w->luf = a;
+    z = realloc(w->zf, (size_t)n * sizeof(float));
+    if (!z) return -1;
+    w->zf = z;
+    w->lucap = n;
+    return 0;
+}
+
+/* z = M^-1 z for the stored LU M of order n (single precision: it only
+ * preconditions; GMRES applies the tangent itself in double). */
+static void newton_precond(newton_work *w, int n, double *z)
+{
+    const int one = 1;
+    int i, info;
+    char tr = 'N';
+    for (i = 0; i < n; i++) w->zf[i] = (float)z[i];
+    sgetrs_(&tr, &n, &one, w->luf, &n, w->ipiv, w->zf, &n, &info);
+    for (i = 0; i < n; i++) z[i] = (double)w->zf[i];
+}
+
 int newton_state_io(newton_work *w, FILE *f, int save)
 {
     int bad = 0, n;
@@ -103,13 +141,14 @@ int newton_state_io(newton_work *w, FILE *f, int save)
         bad = (save ? fwrite((p), 1, n_, f) : fread((p), 1, n_, f)) != n_; } while (0)
     NW_IO(&w->win, sizeof w->win);
     NW_IO(&w->lu_force, sizeof w->lu_force);
+    NW_IO(&w->lastit, sizeof w->lastit);
     n = w->lu_n;
     NW_IO(&n, sizeof n);
     if (!save) {
-        if (bad || n < 0 || n > w->ns + 1 || newton_reserve(w, n > 0 ? n : 1)) return 1;
+        if (bad || n < 0 || n > w->ns + 1 || newton_reserve_lu(w, n > 0 ? n : 1)) return 1;
         w->lu_n = n;
     }
-    NW_IO(w->jac, (size_t)n * (size_t)n * sizeof(double));
+    NW_IO(w->luf, (size_t)n * (size_t)n * sizeof(float));
     NW_IO(w->ipiv, (size_t)n * sizeof(int));
 #undef NW_IO
     return bad;
@@ -409,16 +448,16 @@ static void newton_jv(const newton_work *w, int n, int force, double ep,
 }
 
 /* Solve J x = b (b overwritten by x) by GMRES, right-preconditioned by
- * the LU factor of an earlier tangent held in jac.  Returns 0, or 1 if
- * NGM iterations did not reduce the residual by 1e-11. */
+ * the single-precision LU factor of an earlier tangent held in luf.
+ * Returns 0, or 1 if NGM iterations did not reduce the residual by the
+ * factor eta. */
 static int newton_gmres(newton_work *w, int n, int nn, int force, double ep,
                         const double *fp, const double *gfp, double fpsum,
-                        double *b)
+                        double eta, double *b)
 {
-    const int m = NGM, one = 1;
+    const int m = NGM;
     double *v, *hh, *cs, *sn, *g, *y, *z, *t, beta, tol;
-    int j, i, k, info, conv = 0;
-    char tr = 'N';
+    int j, i, k, conv = 0;
     size_t need = (size_t)(m + 1) * (size_t)(nn + 1) + (size_t)(m + 1) * (size_t)(m + 4)
                   + 3 * (size_t)(nn + 1);
     if ((int)need > w->gmcap) {
@@ -439,15 +478,16 @@ static int newton_gmres(newton_work *w, int n, int nn, int force, double ep,
     for (i = 0; i < nn; i++) beta += b[i] * b[i];
     beta = sqrt(beta);
     if (beta == 0) return 0;
-    tol = 1e-11 * beta;
+    tol = eta * beta;
     for (i = 0; i < nn; i++) v[i] = b[i] / beta;
     memset(g, 0, (size_t)(m + 1) * sizeof(double));
     g[0] = beta;
     for (j = 0; j < m; j++) {
         double *vj = v + (size_t)j * (size_t)nn, *vn = v + (size_t)(j + 1) * (size_t)nn, hn;
         memcpy(z, vj, (size_t)nn * sizeof(double));
-        dgetrs_(&tr, &nn, &one, w->jac, &nn, w->ipiv, z, &nn, &info);
+        newton_precond(w, nn, z);
         newton_jv(w, n, force, ep, fp, gfp, fpsum, z, vn, t);
+        w->ngmit++;
         for (k = 0; k <= j; k++) {          /* modified Gram-Schmidt */
             const double *vk = v + (size_t)k * (size_t)nn;
             double hk = 0;
@@ -478,6 +518,7 @@ static int newton_gmres(newton_work *w, int n, int nn, int force, double ep,
         }
         if (fabs(g[j + 1]) <= tol) { conv = 1; j++; break; }
     }
+    w->lastit = j;
     if (!conv) return 1;
     for (k = j - 1; k >= 0; k--) {          /* y = H \ g */
         double sum = g[k];
@@ -487,7 +528,7 @@ static int newton_gmres(newton_work *w, int n, int nn, int force, double ep,
     memset(z, 0, (size_t)nn * sizeof(double));
     for (k = 0; k < j; k++)
         for (i = 0; i < nn; i++) z[i] += y[k] * v[(size_t)i + (size_t)k * (size_t)nn];
-    dgetrs_(&tr, &nn, &one, w->jac, &nn, w->ipiv, z, &nn, &info);
+    newton_precond(w, nn, z);
     memcpy(b, z, (size_t)nn * sizeof(double));
     w->ngm++;
     return 0;
@@ -501,11 +542,15 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
     surf_t *sf = w->sf;
     const deck_t *d = m->deck;
     int ns = s->ns, n, nn, it, i, k, info, one = 1, pass;
-    double *uprev, *f, *fp, *gk, *rhs, *dgap, *gfv, *gfpv;
+    double *uprev, *f, *fp, *gk, *rhs, *dgap, *gfv, *gfpv, eta;
     char tr = 'N';
 
     if (!(e > 0)) return -2;
     if (!sf) return -1;
+    /* inexact Newton (linear solves to ETA of the residual), but the
+     * proximal steps of a jump to the Newton tolerance: the state a jump
+     * lands in must not depend on the solver's path (check_paths.sh) */
+    eta = prox > 0 && d->epsrel > 0 ? fmin(d->eta, d->epsrel) : d->eta;
     if (!(uprev = malloc((size_t)ns * sizeof(double)))) return NEWTON_NOMEM;
     memcpy(uprev, s->uy, (size_t)ns * sizeof(double));
     f = w->vec;
@@ -526,7 +571,7 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
         }
         nn = n + (force_ctl ? 1 : 0);
         w->i0 = n > 0 && w->idx[n - 1] - w->idx[0] == n - 1 ? w->idx[0] : -1;
-        if (newton_reserve(w, nn > 0 ? nn : 1) || surf_need(sf, w->idx, n)) {
+        if (newton_reserve_lu(w, nn > 0 ? nn : 1) || surf_need(sf, w->idx, n)) {
             free(uprev);
             return NEWTON_NOMEM;
         }
@@ -574,31 +619,38 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
             /* an earlier factor of the same shape preconditions GMRES (the
              * tangent moves with the indenter); else factor this one */
             if (!(w->lu_n == nn && w->lu_force == force_ctl &&
-                  !newton_gmres(w, n, nn, force_ctl, e + prox, fp, gfpv, fpsum, rhs))) {
+                  w->lastit <= NREF &&
+                  !newton_gmres(w, n, nn, force_ctl, e + prox, fp, gfpv, fpsum, eta, rhs))) {
                 /* (a GMRES that gave up left rhs as it was) */
                 for (k = 0; k < n; k++) {
                     const double *ck = sf->col[w->idx[k]];
-                    double *jk = w->jac + (long)k * nn;
-                    for (i = 0; i < n; i++) jk[i] = -ck[w->idx[i]] * fp[k];
-                    jk[k] += e + prox;
-                    if (force_ctl) jk[n] = -fp[k];
+                    float *jk = w->luf + (long)k * nn;
+                    for (i = 0; i < n; i++) jk[i] = (float)(-ck[w->idx[i]] * fp[k]);
+                    jk[k] += (float)(e + prox);
+                    if (force_ctl) jk[n] = (float)-fp[k];
                 }
                 if (force_ctl) {
-                    for (i = 0; i < n; i++) w->jac[i + (long)n * nn] = -gfpv[i];
-                    w->jac[n + (long)n * nn] = -fpsum;
+                    for (i = 0; i < n; i++) w->luf[i + (long)n * nn] = (float)-gfpv[i];
+                    w->luf[n + (long)n * nn] = (float)-fpsum;
                 }
                 w->lu_n = 0;
-                dgetrf_(&nn, &nn, w->jac, &nn, w->ipiv, &info);
+                sgetrf_(&nn, &nn, w->luf, &nn, w->ipiv, &info);
                 if (info) {
                     free(uprev);
-                    snprintf(msg, NEWTON_MSG, "dgetrf: singular tangent at pivot %d "
+                    snprintf(msg, NEWTON_MSG, "sgetrf: singular tangent at pivot %d "
                              "(c/eps = %g, delta/eps = %g)", info, s->c, s->delta);
                     return NEWTON_SINGULAR;
                 }
                 w->lu_n = nn;
                 w->lu_force = force_ctl;
                 w->nlu++;
-                dgetrs_(&tr, &nn, &one, w->jac, &nn, w->ipiv, rhs, &nn, &info);
+                if (newton_gmres(w, n, nn, force_ctl, e + prox, fp, gfpv, fpsum, eta, rhs)) {
+                    free(uprev);
+                    snprintf(msg, NEWTON_MSG, "GMRES preconditioned by this very "
+                             "tangent's factor did not converge: ill-conditioned "
+                             "(c/eps = %g, delta/eps = %g)", s->c, s->delta);
+                    return NEWTON_SINGULAR;
+                }
             }
             for (k = 0; k < n; k++) dgap[k] = -rhs[k] - (force_ctl ? rhs[n] : 0.0);
             a = newton_limit(gk, dgap, n);
@@ -628,11 +680,19 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
             f[k] = -s->trib[ik] * lj_p(m->dgamma, 1.0 + newton_profile(m, s, ik) -
                                        s->delta - s->uy[ik], m->cutoff, NULL);
         }
-        for (i = 0; i < ns; i++) {
-            double gf = 0;
-            for (k = 0; k < n; k++) gf += GIK(sf, i, w->idx[k]) * f[k];
-            s->uy[i] = (gf - (h ? h[i] : 0.0) + prox * uprev[i]) / (e + prox);
+        /* G(:, idx) f on every node, column by column (contiguous), into dgap */
+        if (w->i0 >= 0 && n > 0) {
+            const double pone = 1.0, zero = 0.0;
+            dgemv_(&tr, &ns, &n, &pone, sf->col[w->i0], &ns, f, &one, &zero, dgap, &one);
+        } else {
+            memset(dgap, 0, (size_t)ns * sizeof(double));
+            for (k = 0; k < n; k++) {
+                const double *ck = sf->col[w->idx[k]];
+                for (i = 0; i < ns; i++) dgap[i] += ck[i] * f[k];
+            }
         }
+        for (i = 0; i < ns; i++)
+            s->uy[i] = (dgap[i] - (h ? h[i] : 0.0) + prox * uprev[i]) / (e + prox);
         /* the forces stay those of the solved set: the history needs them */
         newton_lj_state(w, s, n);
         if (!newton_grown(w, s, n)) break;

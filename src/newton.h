@@ -49,7 +49,7 @@ newton_work *newton_free(newton_work *w);
 int newton_state_io(newton_work *w, FILE *f, int save);
 
 /* Dense factorizations and preconditioned GMRES solves done so far. */
-void newton_stats(const newton_work *w, long *nlu, long *ngm);
+void newton_stats(const newton_work *w, long *nlu, long *ngm, long *ngmit);
 
 /* Unilateral frictionless contact (no adhesion), primal-dual active set.
  * FULL: the active nodes held at the profile as Dirichlet rows of a

@@ -269,10 +269,11 @@ static void run_summary_state(out_t *o, const run_ctx *r)
 
 static void run_summary_mesh(out_t *o, const run_ctx *r)
 {
-    long nlu, ngm;
-    newton_stats(r->w, &nlu, &ngm);
+    long nlu, ngm, ngmit;
+    newton_stats(r->w, &nlu, &ngm, &ngmit);
     fprintf(o->f, "dense_lu       %ld\n", nlu);
     fprintf(o->f, "gmres_solves   %ld\n", ngm);
+    fprintf(o->f, "gmres_iters    %ld\n", ngmit);
     fprintf(o->f, "h_eps          %.12g\n", r->m->mesh->h);
     fprintf(o->f, "unknowns       %d\n", r->m->mesh->ndof);
     fprintf(o->f, "G_columns      %ld\n", r->sf ? r->sf->ncol : 0L);
@@ -280,19 +281,24 @@ static void run_summary_mesh(out_t *o, const run_ctx *r)
 }
 
 /* Bring the indenter into contact by displacement control, from DMIN-like
- * separation until there is contact and F >= flow. */
+ * separation until there is contact, F >= flow and F rises with delta
+ * (two steps without a jump): the branch that force control can follow. */
 static int run_engage(run_ctx *r, double flow, char *msg)
 {
     const deck_t *d = r->d;
     double dstep = d->dstep > 0 ? d->dstep : fmin(0.05, r->m->mesh->h / 2);
-    double delta = r->m->adhesion ? -1.0 : 0.0;
-    int jumped, rc, k;
+    double delta = r->m->adhesion ? -1.0 : 0.0, fprev = 0;
+    int jumped, rc, k, prev = 0;
     r->s->delta = delta;
     for (k = 0; k < 100000; k++) {
         if (run_stop_flag) { snprintf(msg, NEWTON_MSG, "interrupted"); return NEWTON_MAXIT; }
         rc = run_disp_step(r, delta, &jumped, msg);
         if (rc) return rc;
-        if (sol_contact_length(r->s, r->m->adhesion) > 0 && r->s->fn >= flow) return 0;
+        if (sol_contact_length(r->s, r->m->adhesion) > 0 && r->s->fn >= flow &&
+            !jumped && prev && r->s->fn > fprev)
+            return 0;
+        fprev = r->s->fn;
+        prev = !jumped;
         delta += dstep;
     }
     snprintf(msg, NEWTON_MSG, "no contact reached");
@@ -315,7 +321,7 @@ static int run_static(run_ctx *r, const char *dir)
         for (i = 0; i < s->ns; i++) s->p[i] = fabs(s->xs[i]) < m->a_est ? 1.0 : 0.0;
         rc = run_solve(r, 1, target, 0.0, msg);
     } else {
-        rc = run_engage(r, fmin(target, 0.0), msg);
+        rc = run_engage(r, -1e300, msg);
         if (!rc) rc = run_force_ramp(r, target, msg);
     }
     if (rc && run_stop_flag) {
@@ -842,7 +848,7 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
             if (!force_ctl) s->delta = d->delta_fix;
             rc = run_solve(r, force_ctl, target, 0.0, msg);
         } else if (force_ctl) {
-            rc = run_engage(r, fmin(target, 0.0), msg);
+            rc = run_engage(r, -1e300, msg);
             if (!rc) rc = run_force_ramp(r, target, msg);
         } else {
             int jumped;

@@ -6,8 +6,9 @@
 # step, position and residual"):
 #  (1) a static adhesive LOAD beyond pull-off exits 3, the message names
 #      the load asked for and the last equilibrium found, no table written;
-#  (2) a sliding step that cannot converge (steps DSTEP/EPS 2, SOLVER
-#      MAXIT 5, NCUT 0: it fails for MAXIT 3 to 8 at least, when written)
+#  (2) a sliding step that cannot converge (steps DSTEP/EPS 6, SOLVER
+#      MAXIT 12, NCUT 0: the first step fails for DSTEP 6 and 10 at MAXIT
+#      12 and 15, while DSTEP 4 converges, when written)
 #      exits 3, the message names the step, t_hat and c/eps and says the
 #      checkpoint holds the last converged state; DIR/checkpoint exists and
 #      no table (history, cycles, profile, summary) does; --restart of the
@@ -68,20 +69,20 @@ fi
 [ -z "$(tables "$tmp/pull")" ] && ok "(1) no table written" || fail "(1) tables written:$(tables "$tmp/pull")"
 notmp "$tmp/pull" "(1)"
 
-# (2) a sliding step that fails (MAXIT 5, no bisection)
+# (2) a sliding step that fails (MAXIT 12, no bisection)
 SL1='MATERIAL         0.1      0.49'
 SL2='ADHESION         1.0       5.0'
 SL3='LOAD         -0.0047'
-SL4='SLIDING          1.0      10.0         1       2.0'
+SL4='SLIDING          1.0      10.0         1       6.0'
 SL5='MESH             0.5     300.0      60.0'
-deck step "$SL1" "$I" "$SL2" "$SL3" "$SL4" "$SL5" "$(solver 5 0)"
+deck step "$SL1" "$I" "$SL2" "$SL3" "$SL4" "$SL5" "$(solver 12 0)"
 run step
 msg=$(cat "$tmp/step.err")
 if [ $rc -eq 3 ] && echo "$msg" | grep -Eq 'SLIDING: the step from c/eps = -?[0-9.]+ \(t_hat = [0-9.e+-]+, step [0-9]+\) failed after 0 bisections' &&
    echo "$msg" | grep -q 'the last converged state is in the checkpoint'; then
-    ok "(2) MAXIT 5 NCUT 0: exit 3, names the step, t_hat, c/eps and the checkpoint"
+    ok "(2) MAXIT 12 NCUT 0: exit 3, names the step, t_hat, c/eps and the checkpoint"
 else
-    fail "(2) MAXIT 5 NCUT 0: exit $rc: $(err1 "$tmp/step.err")"
+    fail "(2) MAXIT 12 NCUT 0: exit $rc: $(err1 "$tmp/step.err")"
 fi
 if echo "$msg" | grep -Eqi 'residual|\|r\||norm'; then
     ok "(2) the message names the residual"
@@ -95,8 +96,12 @@ notmp "$tmp/step" "(2)"
 cp -r "$tmp/step" "$tmp/step2"
 cp "$tmp/step.deck" "$tmp/step2.deck"
 run step2 --restart
-if [ $rc -eq 3 ] && [ "$(sed 's/step2\.deck/step.deck/' "$tmp/step2.err")" = "$msg" ]; then
-    ok "(2) --restart from the checkpoint fails again at the same step, same message"
+# (the failed Newton's last iterate, in the message, depends on the
+# preconditioner the attempt started from, which is solver state, not part
+# of the converged state: compare the message without it)
+where() { sed 's/step2\.deck/step.deck/; s/: Newton did not converge in \([0-9]*\) iterations ([^)]*)/: Newton did not converge in \1 iterations/'; }
+if [ $rc -eq 3 ] && [ "$(where <"$tmp/step2.err")" = "$(echo "$msg" | where)" ]; then
+    ok "(2) --restart from the checkpoint fails again at the same step, same message (but the last iterate)"
 else
     fail "(2) --restart from the checkpoint: exit $rc: $(err1 "$tmp/step2.err")"
 fi

@@ -34,7 +34,7 @@ for name in adh-load adh-approach hertz sliding; do
     for t in summary.dat profile.dat approach.dat history.dat cycles.dat field-000030.vtk; do
         [ -f "$tmp/$name-SURFACE/$t" ] || continue
         # solver counters (iterations, factorizations) measure the path taken
-        counters='^(#|newton_iters|dense_lu|gmres_solves|G_columns|G_cached|steps|step_cuts)'
+        counters='^(#|newton_iters|dense_lu|gmres_solves|gmres_iters|G_columns|G_cached|steps|step_cuts)'
         grep -Ev "$counters" "$tmp/$name-SURFACE/$t" >"$tmp/a"
         grep -Ev "$counters" "$tmp/$name-FULL/$t" >"$tmp/b"
         # approach.dat cols 7-8 (jump flag, Newton iterations) and history.dat

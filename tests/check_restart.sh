@@ -10,13 +10,27 @@ bin=${1:-bin/recip}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 bad=0
-deck=input/default.deck
-counters='^(#|steps|dense_lu|gmres_solves|G_columns|G_cached|newton_iters)'
+# the default deck on a finer mesh (MESH 0.25: about 3 s on an idle
+# machine), signalled once its sliding has begun (the history table's
+# temporary file exists) plus 0.5 s: midway on any machine not ten times
+# faster than this one
+deck=$tmp/long.deck
+grep -v '^END' input/default.deck >"$deck"
+printf '%-10s%10s\nEND\n' MESH 0.25 >>"$deck"
+# midway PID OUT: wait until the sliding of the run PID writing OUT began
+midway() {
+    _k=0
+    while [ $_k -lt 600 ] && kill -0 "$1" 2>/dev/null && ! ls "$2"/.history.dat.*.tmp >/dev/null 2>&1; do
+        sleep 0.05; _k=$((_k + 1))
+    done
+    sleep 0.5
+}
+counters='^(#|steps|dense_lu|gmres_solves|gmres_iters|G_columns|G_cached|newton_iters)'
 "$bin" -q -o "$tmp/full" "$deck" || { echo "FAIL uninterrupted run"; exit 1; }
 for sig in TERM INT; do
     out="$tmp/$sig"
     "$bin" -q -o "$out" "$deck" & pid=$!
-    sleep 1.5
+    midway $pid "$out"
     kill -$sig $pid 2>/dev/null
     wait $pid; rc=$?
     if [ "$rc" -ne 4 ] || [ ! -f "$out/checkpoint" ]; then
@@ -40,7 +54,7 @@ else echo "FAIL --restart without a checkpoint: exit $rc: $(cat "$tmp/err")"; ba
 # SIGKILL: no complete-looking table
 out="$tmp/kill"
 "$bin" -q -o "$out" "$deck" & pid=$!
-sleep 1.5
+midway $pid "$out"
 kill -KILL $pid 2>/dev/null; wait $pid 2>/dev/null
 found=""
 for t in history.dat cycles.dat snapshots.dat profile.dat summary.dat; do

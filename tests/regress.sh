@@ -18,7 +18,7 @@ for deck in tests/regress/*.deck; do
     while read -r file opts; do
         case "$file" in ''|'#'*) continue ;; esac
         opts=${opts%%#*}
-        counters='^(newton_iters|dense_lu|gmres_solves|G_columns|G_cached|steps|step_cuts) '
+        counters='^(newton_iters|dense_lu|gmres_solves|gmres_iters|G_columns|G_cached|steps|step_cuts) '
         grep -v '^#' "$ref/$file.ref" | grep -Ev "$counters" >"$tmp/a"
         [ -f "$tmp/$name/$file" ] || { echo "FAIL $name/$file: missing"; bad=1; continue; }
         grep -v '^#' "$tmp/$name/$file" | grep -Ev "$counters" >"$tmp/b"
