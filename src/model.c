@@ -28,14 +28,17 @@ double model_halfwidth(double f, double r, double estar, double dgamma)
 }
 
 /* Default fine element size: a fraction of the contact without adhesion;
- * with adhesion a quarter of eps or of the cohesive zone
- * 0.37 mu_T^(-3/2) sqrt(R eps) (formulation.md sec. 5), whichever is less. */
+ * with adhesion also at most eps/3 and half of the cohesive zone
+ * 0.37 mu_T^(-3/2) sqrt(R eps) (formulation.md sec. 5): the measured need
+ * for 0.2% in pull-off and contact length from mu_T = 1 to 6.08 (eps/2
+ * lattice-traps the retraction at mu_T = 2), and 1% in W_hat on the
+ * Fig. 5a scene (doc/verification.md, performance.md). */
 static double model_auto_h(const model_t *m, const deck_t *d)
 {
     double h = m->a_est / 32;
     if (m->adhesion) {
         double zone = 0.37 * pow(d->mu_t, -1.5) * sqrt(m->r);
-        double ha = fmin(0.25, zone / 4);
+        double ha = fmin(1.0 / 3.0, zone / 2);
         h = fmin(h, ha);
     }
     return h;

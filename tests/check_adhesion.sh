@@ -5,19 +5,21 @@
 # studies these are cut from.
 # 1. Rigid limit, mu_T = 0.05, APPROACH 0.3 -> -4, DSTEP 0.01.
 #    Reference: rigid cylinder with the same cutoff (tools/verif/rigid.awk):
-#    F_hat = -2.461085 mu_T^1.5 (eps/R) = -2.7516e-4.  Measured (recip
-#    1a2b0bd): -2.73432e-4, ratio 0.99372 (the elastic correction, ~ -0.56
-#    mu_T^1.5).  Tolerance |ratio - 1| <= 0.016.  Also against lj2d (LJ on
+#    F_hat = -2.461085 mu_T^1.5 (eps/R) = -2.7516e-4.  Measured:
+#    -2.73251e-4, ratio 0.99307 (the elastic correction, ~ -0.56 mu_T^1.5,
+#    and the taper below).  Tolerance |ratio - 1| <= 0.016.  Also against lj2d (LJ on
 #    a half-space, tools/verif/lj2d.c, h = 0.242, same cutoff):
 #    -2.734074e-4, measured difference +8.9e-5 before recip's LJ law got its
 #    taper over [0.8 g_c, g_c] (lj.h; lj2d cuts sharply), -5.7e-4 since
 #    (the tail force the taper removes); tolerance 1.2e-3 (the DSTEP
 #    sampling of the peak alone can reach 2e-4).
+# (Both decks set the element size of their lj2d comparison, h = 0.242 and
+# 0.25, the automatic size when the test was written.)
 # 2. JKR side, mu_T = 2, APPROACH 0.5 -> -15, DSTEP 0.05.
 #    Reference: 2D JKR F_hat_c = -1.7437 mu_T (eps/R) = -0.034874.
-#    Measured: -0.0340995, ratio 0.97779 (LJ at finite mu_T and the cutoff;
+#    Measured: -0.0340719, ratio 0.97700 (LJ at finite mu_T and the cutoff;
 #    lj2d gives 0.97717).  Tolerance |ratio - 1| <= 0.055.  Against lj2d
-#    (-0.03407715, h = 0.25): measured +6.6e-4, tolerance 2e-3.
+#    (-0.03407715, h = 0.25): measured -1.5e-4, tolerance 2e-3.
 # 3. Hysteresis (the mu_T = 2 run): on an elastic substrate the approach
 #    and retraction branches of approach.dat coincide where both are in
 #    contact or both are out of it, and differ where the approach is out
@@ -49,12 +51,12 @@ check() {   # check OK? MESSAGE
 
 # 1. rigid limit
 { card TITLE "check_adhesion: rigid limit"; card MATERIAL 1.0 0.49; card INDENTER 100
-  card ADHESION 0.05 10.0; card APPROACH 0.3 -4.0 1.0 0.01; echo END; } >"$tmp/rigid.deck"
+  card ADHESION 0.05 10.0; card APPROACH 0.3 -4.0 1.0 0.01; card MESH 0.242; echo END; } >"$tmp/rigid.deck"
 if "$bin" -q -o "$tmp/rigid" "$tmp/rigid.deck"; then
     p=$(key "$tmp/rigid" pulloff_Fn_hat)
     r=$(awk -v p="$p" 'BEGIN { f = -2.461085 * 0.05^1.5 / 100; printf "%.5f", p / f }')
     check "$(awk -v r="$r" 'BEGIN { print (r >= 1 - 0.016 && r <= 1 + 0.016) }')" \
-        "rigid limit mu_T=0.05: pulloff_Fn_hat $p, rigid (cutoff 10) -2.7516e-04, ratio $r (tol 0.016; measured 0.99372)"
+        "rigid limit mu_T=0.05: pulloff_Fn_hat $p, rigid (cutoff 10) -2.7516e-04, ratio $r (tol 0.016; measured 0.99307)"
     d=$(awk -v p="$p" 'BEGIN { printf "%+.2e", p / -2.734074e-4 - 1 }')
     check "$(awk -v d="$d" 'BEGIN { print (d <= 1.2e-3 && d >= -1.2e-3) }')" \
         "rigid limit mu_T=0.05: against lj2d -2.734074e-04: $d (tol 1.2e-3; measured -5.7e-04 with the taper)"
@@ -64,15 +66,15 @@ fi
 
 # 2-4. mu_T = 2
 { card TITLE "check_adhesion: mu_T = 2"; card MATERIAL 1.0 0.49; card INDENTER 100
-  card ADHESION 2.0 10.0; card APPROACH 0.5 -15.0 1.0 0.05; echo END; } >"$tmp/jkr.deck"
+  card ADHESION 2.0 10.0; card APPROACH 0.5 -15.0 1.0 0.05; card MESH 0.25; echo END; } >"$tmp/jkr.deck"
 if "$bin" -q -o "$tmp/jkr" "$tmp/jkr.deck"; then
     p=$(key "$tmp/jkr" pulloff_Fn_hat)
     r=$(awk -v p="$p" 'BEGIN { printf "%.5f", p / (-1.7437 * 2 / 100) }')
     check "$(awk -v r="$r" 'BEGIN { print (r >= 1 - 0.055 && r <= 1 + 0.055) }')" \
-        "JKR mu_T=2: pulloff_Fn_hat $p, 2D JKR -0.034874, ratio $r (tol 0.055; measured 0.97779)"
+        "JKR mu_T=2: pulloff_Fn_hat $p, 2D JKR -0.034874, ratio $r (tol 0.055; measured 0.97700)"
     d=$(awk -v p="$p" 'BEGIN { printf "%+.2e", p / -0.03407715 - 1 }')
     check "$(awk -v d="$d" 'BEGIN { print (d <= 2e-3 && d >= -2e-3) }')" \
-        "JKR mu_T=2: against lj2d -0.03407715: $d (tol 2e-3; measured +6.6e-04)"
+        "JKR mu_T=2: against lj2d -0.03407715: $d (tol 2e-3; measured -1.5e-04)"
     # pair step k (approach) with step n-k (retraction): the same delta
     awk -v fc="$p" '!/^#/ { n = $1; d[n] = $3; f[n] = $4; L[n] = $5 }
         END {

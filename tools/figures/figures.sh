@@ -5,7 +5,7 @@
 #   sh tools/figures/figures.sh [--draw-only] [figN ...]
 #
 # 1. Every input/figN.deck (or the named ones) runs as a sweep into
-#    output/figN/, the decks without a MESH card (the cheap mu_T = 1 scenes)
+#    output/figN/, the mu_T = 1 decks (the cheap ones) first
 #    first.  A deck is skipped when `recip --collect` finds every task
 #    finished and none stale (a task whose deck.echo, defaults filled in,
 #    differs from the deck's: an edited deck reruns); with RERUN_OLDER=1 a
@@ -32,7 +32,7 @@ if [ $# -gt 0 ]; then
 else
     cheap=""; dear=""
     for d in input/fig*.deck; do
-        if grep -qi '^MESH' "$d"; then dear="$dear $d"; else cheap="$cheap $d"; fi
+        if grep -Eqi '^(ADHESION +6\.08|SWEEP +MU_T)' "$d"; then dear="$dear $d"; else cheap="$cheap $d"; fi
     done
     decks="$cheap $dear"
 fi
