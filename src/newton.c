@@ -562,6 +562,7 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
     gfpv = gfv + (ns + 1);
     for (pass = 0; pass < 3; pass++) {
         int conv = 0;
+        double ldu = 0, ltol = 0, lres = 0;    /* the last iteration's, for the message */
         n = newton_select(w, s);
         if (n == 0 && force_ctl) {
             free(uprev);
@@ -609,6 +610,8 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
                 rhs[i] = -((e + prox) * s->uy[ii] + (h ? h[ii] : 0.0) - prox * uprev[ii] - gfv[i]);
             }
             if (force_ctl) rhs[n] = -(fsum - target);
+            lres = 0;
+            for (i = 0; i < nn; i++) lres = fmax(lres, fabs(rhs[i]));
             for (i = 0; i < nn; i++)
                 if (!isfinite(rhs[i])) {
                     free(uprev);
@@ -666,12 +669,15 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
                 umax = fmax(umax, fabs(s->delta));
             }
             s->iters = it;
-            if (a == 1.0 && du <= d->epsabs + d->epsrel * umax) { conv = 1; break; }
+            ldu = du;
+            ltol = d->epsabs + d->epsrel * umax;
+            if (a == 1.0 && du <= ltol) { conv = 1; break; }
         }
         if (n > 0 && !conv) {
             free(uprev);
             snprintf(msg, NEWTON_MSG, "Newton did not converge in %d iterations "
-                     "(c/eps = %g, delta/eps = %g)", d->maxit, s->c, s->delta);
+                     "(last |du|/eps = %.3g against %.3g, residual max|r| = %.3g; "
+                     "c/eps = %g, delta/eps = %g)", d->maxit, ldu, ltol, lres, s->c, s->delta);
             return NEWTON_MAXIT;
         }
         /* uy on every node from the forces, then is the set still right? */
@@ -716,6 +722,7 @@ int newton_lj_full(newton_work *w, double e, const double *h, int force_ctl,
     memcpy(uprev, s->u, (size_t)nd * sizeof(double));
     for (pass = 0; pass < 3; pass++) {
         int conv = 0;
+        double ldu = 0, ltol = 0, lres = 0;    /* the last iteration's, for the message */
         n = newton_select(w, s);
         if (n == 0 && force_ctl) {
             snprintf(msg, NEWTON_MSG, "no surface node within the cutoff "
@@ -741,8 +748,10 @@ int newton_lj_full(newton_work *w, double e, const double *h, int force_ctl,
                 fsum += s->trib[ik] * p;
                 fpsum += s->trib[ik] * dp;
             }
+            lres = force_ctl ? fabs(target - fsum) : 0;
             for (i = 0; i < nd; i++) {
                 x1[i] = -x1[i];
+                lres = fmax(lres, fabs(x1[i]));
                 if (!isfinite(x1[i])) {
                     snprintf(msg, NEWTON_MSG, "residual not finite at iteration "
                              "%d (c/eps = %g, delta/eps = %g)", it, s->c, s->delta);
@@ -785,11 +794,14 @@ int newton_lj_full(newton_work *w, double e, const double *h, int force_ctl,
             du = fmax(du, fabs(a * ddelta));
             umax = fmax(umax, fabs(s->delta));
             s->iters = it;
-            if (a == 1.0 && du <= d->epsabs + d->epsrel * umax) { conv = 1; break; }
+            ldu = du;
+            ltol = d->epsabs + d->epsrel * umax;
+            if (a == 1.0 && du <= ltol) { conv = 1; break; }
         }
         if (!conv) {
             snprintf(msg, NEWTON_MSG, "Newton did not converge in %d iterations "
-                     "(c/eps = %g, delta/eps = %g)", d->maxit, s->c, s->delta);
+                     "(last |du|/eps = %.3g against %.3g, residual max|r| = %.3g; "
+                     "c/eps = %g, delta/eps = %g)", d->maxit, ldu, ltol, lres, s->c, s->delta);
             return NEWTON_MAXIT;
         }
         for (i = 0; i < s->ns; i++) s->uy[i] = s->u[mesh_sdof(me, me->if0 + i, 1)];

@@ -651,7 +651,9 @@ void run_signals(void)
     sigaction(SIGINT, &sa, NULL);
 }
 
-/* FNV-1a hash of the expanded deck: a checkpoint belongs to one deck. */
+/* FNV-1a hash of the expanded deck: a checkpoint belongs to one deck.
+ * MAXIT, NCUT and ETA steer the solver, not the equations: a run that
+ * stopped on a failed step may go on with more iterations or cuts. */
 static unsigned long long run_deck_hash(const deck_t *d)
 {
     char *buf = NULL;
@@ -661,6 +663,9 @@ static unsigned long long run_deck_hash(const deck_t *d)
     deck_t e = *d;
     if (!f) return 0;
     e.path[0] = '\0';
+    e.maxit = 1;
+    e.ncut = 0;
+    e.eta = 0.5;
     deck_echo(&e, f);
     fclose(f);
     for (i = 0; i < len; i++) h = (h ^ (unsigned char)buf[i]) * 1099511628211ULL;

@@ -177,25 +177,34 @@ static int sweep_write_status(const char *dir, int rc)
     return out_close(&o);
 }
 
+/* TDIR/deck.echo (task k's deck) and TDIR/run.info. */
+static int sweep_task_echo(const deck_t *d, long k, const char *tdir, int restart)
+{
+    out_t o;
+    if (out_open(&o, tdir, "deck.echo")) return -1;
+    sweep_echo_task(d, k, o.f);
+    if (out_close(&o)) return -1;
+    return out_runinfo(tdir, d->path, restart, time(NULL));
+}
+
 int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int restart)
 {
     char tdir[4096], path[4200], desc[512];
     deck_t *t;
-    out_t o;
     int rc;
     if (sweep_taskdir(dir, k, tdir, sizeof tdir) || out_mkdir(tdir)) {
         fprintf(stderr, "recip: cannot create the folder of task %ld in %s\n", k, dir);
         return RUN_NUMFAIL;
     }
-    /* a rerun: what an earlier run left must not pass for this one's */
-    snprintf(path, sizeof path, "%s/status", tdir);
-    if (remove(path) && errno != ENOENT) goto io;
-    snprintf(path, sizeof path, "%s/summary.dat", tdir);
-    if (remove(path) && errno != ENOENT) goto io;
-
-    if (out_open(&o, tdir, "deck.echo")) goto io;
-    sweep_echo_task(d, k, o.f);
-    if (out_close(&o) || out_runinfo(tdir, d->path, restart, time(NULL))) goto io;
+    /* a rerun: what an earlier run left must not pass for this one's (a
+     * restart leaves the folder alone until its checkpoint is accepted) */
+    if (!restart) {
+        snprintf(path, sizeof path, "%s/status", tdir);
+        if (remove(path) && errno != ENOENT) goto io;
+        snprintf(path, sizeof path, "%s/summary.dat", tdir);
+        if (remove(path) && errno != ENOENT) goto io;
+        if (sweep_task_echo(d, k, tdir, 0)) goto io;
+    }
     if (!quiet) {
         sweep_describe(d, k, desc, sizeof desc);
         fprintf(stderr, "recip: task %ld of %ld (%s) into %s\n", k,
@@ -206,6 +215,8 @@ int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int rest
     sweep_apply(d, k, t);
     rc = run_scene(t, tdir, quiet, restart);
     free(t);
+    if (restart && rc == RUN_BADDECK) return rc;   /* refused: nothing touched */
+    if (restart && sweep_task_echo(d, k, tdir, 1)) goto io;
     if (sweep_write_status(tdir, rc)) {
         fprintf(stderr, "recip: cannot write %s/status\n", tdir);
         return rc ? rc : RUN_NUMFAIL;

@@ -13,9 +13,9 @@
 #      checkpoint holds the last converged state; DIR/checkpoint exists and
 #      no table (history, cycles, profile, summary) does; --restart of the
 #      same deck reads the checkpoint and fails at the same step again;
-#      --restart with the default MAXIT and NCUT either finishes or is
-#      refused as another deck's checkpoint, exit 2, the folder left as it
-#      was (deck.echo and run.info too);
+#      --restart with the default MAXIT and NCUT finishes; --restart of
+#      another deck (another LOAD) is refused, exit 2, the folder left as
+#      it was (deck.echo and run.info too);
 #  (3) with MAXIT 1 (steps of 0.5) the equilibrium at the start of the
 #      track already fails: exit 3, the message names c/eps, no checkpoint
 #      (nothing converged yet);
@@ -87,7 +87,7 @@ fi
 if echo "$msg" | grep -Eqi 'residual|\|r\||norm'; then
     ok "(2) the message names the residual"
 else
-    known "(2) the message does not name the residual (issue 7 asks for it): $msg"
+    fail "(2) the message does not name the residual (issue 7 asks for it): $msg"
 fi
 [ -f "$tmp/step/checkpoint" ] && ok "(2) checkpoint written" || fail "(2) no checkpoint in $(ls "$tmp/step" | tr '\n' ' ')"
 [ -z "$(tables "$tmp/step")" ] && ok "(2) no complete table" || fail "(2) tables written:$(tables "$tmp/step")"
@@ -105,22 +105,29 @@ if [ $rc -eq 3 ] && [ "$(where <"$tmp/step2.err")" = "$(echo "$msg" | where)" ];
 else
     fail "(2) --restart from the checkpoint: exit $rc: $(err1 "$tmp/step2.err")"
 fi
-# the default MAXIT and NCUT: goes on from the checkpoint, or refuses it (exit 2,
-# folder untouched)
+# the default MAXIT and NCUT: goes on from the checkpoint (MAXIT, NCUT and
+# ETA are not part of the checkpoint's deck hash) and finishes
 cp -r "$tmp/step" "$tmp/step3"
 deck step3 "$SL1" "$I" "$SL2" "$SL3" "$SL4" "$SL5" "$(solver 50 8)"
-state() { (cd "$1" && find . -mindepth 1 -printf '%P %s %T@\n' | sort && cat ./* 2>/dev/null | cksum); }
-state "$tmp/step3" >"$tmp/before"
 run step3 --restart
-state "$tmp/step3" >"$tmp/after"
 if [ $rc -eq 0 ] && [ -f "$tmp/step3/cycles.dat" ] && [ ! -f "$tmp/step3/checkpoint" ]; then
     ok "(2) --restart with MAXIT 50 NCUT 8 goes on from the checkpoint and finishes"
-elif [ $rc -eq 2 ] && grep -q 'does not belong to this deck' "$tmp/step3.err" &&
-     cmp -s "$tmp/before" "$tmp/after"; then
-    ok "(2) --restart with MAXIT 50 NCUT 8: exit 2, the folder left as it was"
-    known "(2) a failed step's checkpoint cannot be resumed with other SOLVER settings (the deck hash covers SOLVER): $(err1 "$tmp/step3.err")"
 else
     fail "(2) --restart with MAXIT 50 NCUT 8: exit $rc: $(err1 "$tmp/step3.err")"
+fi
+# another deck's checkpoint (another load) is refused: exit 2, the folder
+# left as it was
+cp -r "$tmp/step" "$tmp/step4"
+deck step4 "$SL1" "$I" "$SL2" 'LOAD         -0.0040' "$SL4" "$SL5" "$(solver 50 8)"
+state() { (cd "$1" && find . -mindepth 1 -printf '%P %s %T@\n' | sort && cat ./* 2>/dev/null | cksum); }
+state "$tmp/step4" >"$tmp/before"
+run step4 --restart
+state "$tmp/step4" >"$tmp/after"
+if [ $rc -eq 2 ] && grep -q 'does not belong to this deck' "$tmp/step4.err" &&
+     cmp -s "$tmp/before" "$tmp/after"; then
+    ok "(2) --restart of another deck (LOAD -0.0040): exit 2, the folder left as it was"
+else
+    fail "(2) --restart of another deck: exit $rc: $(err1 "$tmp/step4.err")"
     diff "$tmp/before" "$tmp/after" | head -5
 fi
 

@@ -8,7 +8,8 @@
 # (Fn_hat = FN_HAT, and the Hertz half-width grows as sqrt(R)); --list says
 # 6; --collect names a missing, a failed and a stale task and exits 3;
 # --task 6 and a bad SLURM_ARRAY_TASK_ID exit 2 and write nothing; a small
-# sliding sweep over V_HAT writes sweep-W_vs_V.dat, one block per FN_HAT.
+# sliding sweep over V_HAT writes sweep-W_vs_V.dat, one block per FN_HAT;
+# --task N --restart of a finished task is refused and changes nothing.
 # Run from the repository root: sh tests/check_sweep.sh bin/recip.
 bin=${1:-bin/recip}
 case $bin in /*) ;; */*) bin=$(pwd)/$bin ;; esac
@@ -202,5 +203,15 @@ if [ -f "$tmp/s/sweep-W_vs_V.dat" ] && [ ! -e "$tmp/s/sweep-W_vs_MU.dat" ] &&
     ok "sweep-W_vs_V.dat: 2 blocks (FN_HAT), V_HAT ascending, W_hat and W_hat_bulk as in sweep.dat"
 else
     fail "sweep-W_vs_V.dat"; grep -v "^# col" "$tmp/s/sweep-W_vs_V.dat" 2>/dev/null
+fi
+# --restart of a finished task without a checkpoint: refused (exit 2), the
+# task's folder left as it was (its summary and status 0 still there)
+st0=$(cd "$tmp/s/task-0001" && ls -A | sort | tr '\n' ' '; cat status summary.dat | cksum)
+"$bin" -q --task 1 --restart -o "$tmp/s" "$tmp/sl.deck" 2>"$tmp/rs.err"; rc=$?
+st1=$(cd "$tmp/s/task-0001" && ls -A | sort | tr '\n' ' '; cat status summary.dat | cksum)
+if [ $rc -eq 2 ] && grep -q "no checkpoint" "$tmp/rs.err" && [ "$st0" = "$st1" ]; then
+    ok "--task 1 --restart of a finished task: exit 2, no checkpoint, the folder unchanged"
+else
+    fail "--task 1 --restart of a finished task: exit $rc, $(head -1 "$tmp/rs.err"); before: $st0; after: $st1"
 fi
 exit $bad
