@@ -118,11 +118,13 @@ static int run_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
     const int nd = r->m->mesh->ndof;
     double c = 10.0 * r->e, step;
     int k, rc;
+    char why[NEWTON_MSG];
     *jumped = 0;
     sol_copy(r->bak, r->s, nd);
     r->s->delta = delta;
     if (!run_solve(r, 0, 0.0, 0.0, msg)) return 0;
     if (!r->m->adhesion) return 1;
+    snprintf(why, sizeof why, "%s", msg);     /* why the plain Newton failed */
     sol_copy(r->s, r->bak, nd);
     r->s->delta = delta;
     *jumped = 1;
@@ -132,7 +134,11 @@ static int run_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
         if (rc) {
             sol_copy(r->s, r->bak, nd);
             c *= 8;
-            if (c > 1e12 * r->e) return rc;
+            if (c > 1e12 * r->e) {
+                snprintf(msg, NEWTON_MSG, "no stable state found after a jump at "
+                         "delta/eps = %g (the plain Newton: %.300s)", delta, why);
+                return rc;
+            }
             continue;
         }
         step = run_maxdiff(r->s->uy, r->bak->uy, r->s->ns);
@@ -144,7 +150,7 @@ static int run_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
         c = fmax(0.5 * c, 1e-3 * r->e);
     }
     snprintf(msg, NEWTON_MSG, "no stable state found after a jump at "
-             "delta/eps = %g", delta);
+             "delta/eps = %g (the plain Newton: %.300s)", delta, why);
     return NEWTON_MAXIT;
 }
 

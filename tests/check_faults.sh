@@ -142,8 +142,11 @@ fi
 [ ! -f "$tmp/start/checkpoint" ] && [ -z "$(tables "$tmp/start")" ] && ok "(3) no checkpoint, no table" \
     || fail "(3) left: $(ls "$tmp/start" | tr '\n' ' ')"
 notmp "$tmp/start" "(3)"
-grep -q 'after a jump' "$tmp/start.err" &&
-    known "(3) the cause (Newton stopped at MAXIT = 1) is reported as a failed jump: $(err1 "$tmp/start.err")"
+if grep -q 'Newton did not converge in 1 iterations' "$tmp/start.err"; then
+    ok "(3) the message names the cause (Newton stopped at MAXIT = 1)"
+else
+    fail "(3) the cause (MAXIT = 1) is not named: $(err1 "$tmp/start.err")"
+fi
 
 # (4) APPROACH that cannot converge
 deck app "$M" "$I" 'ADHESION         2.0' 'APPROACH         0.5     -10.0       1.0      0.25' "$G" "$(solver 1 0)"
