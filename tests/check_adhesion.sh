@@ -37,14 +37,9 @@
 #    iterations) is NOT flagged and jump_out_delta is nan: this assertion
 #    fails until the driver detects jumps that a plain Newton "converges"
 #    through.
-bin=${1:-bin/recip}
+. tests/lib.sh
 # small dense solves: one BLAS thread is faster and does not oversubscribe
 OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}; export OPENBLAS_NUM_THREADS
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
-card() { printf '%-10s' "$1"; shift; for _f in "$@"; do printf '%10s' "$_f"; done; printf '\n'; }
-key() { awk -v k="$2" '$1 == k { v = $2 } END { print (v == "" ? "nan" : v) }' "$1/summary.dat" 2>/dev/null; }
 check() {   # check OK? MESSAGE
     if [ "$1" = 1 ]; then echo "ok   $2"; else echo "FAIL $2"; bad=1; fi
 }

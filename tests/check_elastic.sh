@@ -60,15 +60,9 @@
 #
 # Run time when written: about 34 s of CPU, two recip at a time (about
 # 20 s wall on an idle machine).
-bin=${1:-bin/recip}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
+. tests/lib.sh
 t0=$(date +%s)
 
-card() { printf '%-10s' "$1"; shift; for _cf in "$@"; do printf '%10s' "$_cf"; done; printf '\n'; }
-key() { awk -v k="$2" '$1 == k { v = $2 } END { print (v == "" ? "nan" : v) }' "$1/summary.dat" 2>/dev/null; }
-one() { "$bin" -q -o "$tmp/$1" "$tmp/$1.deck" 2>"$tmp/$1.err"; echo $? >"$tmp/$1.rc"; }
 
 # deck NAME E0/EINF MU_T|- FN_HAT V_HAT|- MESH-FIELDS...
 deck() {

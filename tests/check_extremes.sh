@@ -13,10 +13,7 @@
 # (two cohesive zones per element: the force ramp stops with status 3);
 # the load past pull-off at mu_T = 0.05 (-5e-4) stopped at -2.733e-4, 1%
 # from the rigid-limit pull-off -2.76e-4, so the case uses -2e-4.
-bin=${1:-bin/recip}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
+. tests/lib.sh
 n=0
 # case NAME EXPECT CARDS...: EXPECT is "ok" (must converge) or "any" (0 or 3)
 case_() {

@@ -26,13 +26,8 @@
 #  and no failed run leaves a temporary .NAME.PID.tmp behind.
 # Lines "KNOWN ..." report a shortfall against the issue's wording that is
 # not a failure of this check (see the report of issue 7).  About 5 s.
-bin=${1:-bin/recip}
+. tests/lib.sh
 case $bin in /*) ;; */*) bin=$(pwd)/$bin ;; esac
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
-ok() { echo "ok   $*"; }
-fail() { echo "FAIL $*"; bad=1; }
 known() { echo "KNOWN $*"; }
 deck() {   # deck NAME CARDS...: write $tmp/NAME.deck
     name=$1; shift

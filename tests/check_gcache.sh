@@ -6,11 +6,8 @@
 # once both finish and leave a valid file; a damaged cache file is ignored
 # (the columns are computed again, the answer unchanged); another mesh
 # gets its own file.  Measured when written: 602 columns, 5.1 s -> 4.0 s.
-bin=${1:-bin/recip}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. tests/lib.sh
 export RECIP_GCACHE="$tmp/cache"
-bad=0
 deck="$tmp/d.deck"
 cat >"$deck" <<'DECK'
 MATERIAL         0.1      0.49

@@ -5,10 +5,7 @@
 #   a = R sqrt(4 F_hat / pi)  (half-width),  p0 = E0* sqrt(F_hat / pi)
 # within 1% at several loads.  Measured when written: |err a| <= 0.17%,
 # |err p0| <= 0.28% (the finite depth, 20 a, and the grading 1.3 are most of it).
-bin=${1:-bin/recip}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
+. tests/lib.sh
 for f in 0.001 0.004 0.012 0.03; do
     for r in 100 500; do
         deck="$tmp/hertz.deck"

@@ -44,10 +44,7 @@
 # 0.1 eps for the edges and 1% for p (the table `cases` below).  Run time
 # about 12 s of CPU, 15-30 s wall on 2 cores (V_hat = 10 is most of it, run
 # in the background meanwhile).
-bin=${1:-bin/recip}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
+. tests/lib.sh
 
 if ! cc -O2 -std=c99 -o "$tmp/hunter" tests/hunter.c -llapack -lblas -lm 2>"$tmp/cc.err"; then
     echo "FAIL oracle: tests/hunter.c does not build"; cat "$tmp/cc.err"; exit 1

@@ -6,10 +6,7 @@
 # relative 1e-8 (absolute 1e-10), and the VTK field of the sliding run
 # (which the surface path rebuilds from its surface history) to its 9
 # printed digits.  Measured when written: equal to the printed digits.
-bin=${1:-bin/recip}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
+. tests/lib.sh
 deck() {   # deck NAME CARDS...: write $tmp/NAME.deck
     name=$1; shift
     { for c in "$@"; do printf '%s\n' "$c"; done; echo END; } >"$tmp/$name.deck"

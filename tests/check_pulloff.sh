@@ -19,14 +19,9 @@
 #    X at delta/eps = Y") with X between the target and 0.95 F_c (the ramp
 #    got close to the fold; measured X = -0.0163792 = 1.0015 F_c), and no
 #    summary.dat written.
-bin=${1:-bin/recip}
+. tests/lib.sh
 # small dense solves: one BLAS thread is faster and does not oversubscribe
 OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}; export OPENBLAS_NUM_THREADS
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
-card() { printf '%-10s' "$1"; shift; for _f in "$@"; do printf '%10s' "$_f"; done; printf '\n'; }
-key() { awk -v k="$2" '$1 == k { v = $2 } END { print (v == "" ? "nan" : v) }' "$1/summary.dat" 2>/dev/null; }
 check() { if [ "$1" = 1 ]; then echo "ok   $2"; else echo "FAIL $2"; bad=1; fi; }
 scene() { card MATERIAL 1.0 0.49; card INDENTER 100; card ADHESION 1.0 10.0; }
 

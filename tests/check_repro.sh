@@ -15,12 +15,7 @@
 # the host and the date.  Measured when written: all runs byte-identical
 # (also with 2 threads: the BLAS work of a step is too small for OpenBLAS
 # to split).  About 2 s.
-bin=${1:-bin/recip}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
-ok() { echo "ok   $*"; }
-fail() { echo "FAIL $*"; bad=1; }
+. tests/lib.sh
 cat >"$tmp/sl.deck" <<'EOF'
 TITLE     reproducibility: a short adhesive sliding run
 MATERIAL         0.1      0.49

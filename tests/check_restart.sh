@@ -6,10 +6,7 @@
 # steers the iterates is in the checkpoint; only the per-process counters
 # of summary.dat differ).  (2) SIGKILL midway leaves no table that looks
 # complete: every table is written to a temporary file and renamed whole.
-bin=${1:-bin/recip}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
+. tests/lib.sh
 # the default deck on a finer mesh (MESH 0.25: about 3 s on an idle
 # machine), signalled once its sliding has begun (the history table's
 # temporary file exists) plus 0.5 s: midway on any machine not ten times

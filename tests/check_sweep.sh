@@ -11,13 +11,8 @@
 # sliding sweep over V_HAT writes sweep-W_vs_V.dat, one block per FN_HAT;
 # --task N --restart of a finished task is refused and changes nothing.
 # Run from the repository root: sh tests/check_sweep.sh bin/recip.
-bin=${1:-bin/recip}
+. tests/lib.sh
 case $bin in /*) ;; */*) bin=$(pwd)/$bin ;; esac
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
-ok() { echo "ok   $*"; }
-fail() { echo "FAIL $*"; bad=1; }
 # numbers of a table only (header and footer # lines carry the version and
 # the paths)
 rows() { grep -v '^#' "$1"; }

@@ -10,7 +10,7 @@
 # Skips (exit 0, with a message) without valgrind, or when BIN is built with
 # AddressSanitizer (make test SANITIZE=1: ASan and valgrind do not mix).
 # About 35 s of CPU (valgrind slows OpenBLAS's kernels down ~100x).
-bin=${1:-bin/recip}
+. tests/lib.sh
 if ! command -v valgrind >/dev/null 2>&1; then
     echo "skip: valgrind not installed (apt-get install valgrind)"; exit 0
 fi
@@ -18,9 +18,6 @@ if ldd "$bin" 2>/dev/null | grep -q libasan || nm "$bin" 2>/dev/null | grep -q _
     echo "skip: $bin is built with AddressSanitizer; memcheck needs the plain build (bin/recip)"; exit 0
 fi
 supp=$(dirname "$0")/valgrind.supp
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
 vg() {   # vg NAME EXPECTED-STATUS: memcheck BIN on TMP/NAME.deck
     valgrind -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect \
         --suppressions="$supp" --log-file="$tmp/$1.vg" \

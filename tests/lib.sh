@@ -1,0 +1,19 @@
+# tests/lib.sh -- what the check scripts share; sourced from the top of
+# the repository as `. tests/lib.sh` (the caller's $1 is the binary).
+#   bin               $1, default bin/recip
+#   tmp               a private folder, removed on exit
+#   bad               0; fail sets it to 1 (the script exits $bad)
+#   ok MSG / fail MSG one result line
+#   card NAME F...    a deck card: NAME in 10 columns, then 10 per field
+#   key DIR KEY       KEY's value in DIR/summary.dat (nan if missing)
+#   one NAME          run $tmp/NAME.deck into $tmp/NAME: stderr in
+#                     $tmp/NAME.err, exit status in $tmp/NAME.rc
+bin=${1:-bin/recip}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+bad=0
+ok() { echo "ok   $*"; }
+fail() { echo "FAIL $*"; bad=1; }
+card() { printf '%-10s' "$1"; shift; for _cf in "$@"; do printf '%10s' "$_cf"; done; printf '\n'; }
+key() { awk -v k="$2" '$1 == k { v = $2 } END { print (v == "" ? "nan" : v) }' "$1/summary.dat" 2>/dev/null; }
+one() { "$bin" -q -o "$tmp/$1" "$tmp/$1.deck" 2>"$tmp/$1.err"; echo $? >"$tmp/$1.rc"; }
