@@ -93,13 +93,79 @@ int band_factor(band_t *b)
     return info;
 }
 
+/* Dense copy d (ld m) of the rows r0..r0+m-1, columns c0..c0+k-1 of the
+ * upper factor U held in symmetric band storage; zero outside the band. */
+static void band_block(const band_t *b, int r0, int m, int c0, int k, double *d)
+{
+    int j;
+    for (j = 0; j < k; j++) {
+        /* column gj holds rows gj-kd..gj contiguously: the block's part of
+         * them is rows lo..hi */
+        int gj = c0 + j, lo = gj - b->kd > r0 ? gj - b->kd : r0;
+        int hi = gj < r0 + m - 1 ? gj : r0 + m - 1;
+        double *dj = d + (size_t)j * (size_t)m;
+        memset(dj, 0, (size_t)m * sizeof(double));
+        if (lo <= hi)
+            memcpy(dj + (lo - r0), b->ab + (size_t)(b->kd + lo - gj) + (size_t)gj * (size_t)b->ldab,
+                   (size_t)(hi - lo + 1) * sizeof(double));
+    }
+}
+
+/* x = A\x, A = U^T U (dpbtrf 'U'), by blocks of nb = kd rows: block R
+ * couples only to the blocks before and after it.
+ *   forward  U^T y = x:  y_R = U_RR^-T (x_R - U_PR^T y_P)
+ *   backward U x = y:    x_R = U_RR^-1 (y_R - U_RN x_N)
+ * One pass over the factor for all right-hand sides. */
+static int band_solve_blocked(const band_t *b, double *x, int nrhs)
+{
+    const int n = b->n, nb = b->kd > 0 ? b->kd : 1, ld = b->n;
+    const double one = 1.0, mone = -1.0;
+    double *urr = malloc((size_t)nb * (size_t)nb * sizeof(double));
+    double *uoff = malloc((size_t)nb * (size_t)nb * sizeof(double));
+    int r0;
+    if (!urr || !uoff) { free(urr); free(uoff); return -2; }
+    for (r0 = 0; r0 < n; r0 += nb) {                 /* forward */
+        int m = n - r0 < nb ? n - r0 : nb, p0 = r0 - nb;
+        if (p0 >= 0) {
+            band_block(b, p0, nb, r0, m, uoff);       /* U_PR, nb x m */
+            dgemm_("T", "N", &m, &nrhs, &nb, &mone, uoff, &nb, x + p0, &ld,
+                   &one, x + r0, &ld);
+        }
+        band_block(b, r0, m, r0, m, urr);
+        dtrsm_("L", "U", "T", "N", &m, &nrhs, &one, urr, &m, x + r0, &ld);
+    }
+    for (r0 = ((n - 1) / nb) * nb; r0 >= 0; r0 -= nb) { /* backward */
+        int m = n - r0 < nb ? n - r0 : nb, n0 = r0 + nb;
+        if (n0 < n) {
+            int k = n - n0 < nb ? n - n0 : nb;
+            band_block(b, r0, m, n0, k, uoff);        /* U_RN, m x k */
+            dgemm_("N", "N", &m, &nrhs, &k, &mone, uoff, &m, x + n0, &ld,
+                   &one, x + r0, &ld);
+        }
+        band_block(b, r0, m, r0, m, urr);
+        dtrsm_("L", "U", "N", "N", &m, &nrhs, &one, urr, &m, x + r0, &ld);
+    }
+    free(urr);
+    free(uoff);
+    return 0;
+}
+
+int band_solve_pbtrs(const band_t *b, double *x, int nrhs)
+{
+    int info = 0;
+    char uplo = 'U';
+    if (!b->factored || b->general) return -1;
+    dpbtrs_(&uplo, &b->n, &b->kd, &nrhs, b->ab, &b->ldab, x, &b->n, &info);
+    return info;
+}
+
 int band_solve(const band_t *b, double *x, int nrhs)
 {
     int info = 0;
     if (!b->factored) return -1;
     if (!b->general) {
-        char uplo = 'U';
-        dpbtrs_(&uplo, &b->n, &b->kd, &nrhs, b->ab, &b->ldab, x, &b->n, &info);
+        if (nrhs >= BAND_NRHS_BLOCKED) return band_solve_blocked(b, x, nrhs);
+        return band_solve_pbtrs(b, x, nrhs);
     } else {
         char tr = 'N';
         dgbtrs_(&tr, &b->n, &b->kd, &b->kd, &nrhs, b->ab, &b->ldab, b->ipiv,

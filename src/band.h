@@ -51,8 +51,15 @@ int band_sym_to_gen(band_t *dst, const band_t *src, double alpha,
 int band_factor(band_t *b);
 
 /* x = A\x with the factor of b, nrhs right-hand sides of length n stored
- * one after the other.  Returns INFO (0 ok). */
+ * one after the other.  Returns INFO (0 ok), -2 out of memory.  With
+ * BAND_NRHS_BLOCKED or more right-hand sides a symmetric factor is applied
+ * by kd-by-kd blocks (dtrsm, dgemm: level 3) instead of dpbtrs's one
+ * banded triangular solve per right-hand side. */
+#define BAND_NRHS_BLOCKED 4
 int band_solve(const band_t *b, double *x, int nrhs);
+
+/* The same with dpbtrs always (the reference for the blocked solve). */
+int band_solve_pbtrs(const band_t *b, double *x, int nrhs);
 
 /* y = alpha*A*x + beta*y for unfactored b (dsbmv or dgbmv). */
 void band_mv(const band_t *b, double alpha, const double *x, double beta,

@@ -38,6 +38,10 @@ void dgemm_(const char *ta, const char *tb, const int *m, const int *n,
             const int *lda, const double *b, const int *ldb,
             const double *beta, double *c, const int *ldc);
 
+void dtrsm_(const char *side, const char *uplo, const char *ta, const char *diag,
+            const int *m, const int *n, const double *alpha, const double *a,
+            const int *lda, double *b, const int *ldb);
+
 void dpotrf_(const char *uplo, const int *n, double *a, const int *lda,
              int *info);
 void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a,

@@ -547,10 +547,12 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
 
     if (!(e > 0)) return -2;
     if (!sf) return -1;
-    /* inexact Newton (linear solves to ETA of the residual), but the
-     * proximal steps of a jump to the Newton tolerance: the state a jump
-     * lands in must not depend on the solver's path (check_paths.sh) */
-    eta = prox > 0 && d->epsrel > 0 ? fmin(d->eta, d->epsrel) : d->eta;
+    /* inexact Newton (linear solves to ETA of the residual) under force
+     * control; under displacement control (approach runs, the crossing of
+     * folds) and in the proximal steps of a jump to the Newton tolerance:
+     * the state a jump lands in must not depend on the solver's path
+     * (check_paths.sh) */
+    eta = (prox > 0 || !force_ctl) && d->epsrel > 0 ? fmin(d->eta, d->epsrel) : d->eta;
     if (!(uprev = malloc((size_t)ns * sizeof(double)))) return NEWTON_NOMEM;
     memcpy(uprev, s->uy, (size_t)ns * sizeof(double));
     f = w->vec;

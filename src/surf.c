@@ -3,6 +3,7 @@
 
 #include "out.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -98,7 +99,9 @@ surf_t *surf_alloc(model_t *m, FILE *err)
     if (!s) return NULL;
     s->m = m;
     s->ns = m->mesh->if1 - m->mesh->if0 + 1;
-    s->nblk = 32;
+    /* right-hand sides per banded solve: each solve streams the factor
+     * once (band.h), so as many as 128 fit in 256 MiB of work */
+    s->nblk = (int)fmin(SURF_NBLK, fmax(4.0, 32.0 * 1048576.0 / (double)m->mesh->ndof));
     s->col = calloc((size_t)s->ns, sizeof *s->col);
     s->done = calloc((size_t)s->ns, 1);
     /* one ns-by-ns matrix: pages of columns never asked for stay untouched */
@@ -127,7 +130,12 @@ surf_t *surf_free(surf_t *s)
 int surf_need(surf_t *s, const int *idx, int n)
 {
     const mesh_t *me = s->m->mesh;
-    int nd = me->ndof, k = 0, want[64], nw, b, i;
+    int nd = me->ndof, k = 0, want[SURF_NBLK], nw, b, i, lo = s->ns, hi = -1, dd;
+    for (k = 0; k < n; k++) {
+        lo = idx[k] < lo ? idx[k] : lo;
+        hi = idx[k] > hi ? idx[k] : hi;
+    }
+    k = 0;
     while (k < n) {
         for (nw = 0; k < n && nw < s->nblk; k++)
             if (!s->done[idx[k]]) {
@@ -136,6 +144,13 @@ int surf_need(surf_t *s, const int *idx, int n)
                 if (!dup) want[nw++] = idx[k];
             }
         if (nw == 0) continue;
+        /* a solve streams the whole factor, for 1 column or nblk: fill the
+         * last batch with the next columns beside the set (a sliding
+         * window asks for them a few at a time, step after step) */
+        for (dd = 1; k == n && nw < s->nblk && (lo - dd >= 0 || hi + dd < s->ns); dd++) {
+            if (hi + dd < s->ns && !s->done[hi + dd]) want[nw++] = hi + dd;
+            if (nw < s->nblk && lo - dd >= 0 && !s->done[lo - dd]) want[nw++] = lo - dd;
+        }
         if (model_factor(s->m, s->err)) return -1;   /* the factor only when needed */
         memset(s->work, 0, (size_t)nd * (size_t)nw * sizeof(double));
         for (b = 0; b < nw; b++)

@@ -15,6 +15,8 @@
 
 #include "model.h"
 
+#define SURF_NBLK 128
+
 typedef struct {
     model_t *m;
     int ns;            /* surface nodes of the fine zone */
@@ -25,7 +27,7 @@ typedef struct {
     long nload;        /* columns read from the cache */
     unsigned long long key; /* cache key of the mesh */
     FILE *err;
-    int nblk;          /* right-hand sides per banded solve */
+    int nblk;          /* right-hand sides per banded solve, <= SURF_NBLK */
     double *work;      /* [ndof * nblk] */
 } surf_t;
 
@@ -35,7 +37,8 @@ surf_t *surf_alloc(model_t *m, FILE *err);
 /* Free s; returns NULL. */
 surf_t *surf_free(surf_t *s);
 
-/* Make sure the columns idx[0..n-1] exist (computed nblk at a time).
+/* Make sure the columns idx[0..n-1] exist (computed nblk at a time; the
+ * last batch is filled with the missing columns next to the set).
  * Returns 0, or -1 if out of memory. */
 int surf_need(surf_t *s, const int *idx, int n);
 

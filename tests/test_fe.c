@@ -85,6 +85,40 @@ static void test_band_storage(void **state)
     band_free(g);
 }
 
+/* The blocked solve (kd-by-kd blocks, level 3) equals dpbtrs, for n a
+ * multiple of kd and not, and for kd = 1. */
+static void test_band_blocked(void **state)
+{
+    static const int cases[][3] = { { 60, 6, 9 }, { 61, 6, 5 }, { 37, 1, 4 }, { 50, 12, 33 } };
+    unsigned seed = 11;
+    size_t c;
+    (void)state;
+    for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        int n = cases[c][0], kd = cases[c][1], nrhs = cases[c][2], i, j;
+        band_t *s = band_alloc(n, kd, 0);
+        double *x = malloc((size_t)n * (size_t)nrhs * sizeof(double));
+        double *y = malloc((size_t)n * (size_t)nrhs * sizeof(double)), err = 0, big = 0;
+        assert_non_null(s);
+        assert_non_null(x);
+        assert_non_null(y);
+        for (j = 0; j < n; j++)
+            for (i = j - kd < 0 ? 0 : j - kd; i <= j; i++)
+                band_add(s, i, j, i == j ? 4.0 * kd + 1.0 + rnd(&seed) : rnd(&seed));
+        assert_int_equal(band_factor(s), 0);
+        for (i = 0; i < n * nrhs; i++) x[i] = y[i] = rnd(&seed);
+        assert_int_equal(band_solve(s, x, nrhs), 0);
+        assert_int_equal(band_solve_pbtrs(s, y, nrhs), 0);
+        for (i = 0; i < n * nrhs; i++) {
+            err = fmax(err, fabs(x[i] - y[i]));
+            big = fmax(big, fabs(y[i]));
+        }
+        assert_true(err <= 1e-13 * big);
+        free(x);
+        free(y);
+        band_free(s);
+    }
+}
+
 static void test_band_notspd(void **state)
 {
     band_t *s = band_alloc(3, 1, 0);
@@ -208,6 +242,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_band_storage),
+        cmocka_unit_test(test_band_blocked),
         cmocka_unit_test(test_band_notspd),
         cmocka_unit_test(test_patch),
         cmocka_unit_test(test_locking),
