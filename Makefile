@@ -96,7 +96,7 @@ build/fuzz/fuzz_deck: tests/fuzz_deck.c src/deck.c src/deck.h | build/fuzz
 	$(FUZZCC) $(STD) $(FUZZFLAGS) -Isrc -o $@ tests/fuzz_deck.c src/deck.c -lm
 
 bench: all
-	@tools/bench.sh
+	@tools/bench.sh $(SCENES)
 
 # A sweep deck's tasks (doc/batch.md): `make sweep DECK=d.deck [OUT=dir] -j N`
 # runs them in parallel under make's jobserver (tools/sweep.mk, one target

@@ -478,6 +478,20 @@ static void run_history_start(run_ctx *r)
     r->diss = 0;
 }
 
+/* *v = u at x by linear interpolation between the uniformly spaced
+ * surface nodes xs[0..n-1]; 0 if x is outside them. */
+static int run_interp(const double *xs, const double *u, int n, double x, double *v)
+{
+    double t = (x - xs[0]) / (xs[1] - xs[0]), f;
+    int j;
+    if (n < 2 || !(t >= 0) || t > n - 1) return 0;
+    j = (int)t;
+    if (j > n - 2) j = n - 2;
+    f = t - j;
+    *v = (1 - f) * u[j] + f * u[j + 1];
+    return 1;
+}
+
 /* One time step of length dt moving the axis to c1 (and, under
  * displacement control, the approach to d1).  A failed solve is answered
  * by bisecting the move, at most NCUT levels deep.  The work of -F_t' and
@@ -496,10 +510,19 @@ static int run_step(run_ctx *r, double c1, double d1, double dt, int force_ctl,
     sol_copy(r->bak, s, nd);
     s->c = c1;
     /* a move like the last one: start Newton from the linear extrapolation
-     * of the last two states (second order for steady translation) */
+     * of the last two states in the indenter's frame, u(x) = 2 u_n(x - dc)
+     * - u_n-1(x - 2 dc) (exact for steady sliding but for the interpolation
+     * between nodes; at a fixed node it would miss by dc^2 u'') */
     if (r->havep && fabs(c1 - c0 - r->dcp) <= 1e-12 * fabs(r->dcp) && !r->full) {
         int i;
-        for (i = 0; i < s->ns; i++) s->uy[i] = 2 * s->uy[i] - r->up[i];
+        for (i = 0; i < s->ns; i++) {
+            double a, b;
+            if (run_interp(s->xs, r->bak->uy, s->ns, s->xs[i] - r->dcp, &a) &&
+                run_interp(s->xs, r->up, s->ns, s->xs[i] - 2 * r->dcp, &b))
+                s->uy[i] = 2 * a - b;
+            else
+                s->uy[i] = 2 * s->uy[i] - r->up[i];
+        }
         if (force_ctl) s->delta = 2 * s->delta - r->dp;
     }
     if (force_ctl) rc = run_solve(r, 1, target, 0.0, msg);

@@ -7,16 +7,22 @@
 # W_hat, L0 and the peak pressure against the scene's fine reference.
 # Writes output/bench/bench.dat (one row per run) and output/bench/pareto.png
 # (error of W_hat against CPU time), and prints the table.
-#   SCENES: 5a (the Fig. 5a scene, mu_T = 1; default) and/or 6 (mu_T = 6.08)
+#   SCENES: 5a (the Fig. 5a scene, mu_T = 1) and/or 6 (mu_T = 6.08); both by default
+#   BENCH_REUSE=1: keep the runs already in output/bench whose deck is the
+#   same (only the table and the plot are made again)
 set -u
 bin=${BIN:-bin/recip}
 out=output/bench
-scenes=${1:-5a}
+scenes=${*:-5a 6}
 mkdir -p "$out"
+# every run pays for its own columns of G (no cache across runs): the
+# cost of a single run; a sweep sharing a mesh pays them once
+RECIP_GCACHE=off; export RECIP_GCACHE
 tab="$out/bench.dat"
 : >"$tab.tmp"
 
-# deck NAME H DSTEP CUTOFF GROWTH DEPTH EPSREL PATH: the scene with these knobs
+# deck NAME H DSTEP CUTOFF GROWTH DEPTH EPSREL PATH [ETA]: the scene with
+# these knobs (H 0: the automatic size; DSTEP 0: one element)
 deck5a() {
     printf 'TITLE     bench %s\n' "$1"
     printf 'MATERIAL         0.1      0.49\nINDENTER       100.0\n'
@@ -24,7 +30,7 @@ deck5a() {
     printf 'LOAD         -0.0047\n'
     printf 'SLIDING         1.25      60.0         5%10s\n' "$3"
     printf 'MESH      %10s         0%10s%10s\n' "$2" "$6" "$5"
-    printf 'SOLVER    %10s     1e-12%10s\n' "$8" "$7"
+    printf 'SOLVER    %10s     1e-12%10s%10s%10s%10s\n' "$8" "$7" '' '' "${9:-}"
     printf 'END\n'
 }
 deck6() {
@@ -32,76 +38,95 @@ deck6() {
     printf 'MATERIAL         0.1      0.49\nINDENTER       100.0\n'
     printf 'ADHESION        6.08%10s\n' "$4"
     printf 'LOAD           0.012\n'
-    printf 'SLIDING         1.25     120.0         3%10s\n' "$3"
+    printf 'SLIDING         1.25     120.0         2%10s\n' "$3"
     printf 'MESH      %10s         0%10s%10s\n' "$2" "$6" "$5"
-    printf 'SOLVER    %10s     1e-12%10s\n' "$8" "$7"
+    printf 'SOLVER    %10s     1e-12%10s%10s%10s%10s\n' "$8" "$7" '' '' "${9:-}"
     printf 'END\n'
 }
 
-# run SCENE KNOB VALUE H DSTEP CUTOFF GROWTH DEPTH EPSREL PATH
+# run SCENE KNOB VALUE H DSTEP CUTOFF GROWTH DEPTH EPSREL PATH [ETA]
 run() {
     sc=$1; knob=$2; val=$3; shift 3
     name="$sc-$knob-$val"
-    "deck$sc" "$name" "$@" >"$out/$name.deck"
-    # the solver-path comparison is per time step: steady sliding only
-    # (NCYCLES 0), the FULL path being slow by design
-    [ "$knob" = path ] && sed -i 's/^\(SLIDING   .\{20\}\)         5/\1         0/' "$out/$name.deck"
-    /usr/bin/time -f '%U %S' -o "$out/$name.time" "$bin" -q -o "$out/$name" "$out/$name.deck" \
-        2>"$out/$name.err" || { echo "bench: $name failed: $(tail -1 "$out/$name.err")" >&2; return; }
+    "deck$sc" "$name" "$@" >"$out/$name.deck.new"
+    if [ "${BENCH_REUSE:-0}" = 1 ] && cmp -s "$out/$name.deck.new" "$out/$name.deck" &&
+       [ -f "$out/$name/summary.dat" ] && [ -s "$out/$name.time" ]; then
+        rm -f "$out/$name.deck.new"          # BENCH_REUSE=1: that run is there
+    else
+        mv "$out/$name.deck.new" "$out/$name.deck"
+        /usr/bin/time -f '%U %S' -o "$out/$name.time" "$bin" -q -o "$out/$name" "$out/$name.deck" \
+            2>"$out/$name.err" || { echo "bench: $name failed: $(tail -1 "$out/$name.err")" >&2; return; }
+    fi
     cpu=$(awk '{print $1 + $2}' "$out/$name.time")
     awk -v sc="$sc" -v knob="$knob" -v val="$val" -v cpu="$cpu" '
         $1 == "W_hat" { w = $2 } $1 == "L0_eps" { l = $2 } $1 == "pmax_E0s" { p = $2 }
-        $1 == "steps" { n = $2 } $1 == "unknowns" { u = $2 }
-        END { printf "%-3s %-8s %-8s %10.3f %16.9e %16.9e %16.9e %7d %8d\n", sc, knob, val, cpu, w, l, p, n, u }' \
+        $1 == "steps" { n = $2 } $1 == "unknowns" { u = $2 } $1 == "h_eps" { h = $2 }
+        END { printf "%-3s %-8s %-8s %10.3f %16.9e %16.9e %16.9e %7d %8d %8.5f\n", sc, knob, val, cpu, w, l, p, n, u, h }' \
         "$out/$name/summary.dat" >>"$tab.tmp"
 }
 
 for sc in $scenes; do
     if [ "$sc" = 5a ]; then
         # reference: h = eps/8, a step of one element, cutoff 20, grading 1.15, tight Newton
-        run 5a ref 0       0.125 0     20  1.15 0   1e-10 SURFACE
-        for h in 1.0 0.5 0.25 0.125; do run 5a h "$h" "$h" 0 10 1.3 0 1e-8 SURFACE; done
-        for k in 2 4; do run 5a dstep "${k}h" 0.25 "$(awk "BEGIN { print $k * 0.25 }")" 10 1.3 0 1e-8 SURFACE; done
-        for c in 3 5 20; do run 5a cutoff "$c" 0.25 0 "$c" 1.3 0 1e-8 SURFACE; done
-        for g in 1.15 1.5; do run 5a growth "$g" 0.25 0 10 "$g" 0 1e-8 SURFACE; done
-        for dp in 150 600; do run 5a depth "$dp" 0.25 0 10 1.3 "$dp" 1e-8 SURFACE; done
-        for e in 1e-5 1e-6; do run 5a epsrel "$e" 0.25 0 10 1.3 0 "$e" SURFACE; done
+        run 5a ref 0       0.125 0     20  1.15 0   1e-10 SURFACE 1e-11
+        for h in 1.0 0.5 auto 0.25 0.125; do
+            hh=$h; [ "$h" = auto ] && hh=0
+            run 5a h "$h" "$hh" 0 10 1.3 0 1e-8 SURFACE
+        done
+        # the rest at the automatic size (eps/3 here)
+        for k in 2 4; do run 5a dstep "${k}h" 0 "$(awk "BEGIN { print $k / 3 }")" 10 1.3 0 1e-8 SURFACE; done
+        for c in 3 5 20; do run 5a cutoff "$c" 0 0 "$c" 1.3 0 1e-8 SURFACE; done
+        for g in 1.15 1.5; do run 5a growth "$g" 0 0 10 "$g" 0 1e-8 SURFACE; done
+        for dp in 150 600; do run 5a depth "$dp" 0 0 10 1.3 "$dp" 1e-8 SURFACE; done
+        for e in 1e-5 1e-6; do run 5a epsrel "$e" 0 0 10 1.3 0 "$e" SURFACE; done
+        for e in 1e-2 1e-6 1e-11; do run 5a eta "$e" 0 0 10 1.3 0 1e-8 SURFACE "$e"; done
         run 5a path FULL 0 0 10 1.3 0 1e-8 FULL
         run 5a path SURFACE 0 0 10 1.3 0 1e-8 SURFACE
     fi
     if [ "$sc" = 6 ]; then
-        run 6 ref 0 0.0625 0.125 4 1.3 0 1e-10 SURFACE
-        for h in 0.25 0.125; do run 6 h "$h" "$h" "$(awk "BEGIN { print 2 * $h }")" 4 1.3 0 1e-8 SURFACE; done
-        run 6 cutoff 3 0.125 0.25 3 1.3 0 1e-8 SURFACE
+        # reference: h = eps/16 (a quarter of the cohesive zone), a step of
+        # two elements, tight Newton; the figure decks' cutoff 4
+        run 6 ref 0 0.0625 0.125 4 1.3 0 1e-10 SURFACE 1e-11
+        for h in 0.25 auto; do
+            hh=$h; [ "$h" = auto ] && hh=0
+            run 6 h "$h" "$hh" 0.25 4 1.3 0 1e-8 SURFACE
+        done
+        for ds in 0.125 0.5; do run 6 dstep "$ds" 0 "$ds" 4 1.3 0 1e-8 SURFACE; done
+        for c in 3 6; do run 6 cutoff "$c" 0 0.25 "$c" 1.3 0 1e-8 SURFACE; done
+        run 6 growth 1.5 0 0.25 4 1.5 0 1e-8 SURFACE
+        run 6 eta 1e-2 0 0.25 4 1.3 0 1e-8 SURFACE 1e-2
     fi
 done
 
 # relative errors against each scene's reference
 {
     printf '# recip bench.dat: speed and accuracy per knob (CPU time user+sys, s; errors relative to the scene'"'"'s ref row)\n'
-    printf '# scene knob value cpu_s W_hat L0_eps pmax_E0s steps unknowns err_W err_L0 err_pmax\n'
+    printf '# scene knob value cpu_s W_hat L0_eps pmax_E0s steps unknowns h_eps err_W err_L0 err_pmax\n'
     awk 'NR == FNR { if ($2 == "ref") { w[$1] = $5; l[$1] = $6; p[$1] = $7 } next }
          { printf "%s %16.9e %16.9e %16.9e\n", $0, ($5 - w[$1]) / w[$1], ($6 - l[$1]) / l[$1], ($7 - p[$1]) / p[$1] }' \
         "$tab.tmp" "$tab.tmp"
 } >"$tab"
 rm -f "$tab.tmp"
 cat "$tab"
-# time per step of the two paths
+# time per step of the two paths, each over the whole default job (setup
+# included: K1's factor, and for SURFACE the columns of G)
 awk '$2 == "path" { t[$3] = $4 / $8 } END { if (t["SURFACE"] > 0)
-    printf "SURFACE is %.0fx faster than FULL per time step (default mesh, steady sliding)\n", t["FULL"] / t["SURFACE"] }' "$tab"
+    printf "SURFACE is %.0fx faster than FULL per time step (the Fig. 5a job, default mesh, setup included)\n", t["FULL"] / t["SURFACE"] }' "$tab"
 if command -v gnuplot >/dev/null; then
-    grep -v '^#' "$tab" | awk '$1 == "5a" && $2 != "path" { printf "%s %s=%s %g\n", $4, $2, $3, ($10 < 0 ? -$10 : $10) + 1e-7 }' >"$out/pareto.dat"
+    grep -v '^#' "$tab" | awk '$2 != "path" && $2 != "ref" { printf "%s %s=%s %g %s\n", $4, $2, $3, ($11 < 0 ? -$11 : $11) + 1e-7, $1 }' >"$out/pareto.dat"
     gnuplot <<EOF
 set terminal pngcairo size 800,560 noenhanced
 set output '$out/pareto.png'
 set logscale xy
-set xlabel 'CPU time (s), Fig. 5a scene, one core'
-set ylabel '|relative error of W_hat| against the fine reference'
+set xlabel 'CPU time (s), one core'
+set ylabel '|relative error of W_hat| against the scene reference'
 set grid
 set key top right
-set yrange [1e-4:0.3]
-plot '$out/pareto.dat' using 1:3 with points pt 7 notitle, \\
-     '' using 1:3:2 with labels offset 0,0.8 font ',9' notitle, \\
+set yrange [1e-6:0.3]
+plot '< grep " 5a$" $out/pareto.dat' using 1:3 with points pt 7 title 'Fig. 5a scene (mu_T = 1)', \\
+     '' using 1:3:2 with labels offset 0,0.8 font ',8' notitle, \\
+     '< grep " 6$" $out/pareto.dat' using 1:3 with points pt 5 title 'mu_T = 6.08 scene', \\
+     '' using 1:3:2 with labels offset 0,-0.8 font ',8' notitle, \\
      0.01 title '1%' lw 2
 EOF
 fi
