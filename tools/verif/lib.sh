@@ -6,6 +6,10 @@
 #   runrecip DECK DIR     run $BIN quietly into DIR; sets $rc (exit status),
 #                         $secs (wall seconds) and $cpu (user + system
 #                         seconds, all threads); stderr in DIR.err
+#   runcached DECK DIR    runrecip, but when RECIP_CACHE names a folder, a
+#                         finished run of the same deck (the echo without
+#                         TITLE) by the same recip version is reused from
+#                         there, and new successful runs are stored there
 #   fitslope              stdin "x y" lines -> least-squares slope of
 #                         log|y| on log x
 card() {
@@ -24,6 +28,22 @@ runrecip() {
         "$BIN" -q -o "$2" "$1" 2>"$2.err"; rc=$?
         _t1=$(date +%s.%N)
         secs=$(awk -v a="$_t0" -v b="$_t1" 'BEGIN { printf "%.1f", b - a }'); cpu=nan
+    fi
+}
+runcached() {
+    if [ -z "${RECIP_CACHE:-}" ]; then runrecip "$1" "$2"; return; fi
+    mkdir -p "$RECIP_CACHE"
+    _ck=$({ "$BIN" --version; "$BIN" --echo "$1" | grep -v '^TITLE'; } | cksum | awk '{ print $1 "-" $2 }')
+    if [ -f "$RECIP_CACHE/$_ck/summary.dat" ] && [ -f "$RECIP_CACHE/$_ck.time" ]; then
+        rm -rf "$2"; cp -r "$RECIP_CACHE/$_ck" "$2"; : >"$2.err"; rc=0
+        secs=$(awk 'END { printf "%.1f", $1 }' "$RECIP_CACHE/$_ck.time")
+        cpu=$(awk 'END { if ($2 == "nan") print "nan"; else printf "%.1f", $2 + $3 }' "$RECIP_CACHE/$_ck.time")
+        return
+    fi
+    runrecip "$1" "$2"
+    if [ "$rc" -eq 0 ]; then
+        rm -rf "$RECIP_CACHE/$_ck"; cp -r "$2" "$RECIP_CACHE/$_ck"
+        if [ -f "$2.time" ]; then cp "$2.time" "$RECIP_CACHE/$_ck.time"; else echo "$secs 0 0" >"$RECIP_CACHE/$_ck.time"; fi
     fi
 }
 fitslope() {

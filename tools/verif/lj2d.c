@@ -7,8 +7,8 @@
  * kernel integrated over each cell,
  *     u_up(x) = -(2/pi) int p(s) ln(L/|x - s|) ds,
  * L a reference length (the additive constant of 2D elasticity; it only
- * shifts delta).  Nodes with gap above the cutoff gc carry no traction
- * (as in recip).  Newton on all cell displacements, dense LU (LAPACK).
+ * shifts delta).  The law is tapered to zero between 0.8 gc and the
+ * cutoff gc by the same smooth step as recip's (doc/theory.md sec. 2).  Newton on all cell displacements, dense LU (LAPACK).
  *
  * The pull-off is found under force control: F is lowered from the
  * contact state until no equilibrium exists (the fold dF/da = 0), the load
@@ -35,12 +35,20 @@ static int N;
 static double H, R, DG, GC, *X, *K, *U, *Ut, *J, *Rv, DELTA, DELTAt;
 static int *IP;
 
+/* the LJ law times the smooth step of doc/theory.md sec. 2: 1 below
+ * 0.8 GC, 1 - 3t^2 + 2t^3 over [0.8 GC, GC], 0 beyond (as recip) */
 static double ljp(double g, double *dp)
 {
     double s = 1 / g, s3 = s * s * s, s9 = s3 * s3 * s3, c = 8 * DG / 3;
+    double p = c * (s9 - s3), d = c * (-9 * s9 + 3 * s3) * s, g0 = 0.8 * GC;
     if (g >= GC) { *dp = 0; return 0; }
-    *dp = c * (-9 * s9 + 3 * s3) * s;
-    return c * (s9 - s3);
+    if (g > g0) {
+        double t = (g - g0) / (GC - g0), st = 1 - t * t * (3 - 2 * t);
+        d = d * st - p * 6 * t * (1 - t) / (GC - g0);
+        p *= st;
+    }
+    *dp = d;
+    return p;
 }
 static double gap(int i, const double *u, double d) { return 1 + X[i] * X[i] / (2 * R) - d - u[i]; }
 

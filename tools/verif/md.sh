@@ -5,7 +5,8 @@
 # independent LJ solver on an elastic half-space (tools/verif/lj2d.c).
 # Run from the repo root:  sh tools/verif/md.sh bin/recip
 # First checks the MD equations in their limits (md2d limits), then runs
-# APPROACH decks (elastic, nu = 0.49, R = 100 eps, default mesh) at
+# APPROACH decks (elastic, nu = 0.49, R = 100 eps, MESH h = min(eps/4,
+# zone/4), zone = 0.37 mu_T^-1.5 sqrt(R eps), the rest default) at
 # mu_T = 0.1 .. 4; mu_T = 6.08 and 10 are taken from doc/data/jkr_pulloff.dat
 # (tools/verif/jkr.sh; they take most of that study's time).
 # Cutoff: 20 eps up to mu_T = 2, 10 eps at 3 and 4 (the tail then changes
@@ -32,13 +33,15 @@ done | awk 'BEGIN { print "# mu_T lambda F_md F_jkr F_rigLJ F_md/F_jkr (md2d pul
 
 {
 echo "# recip verification: pull-off against 2D Maugis-Dugdale and lj2d (tools/verif/md.sh)"
-echo "# R/eps = $R, nu = 0.49, elastic, default mesh (h = min(eps/4, zone/4)); F as F_hat = F/(E0* R)"
+echo "# R/eps = $R, nu = 0.49, elastic, MESH h (h = min(eps/4, zone/4), the rest default); F as F_hat = F/(E0* R)"
+echo "# lj2d: the same tapered LJ law, cutoff and h; rows tagged jkr.sh: from doc/data/jkr_pulloff.dat"
 echo "# col: mu_T lambda cutoff h_eps pulloff F_md F_lj2d code/F_md-1 code/F_lj2d-1 F_jkr code/F_jkr jumps_ret wall_s cpu_s"
 # mu gc dstep dmax dmin
 while read -r mu gc ds dmax dmin; do
+    h=$(awk -v mu=$mu -v R=$R 'BEGIN { z = 0.37 * mu^-1.5 * sqrt(R) / 4; printf "%.6g", (z < 0.25 ? z : 0.25) }')
     { card TITLE "MD study mu_T = $mu"; card MATERIAL 1.0 0.49; card INDENTER $R
-      card ADHESION "$mu" "$gc"; card APPROACH "$dmax" "$dmin" 1.0 "$ds"; echo END; } >"$TMPV/m.deck"
-    runrecip "$TMPV/m.deck" "$TMPV/m"
+      card ADHESION "$mu" "$gc"; card APPROACH "$dmax" "$dmin" 1.0 "$ds"; card MESH "$h"; echo END; } >"$TMPV/m.deck"
+    runcached "$TMPV/m.deck" "$TMPV/m"
     [ "$rc" -eq 0 ] || { echo "md.sh: run failed (mu_T $mu)" >&2; cat "$TMPV/m.err" >&2; exit 1; }
     p=$(key "$TMPV/m" pulloff_Fn_hat); hh=$(key "$TMPV/m" h_eps)
     jr=$(awk '!/^#/ && $2 == -1 && $7 == 1' "$TMPV/m/approach.dat" | wc -l)
@@ -60,7 +63,9 @@ done <<'LIST'
 LIST
 # mu = 6.08, 10 from study 2 (code only, lj2d there where it was run)
 if [ -f doc/data/jkr_pulloff.dat ]; then
-    awk '!/^#/ && ($1 == 6.08 || $1 == 10) && !seen[$1]++ { print $1, $2, $3, $5 }' doc/data/jkr_pulloff.dat |
+    # the row with the largest cutoff at each mu_T
+    awk '!/^#/ && ($1 == 6.08 || $1 == 10) && (!($1 in gc) || $2 > gc[$1]) { gc[$1] = $2; r[$1] = $1 " " $2 " " $3 " " $5 }
+         END { for (m in r) print r[m] }' doc/data/jkr_pulloff.dat | sort -g |
     while read -r mu gc hh p; do
         set -- $("$TMPV/md2d" pulloff "$mu" $R)
         awk -v mu=$mu -v lam=$2 -v gc=$gc -v h=$hh -v p=$p -v fm=$3 -v fj=$6 'BEGIN {

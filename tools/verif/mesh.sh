@@ -32,7 +32,7 @@ study() {   # study MU GC DMAX DMIN DSTEP FINE HLIST
         { card TITLE "mesh study mu_T $mu h $h"; card MATERIAL 1.0 0.49; card INDENTER $R
           card ADHESION "$mu" "$gc"; card APPROACH "$dmax" "$dmin" 1.0 "$ds"
           card MESH "$h" 0 0 1.15 "$fine"; echo END; } >"$TMPV/a.deck"
-        runrecip "$TMPV/a.deck" "$TMPV/a"
+        runcached "$TMPV/a.deck" "$TMPV/a"
         [ "$rc" -eq 0 ] || { echo "mesh.sh: APPROACH failed (mu_T $mu h $h)" >&2; cat "$TMPV/a.err" >&2; exit 1; }
         ta=$secs; ca=$cpu
         if [ "$mu" = 6.08 ]; then
@@ -44,7 +44,7 @@ study() {   # study MU GC DMAX DMIN DSTEP FINE HLIST
         for f in -0.0047 0.012; do
             { card TITLE "mesh study mu_T $mu h $h LOAD $f"; card MATERIAL 1.0 0.49; card INDENTER $R
               card ADHESION "$mu" "$gc"; card LOAD "$f"; card MESH "$h" 0 0 1.15 0; echo END; } >"$TMPV/l.deck"
-            runrecip "$TMPV/l.deck" "$TMPV/l"
+            runcached "$TMPV/l.deck" "$TMPV/l"
             if [ "$rc" -eq 0 ]; then ls="$ls $(key "$TMPV/l" L_eps)"; else ls="$ls nan"; echo "mesh.sh: LOAD $f failed (mu_T $mu h $h): $(tail -1 "$TMPV/l.err")" >&2; fi
             tl=$(awk -v a=$tl -v b=$secs 'BEGIN { print a + b }')
             cl=$(awk -v a=$cl -v b=$cpu 'BEGIN { print a + b }')
@@ -58,7 +58,7 @@ study() {   # study MU GC DMAX DMIN DSTEP FINE HLIST
 }
 # relative errors against the last (finest) row
 relerr() {
-    awk '/^#/ { print; next } { n++; line[n] = $0; p[n] = $3; l1[n] = $7; l2[n] = $8 }
+    awk '/^#/ { print; next } { print; n++; line[n] = $0; p[n] = $3; l1[n] = $7; l2[n] = $8 }
          END { print "# errors relative to the finest mesh: col: h_eps h/zone err_pulloff err_L(-0.0047) err_L(0.012) jumps_ret"
                for (k = 1; k <= n; k++) { split(line[k], c, " ")
                    printf "#e %s %s %+.3e %+.3e %+.3e %s\n", c[1], c[2], p[k] / p[n] - 1, l1[k] / l1[n] - 1, l2[k] / l2[n] - 1, c[4] } }'

@@ -16,10 +16,11 @@ set xlabel 'cutoff g_c / eps'
 set ylabel '|F(g_c) / F(30) - 1|'
 set logscale xy
 set xrange [2.5:25]
+set xtics (3, 5, 10, 20)
 set format y '10^{%L}'
 set key top right
 plot 'doc/data/rigid_cutoff.dat' u 1:(abs($3)) w p pt 7 ps 1.3 t 'recip', \
      '' u 1:(abs($4)) w l lw 2 t 'rigid cylinder (rigid.awk)', \
-     0.612*(x**-2.5-30**-2.5) w l dt 2 t '0.61 (g_c^{-2.5} - 30^{-2.5})', \
+     0.805*(x**-2.5-30**-2.5) w l dt 2 t '0.805 (g_c^{-2.5} - 30^{-2.5}), the tapered tail', \
      1.2*(x**-2.5-30**-2.5) w l dt 3 t '1.2 (...) (doc/theory.md)'
 unset multiplot

@@ -2,12 +2,13 @@
 # rigid.sh BIN -- verification study 3: the rigid limit at small mu_T.
 # Run from the repo root:  sh tools/verif/rigid.sh bin/recip
 # APPROACH decks (elastic, nu = 0.49, R = 100 eps, DMAX 0.3, DMIN -4,
-# DSTEP 0.01, default mesh h = eps/4) at mu_T = 0.05, 0.1, 0.2 with the
-# cutoff 30 eps, and at mu_T = 0.1 with the cutoff 3 .. 30.  References:
+# DSTEP 0.01, MESH 0.25: h = eps/4, the rest default) at mu_T = 0.05, 0.1,
+# 0.2 with the cutoff 30 eps, and at mu_T = 0.1 with the cutoff 3 .. 30.
+# References:
 #  - the rigid cylinder, F_hat = -2.4661 mu_T^1.5 (eps/R) (formulation.md
-#    sec. 6), and the same with the code's cutoff (tools/verif/rigid.awk);
-#  - lj2d (tools/verif/lj2d.c): LJ on an elastic half-space, same cutoff,
-#    an independent discretization, h = eps/4 (the elastic correction);
+#    sec. 6), and the same with the code's tapered cutoff (tools/verif/rigid.awk);
+#  - lj2d (tools/verif/lj2d.c): the same law on an elastic half-space, same
+#    cutoff, an independent discretization, h = eps/4 (the elastic correction);
 #  - md2d: the 2D Maugis-Dugdale value (formulation.md sec. 6).
 # The DSTEP of 0.01 bounds the sampling error of the peak of F(delta) to
 # about 2e-4 (rigid F'' / F = -17.5 per eps^2).
@@ -26,8 +27,8 @@ R=100
 
 rigid_run() {   # rigid_run MU GC -> $pull $secs $jout
     { card TITLE "rigid limit mu_T = $1, cutoff $2"; card MATERIAL 1.0 0.49; card INDENTER $R
-      card ADHESION "$1" "$2"; card APPROACH 0.3 -4.0 1.0 0.01; echo END; } >"$TMPV/r.deck"
-    runrecip "$TMPV/r.deck" "$TMPV/r"
+      card ADHESION "$1" "$2"; card APPROACH 0.3 -4.0 1.0 0.01; card MESH 0.25; echo END; } >"$TMPV/r.deck"
+    runcached "$TMPV/r.deck" "$TMPV/r"
     [ "$rc" -eq 0 ] || { echo "rigid.sh: run failed (mu_T $1, cutoff $2)" >&2; cat "$TMPV/r.err" >&2; exit 1; }
     pull=$(key "$TMPV/r" pulloff_Fn_hat); jout=$(key "$TMPV/r" jump_out_delta); hh=$(key "$TMPV/r" h_eps)
     # the peak must have been passed: F at DMIN well below the pull-off
@@ -38,9 +39,9 @@ RIG0=$(rig 0)
 
 {
 echo "# recip verification: rigid limit of the pull-off (tools/verif/rigid.sh)"
-echo "# R/eps = $R, nu = 0.49, elastic, APPROACH 0.3 -> -4 eps, DSTEP 0.01, mesh auto (h ~ eps/4)"
-echo "# F_rig(gc): rigid cylinder, LJ cut at the gap gc (rigid.awk); F_rig(inf) = $RIG0 mu^1.5 /R"
-echo "# F_lj2d: LJ on an elastic half-space (lj2d.c, h = 0.25, same cutoff); F_md: 2D Maugis-Dugdale (no cutoff)"
+echo "# R/eps = $R, nu = 0.49, elastic, APPROACH 0.3 -> -4 eps, DSTEP 0.01, MESH 0.25 (h = eps/4, the rest default)"
+echo "# F_rig(gc): rigid cylinder, LJ tapered to 0 between 0.8 gc and gc as in recip (rigid.awk); F_rig(inf) = $RIG0 mu^1.5 /R"
+echo "# F_lj2d: the same law on an elastic half-space (lj2d.c, h = 0.25, same cutoff); F_md: 2D Maugis-Dugdale (no cutoff)"
 echo "# col: mu_T cutoff h_eps pulloff_Fn_hat F_rig(inf) F_rig(gc) code/F_rig(gc) F_lj2d code/F_lj2d-1 F_md code/F_md-1 wall_s cpu_s"
 for mu in 0.05 0.1 0.2; do
     rigid_run $mu 30.0
@@ -62,14 +63,15 @@ ref30=$(awk '!/^#/ && $1 == 0.1 { print $4 }' doc/data/rigid_pulloff.dat)
 r30=$(rig 30)
 {
 echo "# recip verification: effect of the cutoff on the pull-off at mu_T = 0.1 (tools/verif/rigid.sh)"
-echo "# dF = F(gc)/F(30) - 1; rigid model: the same ratio for a rigid cylinder (rigid.awk);"
-echo "# formulas: -0.61 gc^-2.5 (the tail integral, 2 (16/15) sqrt2 / 2.4661 ... = 0.612) and -1.2 gc^-2.5 (doc/theory.md)"
-echo "# col: cutoff pulloff_Fn_hat dF_code dF_rigid -0.61gc^-2.5 -1.2gc^-2.5 wall_s cpu_s"
+echo "# dF = F(gc)/F(30) - 1; rigid model: the same ratio for a rigid cylinder with the tapered cutoff (rigid.awk);"
+echo "# formulas: -0.805 gc^-2.5, the g^-3 tail lost to the taper on a rigid cylinder (0.612 for a sharp drop at gc,"
+echo "# (16/15) sqrt2 / 2.4661; the taper from 0.8 gc multiplies it by 1.316), and -1.2 gc^-2.5 (doc/theory.md sec. 2)"
+echo "# col: cutoff pulloff_Fn_hat dF_code dF_rigid -0.805gc^-2.5 -1.2gc^-2.5 wall_s cpu_s"
 for gc in 3.0 5.0 10.0 20.0; do
     rigid_run 0.1 $gc
     rg=$(rig $gc)
     awk -v gc=$gc -v p=$pull -v p30=$ref30 -v rg=$rg -v r30=$r30 -v t="$secs $cpu" 'BEGIN {
-        printf "%s %.6e %+.4e %+.4e %+.4e %+.4e %s\n", gc, p, p / p30 - 1, rg / r30 - 1, -0.612 * (gc^-2.5 - 30^-2.5), -1.2 * (gc^-2.5 - 30^-2.5), t }'
+        printf "%s %.6e %+.4e %+.4e %+.4e %+.4e %s\n", gc, p, p / p30 - 1, rg / r30 - 1, -0.805 * (gc^-2.5 - 30^-2.5), -1.2 * (gc^-2.5 - 30^-2.5), t }'
 done
 echo "30.0 $ref30 0 0 0 0 - -"
 } >doc/data/rigid_cutoff.dat
