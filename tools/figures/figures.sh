@@ -5,14 +5,14 @@
 #   sh tools/figures/figures.sh [--draw-only] [figN ...]
 #
 # 1. Every input/figN.deck (or the named ones) runs as a sweep into
-#    output/figN/, the mu_T = 1 decks (the cheap ones) first
-#    first.  A deck is skipped when `recip --collect` finds every task
-#    finished and none stale (a task whose deck.echo, defaults filled in,
-#    differs from the deck's: an edited deck reruns); with RERUN_OLDER=1 a
-#    task older than bin/recip reruns too.  Otherwise only the tasks that
-#    need it run, $JOBS (default 2) at a time through tools/sweep.mk, then
-#    the collect.  Each deck's wall time goes to stderr and to
-#    output/figures/times.txt.
+#    output/figN/.  A deck is skipped when `recip --collect` finds every
+#    task finished and none stale (a task whose deck.echo, defaults filled
+#    in, differs from the deck's: an edited deck reruns); with
+#    RERUN_OLDER=1 a task older than bin/recip reruns too.  The tasks that
+#    need it run through one make (output/figures/run.mk, calling
+#    tools/sweep.mk per deck), $JOBS (default 2) at a time over all the
+#    decks, the short-range (dear) decks first; then each deck's collect.
+#    The wall time goes to stderr and to output/figures/times.txt.
 # 2. tools/figures/figN.gp draw output/figures/figN.png (pngcairo when
 #    gnuplot has it, else png): gnuplot -e "term='...'; out='...'; d='output'".
 # Exit status: 1 when a sweep is incomplete (its figure is still drawn from
@@ -52,7 +52,19 @@ todo() {
 }
 
 if [ $draw_only = 0 ]; then
+    # one make for all the decks' tasks, sharing $JOBS job slots (a deck
+    # with one task left does not hold the other core idle), the dear
+    # decks first (the longest tasks start first)
+    mk=$FIGDIR/run.mk
+    all=""; order=""
     for deck in $decks; do
+        case " $dear " in *" $deck "*) order="$order $deck" ;; esac
+    done
+    for deck in $decks; do
+        case " $order " in *" $deck "*) ;; *) order="$order $deck" ;; esac
+    done
+    : >"$mk.tmp"
+    for deck in $order; do
         name=$(basename "$deck" .deck); out=$OUTROOT/$name
         n=$("$RECIP" --list "$deck") || { status=1; continue; }
         tasks=$(todo "$deck" "$out")
@@ -61,17 +73,25 @@ if [ $draw_only = 0 ]; then
             continue
         fi
         targets=$(for t in $tasks; do printf 'task-%04d ' "$t"; done)
-        echo "figures: $name: running $(echo $tasks | wc -w) of $n tasks, $JOBS at a time" >&2
-        t0=$(date +%s)
-        # shellcheck disable=SC2086
-        "$MAKE" --no-print-directory -j "$JOBS" -f tools/sweep.mk RECIP="$RECIP" \
-            DECK="$deck" OUT="$out" NTASKS="$n" $targets
-        "$RECIP" -q --collect -o "$out" "$deck" || status=1
-        t1=$(date +%s)
-        line="$name $(echo $tasks | wc -w) of $n tasks $((t1 - t0)) s"
-        echo "figures: $line" >&2
-        echo "$line $(date '+%F %T')" >>"$FIGDIR/times.txt"
+        echo "figures: $name: $(echo $tasks | wc -w) of $n tasks to run" >&2
+        all="$all $name"
+        printf '%s:\n\t+@$(MAKE) --no-print-directory -f tools/sweep.mk RECIP="%s" DECK="%s" OUT="%s" NTASKS=%s %s\n' \
+            "$name" "$RECIP" "$deck" "$out" "$n" "$targets" >>"$mk.tmp"
     done
+    if [ -n "$all" ]; then
+        { printf '.PHONY: all%s\nall:%s\n' "$all" "$all"; cat "$mk.tmp"; } >"$mk"
+        t0=$(date +%s)
+        echo "figures: running the tasks of$all, $JOBS at a time" >&2
+        "$MAKE" --no-print-directory -j "$JOBS" -f "$mk" all
+        t1=$(date +%s)
+        for name in $all; do
+            "$RECIP" -q --collect -o "$OUTROOT/$name" "input/$name.deck" || status=1
+        done
+        line="$all: $((t1 - t0)) s, $JOBS at a time"
+        echo "figures:$line" >&2
+        echo "${line# } $(date '+%F %T')" >>"$FIGDIR/times.txt"
+    fi
+    rm -f "$mk.tmp"
 fi
 
 # the terminal: pngcairo if this gnuplot has it
