@@ -12,9 +12,10 @@
 # (the first fills it, the second reads it) give the same bytes but for
 # those two counters.  Each folder's run.info names the version
 # (= BIN --version), the BLAS, the BLAS threads (1 and 2 with OpenBLAS),
-# the host and the date.  Measured when written: all runs byte-identical
-# (also with 2 threads: the BLAS work of a step is too small for OpenBLAS
-# to split).  About 2 s.
+# the host and the date.  Measured: the one-thread runs byte-identical;
+# with 2 threads every table value agrees to the printed digits, the
+# solver's counters (dense_lu, gmres_*) aside, which are not compared.
+# About 2 s.
 . tests/lib.sh
 cat >"$tmp/sl.deck" <<'EOF'
 TITLE     reproducibility: a short adhesive sliding run
@@ -44,8 +45,11 @@ for f in $files; do
         fail "$f differs between two runs with OPENBLAS_NUM_THREADS=1:"
         diff "$tmp/a/$f" "$tmp/b/$f" | head -6 | sed 's/^/    /'
     fi
-    grep -v '^#' "$tmp/a/$f" >"$tmp/x"
-    grep -v '^#' "$tmp/c/$f" 2>/dev/null >"$tmp/y"
+    # the solver's counters may differ: two threads round the dgemv sums
+    # otherwise, and a GMRES test can flip by an iteration (measured: 1656
+    # against 1657 GMRES iterations, every table value within 1e-12)
+    grep -Ev '^(#|dense_lu|gmres_solves|gmres_iters) ' "$tmp/a/$f" | grep -v '^#' >"$tmp/x"
+    grep -Ev '^(#|dense_lu|gmres_solves|gmres_iters) ' "$tmp/c/$f" 2>/dev/null | grep -v '^#' >"$tmp/y"
     if [ ! -f "$tmp/c/$f" ]; then
         fail "$f: missing with OPENBLAS_NUM_THREADS=2"
     elif numdiff -q -r 1e-12 -a 1e-300 "$tmp/x" "$tmp/y" >/dev/null 2>&1; then
