@@ -542,7 +542,7 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
     surf_t *sf = w->sf;
     const deck_t *d = m->deck;
     int ns = s->ns, n, nn, it, i, k, info, one = 1, pass;
-    double *uprev, *f, *fp, *gk, *rhs, *dgap, *gfv, *gfpv, eta;
+    double *uprev, *f, *fp, *gk, *rhs, *dgap, *gfv, *gfpv, eta, etat, delta0;
     char tr = 'N';
 
     if (!(e > 0)) return -2;
@@ -552,7 +552,9 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
      * folds) and in the proximal steps of a jump to the Newton tolerance:
      * the state a jump lands in must not depend on the solver's path
      * (check_paths.sh) */
-    eta = (prox > 0 || !force_ctl) && d->epsrel > 0 ? fmin(d->eta, d->epsrel) : d->eta;
+    etat = d->epsrel > 0 ? fmin(d->eta, d->epsrel) : d->eta;
+    eta = prox > 0 || !force_ctl ? etat : d->eta;
+    delta0 = s->delta;
     if (!(uprev = malloc((size_t)ns * sizeof(double)))) return NEWTON_NOMEM;
     memcpy(uprev, s->uy, (size_t)ns * sizeof(double));
     f = w->vec;
@@ -674,6 +676,16 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
             ldu = du;
             ltol = d->epsabs + d->epsrel * umax;
             if (a == 1.0 && du <= ltol) { conv = 1; break; }
+        }
+        if (n > 0 && !conv && eta > etat) {
+            /* inexact solves can stall Newton on a stiff tangent (glassy
+             * substrate, fig6b at V_hat = 1000): the pass again from its
+             * start, solves to min(ETA, EPSREL), before the step is cut */
+            memcpy(s->uy, uprev, (size_t)ns * sizeof(double));
+            s->delta = delta0;
+            eta = etat;
+            pass--;
+            continue;
         }
         if (n > 0 && !conv) {
             free(uprev);
