@@ -5,9 +5,13 @@
 # cycle spans -l0/2R .. l0/2R whatever the length of its run-in.
 # With -v legs=1 the two legs are two gnuplot blocks (index 0: -x, index 1:
 # +x), each starting at its reversal point.
+# Nothing is printed unless DIR/status holds 0: a failed or unfinished task
+# may hold the history.dat of an earlier, interrupted run.
 # Usage: awk [-v legs=1] -f tools/figures/lastcycle.awk DIR/history.dat
 !/^#/ && NF { n++; row[n] = $0; c[n] = $2; dir[n] = $3 }
 END {
+    st = FILENAME; sub(/[^\/]*$/, "", st)
+    if ((getline ok < (st "status")) <= 0 || ok != "0") exit 1
     s = 0
     for (i = 2; i <= n; i++) if (dir[i] < 0 && dir[i - 1] > 0) s = i - 1
     if (s == 0) exit 1

@@ -20,7 +20,8 @@ for name in "$@"; do
     while read -r t rest; do
         td=$(printf '%s/task-%04d' "$d" "$t")
         st=$(awk '$1 == "steady" { print $2 }' "$td/summary.dat" 2>/dev/null)
-        if [ -f "$td/history.dat" ]; then rv=$(awk -v r="$r" -f tools/figures/reversal.awk "$td/history.dat"); else rv="nan nan nan nan nan nan nan"; fi
+        # a failed or unfinished task may hold an earlier run's history.dat
+        if [ "$(cat "$td/status" 2>/dev/null)" = 0 ] && [ -f "$td/history.dat" ]; then rv=$(awk -v r="$r" -f tools/figures/reversal.awk "$td/history.dat"); else rv="nan nan nan nan nan nan nan"; fi
         echo "$rest ${st:-nan} $rv"
     done | awk '{ printf "%s", $1; for (i = 2; i <= NF; i++) printf " %.4g", $i; printf "\n" }'
     echo

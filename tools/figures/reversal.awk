@@ -10,7 +10,7 @@
 END {
     s = 0
     for (i = 2; i <= n; i++) if (dir[i] > 0 && dir[i - 1] < 0) s = i - 1
-    if (s == 0) { print "nan nan nan nan nan nan"; exit }
+    if (s == 0) { print "nan nan nan nan nan nan nan"; exit }
     sg = (f[s] > 0) ? 1 : -1
     lag = -1; mx = -1e30; mn = 1e30; pk = 0
     for (i = s + 1; i <= n; i++) {
