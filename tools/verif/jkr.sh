@@ -38,11 +38,7 @@ QUICK=${2:-}
 # thousand unknowns; two runs may share the machine)
 OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}; export OPENBLAS_NUM_THREADS
 . tools/verif/lib.sh
-TMPV=$(mktemp -d); trap 'rm -rf "$TMPV"' EXIT
-mkdir -p doc/data doc/fig
-cc -O2 -o "$TMPV/lj2d" tools/verif/lj2d.c -llapack -lblas -lm || exit 1
-build_md2d || exit 1
-R=100
+verif_setup
 # w(gc)/dgamma of the tapered law: 1 + phi(0.8 gc)/dgamma + int_{0.8gc}^{gc} (8/3)(g^-3 - g^-9) S(g) dg
 wcut() {
     awk -v gc="$1" 'BEGIN { g0 = 0.8 * gc; n = 2000; d = (gc - g0) / n; s = 0

@@ -52,3 +52,13 @@ fitslope() {
 }
 # build the C oracle into $TMPV (a temp dir the caller owns)
 build_md2d() { cc -O2 -o "$TMPV/md2d" tools/verif/md2d.c -lm; }
+
+# verif_setup: what every study needs: $TMPV (removed on exit),
+# doc/data and doc/fig, $TMPV/lj2d and $TMPV/md2d built, R = 100.
+verif_setup() {
+    TMPV=$(mktemp -d); trap 'rm -rf "$TMPV"' EXIT
+    mkdir -p doc/data doc/fig
+    cc -O2 -o "$TMPV/lj2d" tools/verif/lj2d.c -llapack -lblas -lm || exit 1
+    build_md2d || exit 1
+    R=100
+}

@@ -18,11 +18,7 @@ BIN=${1:-bin/recip}
 # thousand unknowns; two runs may share the machine)
 OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}; export OPENBLAS_NUM_THREADS
 . tools/verif/lib.sh
-TMPV=$(mktemp -d); trap 'rm -rf "$TMPV"' EXIT
-mkdir -p doc/data doc/fig
-cc -O2 -o "$TMPV/lj2d" tools/verif/lj2d.c -llapack -lblas -lm || exit 1
-build_md2d || exit 1
-R=100
+verif_setup
 "$TMPV/md2d" limits $R >doc/data/md_limits.txt
 cat doc/data/md_limits.txt
 # the continuous MD and JKR curves of F/F_jkr against mu_T

@@ -19,11 +19,7 @@ BIN=${1:-bin/recip}
 # thousand unknowns; two runs may share the machine)
 OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}; export OPENBLAS_NUM_THREADS
 . tools/verif/lib.sh
-TMPV=$(mktemp -d); trap 'rm -rf "$TMPV"' EXIT
-mkdir -p doc/data doc/fig
-cc -O2 -o "$TMPV/lj2d" tools/verif/lj2d.c -llapack -lblas -lm || exit 1
-build_md2d || exit 1
-R=100
+verif_setup
 
 rigid_run() {   # rigid_run MU GC -> $pull $secs $jout
     { card TITLE "rigid limit mu_T = $1, cutoff $2"; card MATERIAL 1.0 0.49; card INDENTER $R
