@@ -17,16 +17,7 @@
 # solver's counters (dense_lu, gmres_*) aside, which are not compared.
 # About 2 s.
 . tests/lib.sh
-cat >"$tmp/sl.deck" <<'EOF'
-TITLE     reproducibility: a short adhesive sliding run
-MATERIAL         0.1      0.49
-INDENTER       100.0
-ADHESION         1.0       5.0
-LOAD         -0.0047
-SLIDING          1.0      10.0         1       0.5
-MESH             0.5     300.0      60.0
-END
-EOF
+{ echo 'TITLE     reproducibility: a short adhesive sliding run'; short_sliding; echo END; } >"$tmp/sl.deck"
 for run in a:1:off b:1:off c:2:off d:1:$tmp/gcache e:1:$tmp/gcache; do
     out=${run%%:*}; nt=${run#*:}; gc=${nt#*:}; nt=${nt%%:*}
     OPENBLAS_NUM_THREADS=$nt RECIP_GCACHE=$gc "$bin" -q -o "$tmp/$out" "$tmp/sl.deck" 2>"$tmp/$out.err" ||

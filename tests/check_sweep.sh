@@ -172,17 +172,10 @@ cd - >/dev/null || exit 1
 
 # a sliding sweep over V_HAT: sweep-W_vs_V.dat, one block per FN_HAT, rows
 # sorted by V_HAT, the same W_hat as sweep.dat
-cat >"$tmp/sl.deck" <<'EOF'
-MATERIAL         0.1      0.49
-INDENTER       100.0
-ADHESION         1.0       5.0
-LOAD         -0.0047
-SLIDING          1.0      10.0         1       0.5
-MESH             0.5     300.0      60.0
-SWEEP     FN_HAT    LIST         -0.0047     0.002
-SWEEP     V_HAT     LIST             1.0       0.1
-END
-EOF
+{ short_sliding
+  echo 'SWEEP     FN_HAT    LIST         -0.0047     0.002'
+  echo 'SWEEP     V_HAT     LIST             1.0       0.1'
+  echo END; } >"$tmp/sl.deck"
 if "$bin" -q -o "$tmp/s" "$tmp/sl.deck"; then ok "sliding sweep (4 tasks) exits 0"
 else fail "sliding sweep exits $?"; fi
 if [ -f "$tmp/s/sweep-W_vs_V.dat" ] && [ ! -e "$tmp/s/sweep-W_vs_MU.dat" ] &&

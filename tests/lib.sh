@@ -8,6 +8,9 @@
 #   key DIR KEY       KEY's value in DIR/summary.dat (nan if missing)
 #   one NAME          run $tmp/NAME.deck into $tmp/NAME: stderr in
 #                     $tmp/NAME.err, exit status in $tmp/NAME.rc
+#   short_sliding     the cards of a short adhesive sliding scene (mu_T 1,
+#                     F_hat -0.0047, one cycle of 10 eps, coarse mesh), a
+#                     second or two of CPU
 bin=${1:-bin/recip}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -17,3 +20,8 @@ fail() { echo "FAIL $*"; bad=1; }
 card() { printf '%-10s' "$1"; shift; for _cf in "$@"; do printf '%10s' "$_cf"; done; printf '\n'; }
 key() { awk -v k="$2" '$1 == k { v = $2 } END { print (v == "" ? "nan" : v) }' "$1/summary.dat" 2>/dev/null; }
 one() { "$bin" -q -o "$tmp/$1" "$tmp/$1.deck" 2>"$tmp/$1.err"; echo $? >"$tmp/$1.rc"; }
+short_sliding() {
+    printf '%s\n' 'MATERIAL         0.1      0.49' 'INDENTER       100.0' \
+        'ADHESION         1.0       5.0' 'LOAD         -0.0047' \
+        'SLIDING          1.0      10.0         1       0.5' 'MESH             0.5     300.0      60.0'
+}
