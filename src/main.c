@@ -179,6 +179,7 @@ int main(int argc, char **argv)
          * (a refused restart exits 2 having written nothing), so they are
          * written after the run; a new run writes them first */
         time_t start = time(NULL);
+        double c0 = out_clock(1), w0 = out_clock(0);
         struct stat st;
         int existed = stat(dir, &st) == 0;
         if (out_mkdir(dir) || (!restart && write_echo(d, dir, deckpath, 0, start))) {
@@ -191,6 +192,11 @@ int main(int argc, char **argv)
             rmdir(dir);            /* made here for nothing (if still empty) */
         if (restart && rc != RUN_BADDECK && write_echo(d, dir, deckpath, 1, start)) {
             fprintf(stderr, "recip: cannot write deck.echo and run.info into %s\n", dir);
+            if (!rc) rc = RUN_NUMFAIL;
+        }
+        if (!(restart && rc == RUN_BADDECK) &&
+            out_runtime(dir, out_clock(1) - c0, out_clock(0) - w0, rc)) {
+            fprintf(stderr, "recip: cannot write run.info into %s\n", dir);
             if (!rc) rc = RUN_NUMFAIL;
         }
     }

@@ -107,3 +107,35 @@ int out_runinfo(const char *dir, const char *deck, int restart, time_t start)
     }
     return out_close(&o);
 }
+
+int out_runtime(const char *dir, double cpu_s, double wall_s, int rc)
+{
+    char path[4200], line[1024];
+    int put = 0;
+    FILE *old;
+    out_t o;
+    if (snprintf(path, sizeof path, "%s/run.info", dir) >= (int)sizeof path) return -1;
+    if (!(old = fopen(path, "r"))) return -1;
+    if (out_open(&o, dir, "run.info")) { fclose(old); return -1; }
+    while (fgets(line, sizeof line, old)) {
+        /* this run's keys go above those of the runs it resumed */
+        if (!put && !strncmp(line, "# earlier: ", 11)) {
+            fprintf(o.f, "cpu_s         %.3f\nwall_s        %.3f\nexit          %d\n",
+                    cpu_s, wall_s, rc);
+            put = 1;
+        }
+        fputs(line, o.f);
+    }
+    if (!put)
+        fprintf(o.f, "cpu_s         %.3f\nwall_s        %.3f\nexit          %d\n",
+                cpu_s, wall_s, rc);
+    fclose(old);
+    return out_close(&o);
+}
+
+double out_clock(int cpu)
+{
+    struct timespec ts;
+    if (clock_gettime(cpu ? CLOCK_PROCESS_CPUTIME_ID : CLOCK_MONOTONIC, &ts)) return 0.0;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}

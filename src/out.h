@@ -39,4 +39,12 @@ void out_header(out_t *o, const char *what, int ncol, const char *const *labels)
  * "# earlier: key value" comments.  0 or -1. */
 int out_runinfo(const char *dir, const char *deck, int restart, time_t start);
 
+/* Add this run's cost to DIR/run.info once it has ended: cpu_s (the
+ * process's CPU seconds, all threads), wall_s and exit (its exit status),
+ * above any "# earlier:" lines.  0 or -1. */
+int out_runtime(const char *dir, double cpu_s, double wall_s, int rc);
+
+/* Seconds: the process's CPU time (cpu != 0) or a monotonic wall clock. */
+double out_clock(int cpu);
+
 #endif

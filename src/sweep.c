@@ -191,6 +191,7 @@ int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int rest
 {
     char tdir[4096], path[4200], desc[512];
     deck_t *t;
+    double c0 = out_clock(1), w0 = out_clock(0);
     int rc;
     if (sweep_taskdir(dir, k, tdir, sizeof tdir) || out_mkdir(tdir)) {
         fprintf(stderr, "recip: cannot create the folder of task %ld in %s\n", k, dir);
@@ -217,6 +218,7 @@ int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int rest
     free(t);
     if (restart && rc == RUN_BADDECK) return rc;   /* refused: nothing touched */
     if (restart && sweep_task_echo(d, k, tdir, 1)) goto io;
+    if (out_runtime(tdir, out_clock(1) - c0, out_clock(0) - w0, rc)) goto io;
     if (sweep_write_status(tdir, rc)) {
         fprintf(stderr, "recip: cannot write %s/status\n", tdir);
         return rc ? rc : RUN_NUMFAIL;

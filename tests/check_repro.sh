@@ -12,7 +12,7 @@
 # (the first fills it, the second reads it) give the same bytes but for
 # those two counters.  Each folder's run.info names the version
 # (= BIN --version), the BLAS, the BLAS threads (1 and 2 with OpenBLAS),
-# the host and the date.  Measured: the one-thread runs byte-identical;
+# the host, the date and, added at the end, cpu_s, wall_s and exit 0.  Measured: the one-thread runs byte-identical;
 # with 2 threads every table value agrees to the printed digits, the
 # solver's counters (dense_lu, gmres_*) aside, which are not compared.
 # About 2 s.
@@ -86,7 +86,11 @@ for run in a:1 c:2; do
     esac
     [ -n "$(key host)" ] || why="$why no host"
     key date | grep -Eq '^[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9:]{8}Z$' || why="$why date '$(key date)'"
-    if [ -z "$why" ]; then ok "run.info (OPENBLAS_NUM_THREADS=$nt): version $ver, blas '$blas', $thr thread(s), host $(key host), $(key date)"
+    # the run's cost, added at its end: positive seconds, exit status 0
+    awk -v c="$(key cpu_s)" -v w="$(key wall_s)" 'BEGIN { exit !(c + 0 > 0 && w + 0 > 0) }' \
+        || why="$why cpu_s '$(key cpu_s)' wall_s '$(key wall_s)' (expected > 0)"
+    [ "$(key exit)" = 0 ] || why="$why exit '$(key exit)' (expected 0)"
+    if [ -z "$why" ]; then ok "run.info (OPENBLAS_NUM_THREADS=$nt): version $ver, blas '$blas', $thr thread(s), host $(key host), $(key date), $(key cpu_s) s CPU"
     else fail "run.info (OPENBLAS_NUM_THREADS=$nt):$why"; fi
 done
 exit $bad
