@@ -93,9 +93,7 @@ int band_factor(band_t *b)
     return info;
 }
 
-/* Dense copy d (ld m) of the rows r0..r0+m-1, columns c0..c0+k-1 of the
- * upper factor U held in symmetric band storage; zero outside the band. */
-static void band_block(const band_t *b, int r0, int m, int c0, int k, double *d)
+void band_ublock(const band_t *b, int r0, int m, int c0, int k, double *d)
 {
     int j;
     for (j = 0; j < k; j++) {
@@ -127,22 +125,22 @@ static int band_solve_blocked(const band_t *b, double *x, int nrhs)
     for (r0 = 0; r0 < n; r0 += nb) {                 /* forward */
         int m = n - r0 < nb ? n - r0 : nb, p0 = r0 - nb;
         if (p0 >= 0) {
-            band_block(b, p0, nb, r0, m, uoff);       /* U_PR, nb x m */
+            band_ublock(b, p0, nb, r0, m, uoff);       /* U_PR, nb x m */
             dgemm_("T", "N", &m, &nrhs, &nb, &mone, uoff, &nb, x + p0, &ld,
                    &one, x + r0, &ld);
         }
-        band_block(b, r0, m, r0, m, urr);
+        band_ublock(b, r0, m, r0, m, urr);
         dtrsm_("L", "U", "T", "N", &m, &nrhs, &one, urr, &m, x + r0, &ld);
     }
     for (r0 = ((n - 1) / nb) * nb; r0 >= 0; r0 -= nb) { /* backward */
         int m = n - r0 < nb ? n - r0 : nb, n0 = r0 + nb;
         if (n0 < n) {
             int k = n - n0 < nb ? n - n0 : nb;
-            band_block(b, r0, m, n0, k, uoff);        /* U_RN, m x k */
+            band_ublock(b, r0, m, n0, k, uoff);        /* U_RN, m x k */
             dgemm_("N", "N", &m, &nrhs, &k, &mone, uoff, &m, x + n0, &ld,
                    &one, x + r0, &ld);
         }
-        band_block(b, r0, m, r0, m, urr);
+        band_ublock(b, r0, m, r0, m, urr);
         dtrsm_("L", "U", "N", "N", &m, &nrhs, &one, urr, &m, x + r0, &ld);
     }
     free(urr);

@@ -61,6 +61,11 @@ int band_solve(const band_t *b, double *x, int nrhs);
 /* The same with dpbtrs always (the reference for the blocked solve). */
 int band_solve_pbtrs(const band_t *b, double *x, int nrhs);
 
+/* Dense copy d (leading dimension m) of rows r0..r0+m-1, columns
+ * c0..c0+k-1 of the upper factor U of a factored symmetric b (zero outside
+ * the band and below the diagonal). */
+void band_ublock(const band_t *b, int r0, int m, int c0, int k, double *d);
+
 /* y = alpha*A*x + beta*y for unfactored b (dsbmv or dgbmv). */
 void band_mv(const band_t *b, double alpha, const double *x, double beta,
              double *y);

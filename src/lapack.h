@@ -33,6 +33,9 @@ void sgetrs_(const char *trans, const int *n, const int *nrhs, const float *a,
 void dgemv_(const char *trans, const int *m, const int *n, const double *alpha,
             const double *a, const int *lda, const double *x, const int *incx,
             const double *beta, double *y, const int *incy);
+void sgemv_(const char *trans, const int *m, const int *n, const float *alpha,
+            const float *a, const int *lda, const float *x, const int *incx,
+            const float *beta, float *y, const int *incy);
 void dgemm_(const char *ta, const char *tb, const int *m, const int *n,
             const int *k, const double *alpha, const double *a,
             const int *lda, const double *b, const int *ldb,
@@ -43,6 +46,8 @@ void dtrsm_(const char *side, const char *uplo, const char *ta, const char *diag
             const int *lda, double *b, const int *ldb);
 
 void dpotrf_(const char *uplo, const int *n, double *a, const int *lda,
+             int *info);
+void dpotri_(const char *uplo, const int *n, double *a, const int *lda,
              int *info);
 void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a,
              const int *lda, double *b, const int *ldb, int *info);

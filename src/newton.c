@@ -35,6 +35,11 @@ struct newton_work {
     long nlu, ngm;    /* factorizations and GMRES solves done */
     long ngmit;       /* GMRES iterations, all solves */
     int lastit;       /* iterations of the last GMRES solve */
+    float *gwf;       /* [gwcap] single-precision copy of G's window block */
+    size_t gwcap;
+    int gw_i0, gw_n;  /* the block gwf holds (gw_n = 0: none) */
+    int fmv;          /* GMRES applies G by gwf (inexact solves only) */
+    float *tf;        /* [2*(ns+1)] */
 };
 
 #define NGM 30        /* GMRES iterations before a fresh factorization */
@@ -60,8 +65,9 @@ newton_work *newton_alloc(model_t *m, surf_t *sf)
     w->idx = malloc((size_t)ns * sizeof(int));
     w->ipiv = malloc((size_t)(ns + 1) * sizeof(int));
     w->vec = malloc(8 * (size_t)(ns + 1) * sizeof(double));
+    w->tf = malloc(2 * (size_t)(ns + 1) * sizeof(float));
     if (!w->u2 || !w->r2 || !w->hx || !w->dg || !w->act || !w->act2 || !w->idx ||
-        !w->ipiv || !w->vec)
+        !w->ipiv || !w->vec || !w->tf)
         return newton_free(w);
     return w;
 }
@@ -91,6 +97,8 @@ newton_work *newton_free(newton_work *w)
     free(w->zf);
     free(w->vec);
     free(w->gm);
+    free(w->gwf);
+    free(w->tf);
     free(w);
     return NULL;
 }
@@ -432,7 +440,14 @@ static void newton_jv(const newton_work *w, int n, int force, double ep,
             t[k] = fp[k] * v[k];
             row -= t[k];
         }
-        dgemv_(&tr, &n, &n, &mone, a, &sf->ns, t, &inc, &pone, out, &inc);
+        if (w->fmv) {                      /* half the bytes (newton_fblock) */
+            const float fone = 1.0f, fzero = 0.0f;
+            float *tf = w->tf, *of = w->tf + n;
+            for (k = 0; k < n; k++) tf[k] = (float)t[k];
+            sgemv_(&tr, &n, &n, &fone, w->gwf, &n, tf, &inc, &fzero, of, &inc);
+            for (i = 0; i < n; i++) out[i] -= (double)of[i];
+        } else
+            dgemv_(&tr, &n, &n, &mone, a, &sf->ns, t, &inc, &pone, out, &inc);
         if (force) out[n] = row - fpsum * vb;
         return;
     }
@@ -534,6 +549,38 @@ static int newton_gmres(newton_work *w, int n, int nn, int force, double ep,
     return 0;
 }
 
+/* GMRES inside an inexact Newton solve (to ETA) applies the window's
+ * block of G from a single-precision copy: the product is then accurate to
+ * about 1e-7, far inside ETA, while the residual (and so the answer) stays
+ * in double; tight solves use G itself.  The copy is made when the window
+ * moves.  Returns 0 (w->fmv set or not), -1 out of memory. */
+static int newton_fblock(newton_work *w, int n, int use)
+{
+    const surf_t *sf = w->sf;
+    size_t need = (size_t)n * (size_t)n;
+    int i, k;
+    w->fmv = 0;
+    if (!use || w->i0 < 0 || n < 64) return 0;
+    if (need > w->gwcap) {
+        float *q = realloc(w->gwf, need * sizeof(float));
+        if (!q) return -1;
+        w->gwf = q;
+        w->gwcap = need;
+        w->gw_n = 0;
+    }
+    if (w->gw_n != n || w->gw_i0 != w->i0) {
+        for (k = 0; k < n; k++) {
+            const double *ck = sf->col[w->i0 + k] + w->i0;
+            float *fk = w->gwf + (size_t)k * (size_t)n;
+            for (i = 0; i < n; i++) fk[i] = (float)ck[i];
+        }
+        w->gw_n = n;
+        w->gw_i0 = w->i0;
+    }
+    w->fmv = 1;
+    return 0;
+}
+
 int newton_lj_surface(newton_work *w, double e, const double *h,
                       int force_ctl, double target, double prox, sol_t *s,
                       char *msg)
@@ -576,7 +623,8 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
         }
         nn = n + (force_ctl ? 1 : 0);
         w->i0 = n > 0 && w->idx[n - 1] - w->idx[0] == n - 1 ? w->idx[0] : -1;
-        if (newton_reserve_lu(w, nn > 0 ? nn : 1) || surf_need(sf, w->idx, n)) {
+        if (newton_reserve_lu(w, nn > 0 ? nn : 1) || surf_need(sf, w->idx, n) ||
+            newton_fblock(w, n, eta > etat)) {
             free(uprev);
             return NEWTON_NOMEM;
         }
@@ -599,7 +647,8 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
                 const double *ga = sf->g + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
                 const double pone = 1.0, zero = 0.0;
                 dgemv_(&tr, &n, &n, &pone, ga, &sf->ns, f, &one, &zero, gfv, &one);
-                dgemv_(&tr, &n, &n, &pone, ga, &sf->ns, fp, &one, &zero, gfpv, &one);
+                if (force_ctl)     /* G fp only borders the force row */
+                    dgemv_(&tr, &n, &n, &pone, ga, &sf->ns, fp, &one, &zero, gfpv, &one);
             } else
             for (k = 0; k < n; k++) {
                 const double *ck = sf->col[w->idx[k]];

@@ -36,6 +36,9 @@ typedef struct {
     double dp, dcp;    /* its approach and the last step's move */
     int havep;
     int jumped;        /* the last step jumped */
+    int slide;         /* sliding has begun: a step is not stopped halfway
+                          (a bisected step stopped between its halves would
+                          leave the checkpoint between two positions) */
     int cuts;          /* step bisections taken */
 } run_ctx;
 
@@ -129,6 +132,8 @@ static int run_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
     r->s->delta = delta;
     *jumped = 1;
     for (k = 0; k < 400; k++) {
+        /* a jump can take hundreds of proximal steps: SIGTERM stops it */
+        if (run_stop_flag && !r->slide) { snprintf(msg, NEWTON_MSG, "interrupted"); return NEWTON_MAXIT; }
         sol_copy(r->bak, r->s, nd);
         rc = run_solve(r, 0, 0.0, c, msg);
         if (rc) {
@@ -394,6 +399,12 @@ static int run_approach(run_ctx *r, const char *dir)
             rc = run_disp_step(r, delta, &jumped, msg);
             if (!rc && k == 0) run_history_start(r);
         }
+        if (rc && run_stop_flag) {
+            out_abort(&o);
+            fprintf(stderr, "%s: interrupted at step %d; an APPROACH run is short: "
+                            "run it again\n", d->path, k);
+            return RUN_INTERRUPTED;
+        }
         if (rc) {
             out_abort(&o);
             fprintf(stderr, "%s: APPROACH: step %d, delta/eps = %g: %s\n",
@@ -536,7 +547,7 @@ static int run_step(run_ctx *r, double c1, double d1, double dt, int force_ctl,
     r->havep = 0;
     if (rc) {
         sol_copy(s, r->bak, nd);
-        if (depth >= r->d->ncut) return rc;
+        if (depth >= r->d->ncut || (run_stop_flag && !r->slide)) return rc;
         r->cuts++;
         rc = run_step(r, 0.5 * (c0 + c1), 0.5 * (d0 + d1), 0.5 * dt, force_ctl,
                       target, depth + 1, msg);
@@ -910,6 +921,7 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
         sl.phase = 1;
         sl.wprev = sl.change = NAN;
     }
+    r->slide = 1;
     ck.t0 = ck.tlast = run_now();
     ck.steps0 = r->nstep;
 

@@ -1,6 +1,7 @@
 /* surf.c -- surface compliance cache (see surf.h). */
 #include "surf.h"
 
+#include "lapack.h"
 #include "out.h"
 
 #include <math.h>
@@ -91,6 +92,100 @@ static void surf_save(const surf_t *s)
     else out_close(&o);
 }
 
+/* The whole of G by block propagation, for meshes numbered column by
+ * column (ycol): K1 is then block tridiagonal in the x-columns of nodes,
+ * blocks of m = 2 nny dofs.  With K1 = U^T U and T_I = -U_II^-1 U_I,I+1,
+ * Z = K1^-1 has
+ *     Z_IJ = T_I T_I+1 ... T_J-1 Z_JJ                  (I < J)
+ *     Z_II = (U_II^T U_II)^-1 + T_I Z_I+1,I+1 T_I^T     (Takahashi)
+ * so G(i,j) = e^T T_i ... T_j-1 z_j, z_j = Z_jj e, e the surface y dof of a
+ * block.  One sweep down the mesh gives the z_j; one up it carries the row
+ * vectors e^T T_i ... T_b-1 of the fine-zone nodes i <= b, one dgemm
+ * (b+1 x m by m x m+1) a block, its last column G(0..b, b).  About
+ * ns^2 m^2 flops at dgemm rate, against 4 n kd per column for banded
+ * solves.  0, -1 out of memory, > 0 dpotri's INFO (K1 not SPD). */
+static int surf_prop(surf_t *s)
+{
+    const mesh_t *me = s->m->mesh;
+    const band_t *u = s->m->k1f;
+    const int m = 2 * me->nny, nb = me->nnx, ns = s->ns, i0 = me->if0;
+    const int sl = mesh_sdof(me, i0, 1) - i0 * m, mp = m + 1;
+    const double one = 1.0, zero = 0.0, mone = -1.0;
+    const size_t mm = (size_t)m * (size_t)m, M = (size_t)m, NS = (size_t)ns;
+    double *uii = malloc(mm * sizeof(double)), *t = malloc(mm * 2 * sizeof(double));
+    double *z = malloc(mm * sizeof(double)), *x = malloc(mm * sizeof(double));
+    double *dv = malloc(mm * sizeof(double));
+    double *zc = malloc((size_t)ns * M * sizeof(double));
+    double *v = malloc((size_t)ns * (size_t)mp * sizeof(double));
+    double *w = malloc((size_t)ns * (size_t)mp * sizeof(double));
+    int I, b, k, c, info = 0, one_i = 1;
+    if (!uii || !t || !z || !x || !dv || !zc || !v || !w) { info = -1; goto done; }
+    /* down: Z_II from the last block to the fine zone's first */
+    for (I = nb - 1; I >= i0 && !info; I--) {
+        band_ublock(u, I * m, m, I * m, m, uii);
+        memcpy(dv, uii, mm * sizeof(double));
+        dpotri_("U", &m, dv, &m, &info);
+        for (c = 0; c < m; c++)
+            for (k = c + 1; k < m; k++) dv[(size_t)k + (size_t)c * M] = dv[(size_t)c + (size_t)k * M];
+        if (I < nb - 1) {
+            double *sw;
+            band_ublock(u, I * m, m, (I + 1) * m, m, t);
+            dtrsm_("L", "U", "N", "N", &m, &m, &mone, uii, &m, t, &m);
+            dgemm_("N", "N", &m, &m, &m, &one, t, &m, z, &m, &zero, x, &m);
+            dgemm_("N", "T", &m, &m, &m, &one, x, &m, t, &m, &one, dv, &m);
+            sw = z; z = dv; dv = sw;
+        } else {
+            memcpy(z, dv, mm * sizeof(double));
+        }
+        if (I - i0 < ns) memcpy(zc + (size_t)(I - i0) * M, z + (size_t)sl * M, M * sizeof(double));
+    }
+    if (info) goto done;
+    /* up: V = rows e^T T_i..T_b-1 (ld ns); W = V [T_b z_b] */
+    for (b = 0; b < ns; b++) {
+        const int rows = b + 1, J = i0 + b;
+        double *g = s->col[b], *sw;
+        for (c = 0; c < m; c++) v[(size_t)b + (size_t)c * NS] = c == sl ? 1.0 : 0.0;
+        if (b < ns - 1 && J < nb - 1) {
+            band_ublock(u, J * m, m, J * m, m, uii);
+            band_ublock(u, J * m, m, (J + 1) * m, m, t);
+            dtrsm_("L", "U", "N", "N", &m, &m, &mone, uii, &m, t, &m);
+            memcpy(t + mm, zc + (size_t)b * M, M * sizeof(double));
+            dgemm_("N", "N", &rows, &mp, &m, &one, v, &ns, t, &m, &zero, w, &ns);
+            memcpy(g, w + M * NS, (size_t)rows * sizeof(double));
+            sw = v; v = w; w = sw;
+        } else {
+            dgemv_("N", &rows, &m, &one, v, &ns, zc + (size_t)b * M, &one_i, &zero, g, &one_i);
+        }
+    }
+    /* the lower triangle, by tiles (G is symmetric) */
+    for (b = 0; b < ns; b += 64)
+        for (k = b; k < ns; k += 64) {
+            int jb, kb, je = b + 64 < ns ? b + 64 : ns, ke = k + 64 < ns ? k + 64 : ns;
+            for (jb = b; jb < je; jb++)
+                for (kb = k > jb + 1 ? k : jb + 1; kb < ke; kb++)
+                    s->col[jb][kb] = s->col[kb][jb];
+        }
+    for (b = 0; b < ns; b++) s->done[b] = 1;
+    s->ncol = ns;
+    s->nload = 0;
+done:
+    free(uii); free(t); free(z); free(x); free(dv); free(zc); free(v); free(w);
+    return info;
+}
+
+/* Block propagation applies: columns of nodes numbered one after the
+ * other, every block m = 2 nny dofs, the surface at one place in each. */
+static int surf_prop_ok(const surf_t *s)
+{
+    const mesh_t *me = s->m->mesh;
+    const int m = 2 * me->nny;
+    int i;
+    if (!me->ycol || me->ndof != m * me->nnx) return 0;
+    for (i = me->if0; i <= me->if1; i++)
+        if (mesh_sdof(me, i, 1) - i * m != mesh_sdof(me, me->if0, 1) - me->if0 * m) return 0;
+    return 1;
+}
+
 surf_t *surf_alloc(model_t *m, FILE *err)
 {
     surf_t *s;
@@ -111,6 +206,7 @@ surf_t *surf_alloc(model_t *m, FILE *err)
     for (j = 0; j < s->ns; j++) s->col[j] = s->g + (size_t)j * (size_t)s->ns;
     s->err = err;
     s->key = surf_key(m);
+    s->prop = surf_prop_ok(s);
     surf_load(s);
     return s;
 }
@@ -134,6 +230,12 @@ int surf_need(surf_t *s, const int *idx, int n)
     for (k = 0; k < n; k++) {
         lo = idx[k] < lo ? idx[k] : lo;
         hi = idx[k] > hi ? idx[k] : hi;
+    }
+    if (s->prop) {
+        for (k = 0; k < n && s->done[idx[k]]; k++) ;
+        if (k == n) return 0;
+        if (model_factor(s->m, s->err)) return -1;
+        return surf_prop(s) ? -1 : 0;
     }
     k = 0;
     while (k < n) {

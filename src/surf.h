@@ -3,8 +3,11 @@
  * G(i,j) = (K1^-1)(dof_y(i), dof_y(j)) for the surface nodes i, j of the
  * fine zone (unit Young's modulus): the vertical displacement at i under a
  * unit upward force at j, the finite substrate and its discretization
- * included.  Column j is one banded solve with the one dpbtrf factor of K1,
- * made when first asked for and kept for the rest of the run.  Columns are
+ * included.  On meshes numbered column by column (the usual, wide ones)
+ * the whole of G is made at the first request by block propagation through
+ * the dpbtrf factor of K1 (surf.c: about ns^2 (2 nny)^2 flops at dgemm
+ * rate); otherwise column j is one banded solve with that factor, made
+ * when first asked for.  Either way G is kept for the run.  Columns are
  * also kept between runs that share a mesh (the tasks of a sweep): a cache
  * file per mesh in $RECIP_GCACHE (default output/.gcache; "off" disables),
  * keyed by the node coordinates, nu, the element and the code version,
@@ -27,6 +30,8 @@ typedef struct {
     long nload;        /* columns read from the cache */
     unsigned long long key; /* cache key of the mesh */
     FILE *err;
+    int prop;          /* 1: all of G at once by block propagation (surf.c),
+                          0: column by column by banded solves */
     int nblk;          /* right-hand sides per banded solve, <= SURF_NBLK */
     double *work;      /* [ndof * nblk] */
 } surf_t;

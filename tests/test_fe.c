@@ -12,6 +12,10 @@
  *    wavelength; 0.075% at nu = 0.3); plain Q4 locks: its amplitude is off
  *    by more than 30% (measured 62%).  Tolerances: about 4x the measured
  *    errors, far from the locked answer.
+ *  - surface compliance: G by block propagation (surf.c) equals G from
+ *    banded solves, column by column, on the graded mesh of a short
+ *    sliding scene and of a nu = 0.4999 one, to 1e-12 of max |G|
+ *    (measured 1.0e-15 and 1.2e-15).
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -27,6 +31,9 @@
 #include "band.h"
 #include "elem.h"
 #include "mesh.h"
+#include "deck.h"
+#include "model.h"
+#include "surf.h"
 
 /* Deterministic pseudo-random numbers in [-1, 1]. */
 static double rnd(unsigned *s)
@@ -129,6 +136,62 @@ static void test_band_notspd(void **state)
     band_add(s, 2, 2, 1.0);
     assert_int_equal(band_factor(s), 2); /* INFO names the failing pivot */
     band_free(s);
+}
+
+/* G of the scene in deck text txt, all columns, by block propagation and
+ * by banded solves: their largest difference over the largest |G|. */
+static double prop_error(const char *txt)
+{
+    deck_t *d = malloc(sizeof *d);
+    model_t *m;
+    surf_t *a, *b;
+    int *idx, j, ns;
+    double err = 0, big = 0;
+    assert_non_null(d);
+    assert_int_equal(deck_read_mem("prop.deck", txt, strlen(txt), d, stderr), 0);
+    m = model_alloc(d, NULL, stderr);
+    assert_non_null(m);
+    a = surf_alloc(m, stderr);
+    b = surf_alloc(m, stderr);
+    assert_non_null(a);
+    assert_non_null(b);
+    assert_int_equal(a->prop, 1);     /* the meshes of these scenes allow it */
+    b->prop = 0;
+    ns = a->ns;
+    idx = malloc((size_t)ns * sizeof(int));
+    assert_non_null(idx);
+    for (j = 0; j < ns; j++) idx[j] = j;
+    assert_int_equal(surf_need(a, idx, ns), 0);
+    assert_int_equal(surf_need(b, idx, ns), 0);
+    for (j = 0; j < ns * ns; j++) {
+        err = fmax(err, fabs(a->g[j] - b->g[j]));
+        big = fmax(big, fabs(b->g[j]));
+    }
+    free(idx);
+    surf_free(a);
+    surf_free(b);
+    model_free(m);
+    free(d);
+    return err / big;
+}
+
+static void test_surf_prop(void **state)
+{
+    static const char *const decks[] = {
+        "TITLE     prop\nMATERIAL         0.1      0.49\nINDENTER       100.0\n"
+        "ADHESION         1.0\nLOAD         -0.0047\nSLIDING         1.25      20.0         1\n"
+        "MESH             1.0\nEND\n",
+        "TITLE     prop\nMATERIAL         1.0    0.4999\nINDENTER        50.0\n"
+        "LOAD            0.01\nMESH             0.5\nEND\n",
+    };
+    size_t c;
+    (void)state;
+    setenv("RECIP_GCACHE", "off", 1);
+    for (c = 0; c < sizeof decks / sizeof decks[0]; c++) {
+        double e = prop_error(decks[c]);
+        printf("# G by propagation against banded solves (deck %zu): %.2e of max |G|\n", c, e);
+        assert_true(e <= 1e-12);
+    }
 }
 
 /* Impose u = lin(x, y) on every boundary dof of an unconstrained K1 and
@@ -244,6 +307,7 @@ int main(void)
         cmocka_unit_test(test_band_storage),
         cmocka_unit_test(test_band_blocked),
         cmocka_unit_test(test_band_notspd),
+        cmocka_unit_test(test_surf_prop),
         cmocka_unit_test(test_patch),
         cmocka_unit_test(test_locking),
     };
