@@ -107,8 +107,9 @@ int model_check(const deck_t *d, FILE *err)
                 2 * m.mfine);
         return 1;
     }
-    /* band of K1 (twice: K1 and its factor) and the surface compliance */
-    need = 8.0 * (2 * m.mfine / m.mh) * (2 * m.mfine / m.mh) +
+    /* the surface compliance (double and single precision) and the band
+     * of K1 (twice: K1 and its factor) */
+    need = 12.0 * (2 * m.mfine / m.mh) * (2 * m.mfine / m.mh) +
            16.0 * 3.5 * (m.mw / m.mh + 200) * 300;
     if (need > 16.0 * 1073741824.0) {
         fprintf(err, "%s: MESH: about %.0f GiB would be needed (element size %g "

@@ -35,10 +35,7 @@ struct newton_work {
     long nlu, ngm;    /* factorizations and GMRES solves done */
     long ngmit;       /* GMRES iterations, all solves */
     int lastit;       /* iterations of the last GMRES solve */
-    float *gwf;       /* [gwcap] single-precision copy of G's window block */
-    size_t gwcap;
-    int gw_i0, gw_n;  /* the block gwf holds (gw_n = 0: none) */
-    int fmv;          /* GMRES applies G by gwf (inexact solves only) */
+    int fmv;          /* GMRES applies G in single precision (sf->gf) */
     float *tf;        /* [2*(ns+1)] */
 };
 
@@ -97,7 +94,6 @@ newton_work *newton_free(newton_work *w)
     free(w->zf);
     free(w->vec);
     free(w->gm);
-    free(w->gwf);
     free(w->tf);
     free(w);
     return NULL;
@@ -352,8 +348,9 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
 /* ---------------------------------------------------------------------- */
 /* Lennard-Jones contact                                                   */
 
-/* Interacting nodes: a window of surface nodes around the axis that holds
- * every node whose gap is below the cutoff.  Its half-width only grows
+/* Interacting nodes: a window of surface nodes around the middle of the
+ * nodes whose gap is below the cutoff, holding them all.  Its half-width
+ * only grows
  * (with a margin), so the set keeps its size while the indenter slides
  * and an earlier factor of the tangent stays usable; nodes of the window
  * beyond the cutoff carry nothing (lj.h).  Returns the count, 0 if no
@@ -370,11 +367,17 @@ static int newton_select(newton_work *w, const sol_t *s)
         }
     }
     if (lo < 0) return 0;
-    for (ic = 0; ic + 1 < s->ns && s->xs[ic + 1] <= s->c; ic++) {}
-    need = (ic - lo > hi - ic ? ic - lo : hi - ic) + 1;
+    /* centred on the set, not on the axis: a sliding contact sits off the
+     * axis, on either side after a reversal (a window about the axis was
+     * 1.25 times as wide on the Fig. 3 scene, its LU twice the cost) */
+    ic = lo + (hi - lo) / 2;
+    need = (hi - lo) / 2 + 1;
     if (need > w->win) w->win = need + 4;
-    i0 = ic - w->win < 0 ? 0 : ic - w->win;
-    i1 = ic + w->win > s->ns - 1 ? s->ns - 1 : ic + w->win;
+    i0 = ic - w->win;
+    i1 = ic + w->win;
+    if (i0 < 0) { i1 -= i0; i0 = 0; }
+    if (i1 > s->ns - 1) { i0 -= i1 - (s->ns - 1); i1 = s->ns - 1; }
+    if (i0 < 0) i0 = 0;
     for (i = i0; i <= i1; i++) w->idx[n++] = i;
     return n;
 }
@@ -440,11 +443,12 @@ static void newton_jv(const newton_work *w, int n, int force, double ep,
             t[k] = fp[k] * v[k];
             row -= t[k];
         }
-        if (w->fmv) {                      /* half the bytes (newton_fblock) */
+        if (w->fmv) {             /* half the bytes (see newton_lj_surface) */
             const float fone = 1.0f, fzero = 0.0f;
+            const float *af = sf->gf + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
             float *tf = w->tf, *of = w->tf + n;
             for (k = 0; k < n; k++) tf[k] = (float)t[k];
-            sgemv_(&tr, &n, &n, &fone, w->gwf, &n, tf, &inc, &fzero, of, &inc);
+            sgemv_(&tr, &n, &n, &fone, af, &sf->ns, tf, &inc, &fzero, of, &inc);
             for (i = 0; i < n; i++) out[i] -= (double)of[i];
         } else
             dgemv_(&tr, &n, &n, &mone, a, &sf->ns, t, &inc, &pone, out, &inc);
@@ -549,38 +553,6 @@ static int newton_gmres(newton_work *w, int n, int nn, int force, double ep,
     return 0;
 }
 
-/* GMRES inside an inexact Newton solve (to ETA) applies the window's
- * block of G from a single-precision copy: the product is then accurate to
- * about 1e-7, far inside ETA, while the residual (and so the answer) stays
- * in double; tight solves use G itself.  The copy is made when the window
- * moves.  Returns 0 (w->fmv set or not), -1 out of memory. */
-static int newton_fblock(newton_work *w, int n, int use)
-{
-    const surf_t *sf = w->sf;
-    size_t need = (size_t)n * (size_t)n;
-    int i, k;
-    w->fmv = 0;
-    if (!use || w->i0 < 0 || n < 64) return 0;
-    if (need > w->gwcap) {
-        float *q = realloc(w->gwf, need * sizeof(float));
-        if (!q) return -1;
-        w->gwf = q;
-        w->gwcap = need;
-        w->gw_n = 0;
-    }
-    if (w->gw_n != n || w->gw_i0 != w->i0) {
-        for (k = 0; k < n; k++) {
-            const double *ck = sf->col[w->i0 + k] + w->i0;
-            float *fk = w->gwf + (size_t)k * (size_t)n;
-            for (i = 0; i < n; i++) fk[i] = (float)ck[i];
-        }
-        w->gw_n = n;
-        w->gw_i0 = w->i0;
-    }
-    w->fmv = 1;
-    return 0;
-}
-
 int newton_lj_surface(newton_work *w, double e, const double *h,
                       int force_ctl, double target, double prox, sol_t *s,
                       char *msg)
@@ -623,11 +595,14 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
         }
         nn = n + (force_ctl ? 1 : 0);
         w->i0 = n > 0 && w->idx[n - 1] - w->idx[0] == n - 1 ? w->idx[0] : -1;
-        if (newton_reserve_lu(w, nn > 0 ? nn : 1) || surf_need(sf, w->idx, n) ||
-            newton_fblock(w, n, eta > etat)) {
+        if (newton_reserve_lu(w, nn > 0 ? nn : 1) || surf_need(sf, w->idx, n)) {
             free(uprev);
             return NEWTON_NOMEM;
         }
+        /* inexact solves (to ETA) apply G in GMRES in single precision:
+         * the product is accurate to about 1e-7, far inside ETA, at half
+         * the bytes; the residual, hence the answer, stays double */
+        w->fmv = w->i0 >= 0 && eta > etat;
         for (it = 1; it <= d->maxit && n > 0; it++) {
             double fsum = 0, fpsum = 0, a, du = 0, umax = 0;
             for (k = 0; k < n; k++) {

@@ -32,6 +32,15 @@ static unsigned long long surf_key(const model_t *m)
     return h;
 }
 
+/* gf's column j from g's. */
+static void surf_single(surf_t *s, int j)
+{
+    const double *c = s->col[j];
+    float *fc = s->gf + (size_t)j * (size_t)s->ns;
+    int i;
+    for (i = 0; i < s->ns; i++) fc[i] = (float)c[i];
+}
+
 /* Directory of the cache: $RECIP_GCACHE ("off": none), else output/.gcache. */
 static const char *surf_dir(void)
 {
@@ -61,7 +70,7 @@ static void surf_load(surf_t *s)
     for (j = 0; ok && j < ns; j++)
         if (done[j]) {
             if (fread(s->col[j], sizeof(double), (size_t)ns, f) != (size_t)ns) ok = 0;
-            else { s->done[j] = 1; s->nload++; }
+            else { s->done[j] = 1; s->nload++; surf_single(s, j); }
         }
     if (!ok) {                       /* damaged: forget what was read */
         memset(s->done, 0, (size_t)s->ns);
@@ -165,7 +174,10 @@ static int surf_prop(surf_t *s)
                 for (kb = k > jb + 1 ? k : jb + 1; kb < ke; kb++)
                     s->col[jb][kb] = s->col[kb][jb];
         }
-    for (b = 0; b < ns; b++) s->done[b] = 1;
+    for (b = 0; b < ns; b++) {
+        s->done[b] = 1;
+        surf_single(s, b);
+    }
     s->ncol = ns;
     s->nload = 0;
 done:
@@ -201,8 +213,9 @@ surf_t *surf_alloc(model_t *m, FILE *err)
     s->done = calloc((size_t)s->ns, 1);
     /* one ns-by-ns matrix: pages of columns never asked for stay untouched */
     s->g = calloc((size_t)s->ns * (size_t)s->ns, sizeof(double));
+    s->gf = calloc((size_t)s->ns * (size_t)s->ns, sizeof(float));
     s->work = malloc((size_t)m->mesh->ndof * (size_t)s->nblk * sizeof(double));
-    if (!s->col || !s->done || !s->g || !s->work) return surf_free(s);
+    if (!s->col || !s->done || !s->g || !s->gf || !s->work) return surf_free(s);
     for (j = 0; j < s->ns; j++) s->col[j] = s->g + (size_t)j * (size_t)s->ns;
     s->err = err;
     s->key = surf_key(m);
@@ -218,6 +231,7 @@ surf_t *surf_free(surf_t *s)
     free(s->col);
     free(s->done);
     free(s->g);
+    free(s->gf);
     free(s->work);
     free(s);
     return NULL;
@@ -263,6 +277,7 @@ int surf_need(surf_t *s, const int *idx, int n)
             const double *x = s->work + (size_t)b * (size_t)nd;
             for (i = 0; i < s->ns; i++) c[i] = x[mesh_sdof(me, me->if0 + i, 1)];
             s->done[want[b]] = 1;
+            surf_single(s, want[b]);
             s->ncol++;
         }
     }

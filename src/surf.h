@@ -25,6 +25,8 @@ typedef struct {
     int ns;            /* surface nodes of the fine zone */
     double *g;         /* [ns*ns] G, column-major, leading dimension ns */
     double **col;      /* [ns] col[j] = g + j*ns */
+    float *gf;         /* [ns*ns] G in single precision, column j made with
+                          column j of g (GMRES's products: newton.c) */
     char *done;        /* [ns] column j computed */
     long ncol;         /* columns computed so far */
     long nload;        /* columns read from the cache */
