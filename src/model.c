@@ -97,7 +97,8 @@ static void model_setup(model_t *m, const deck_t *d)
 int model_check(const deck_t *d, FILE *err)
 {
     model_t m;
-    double need;
+    mesh_t *me;
+    double need, ns;
     memset(&m, 0, sizeof m);
     model_setup(&m, d);
     if (!(2 * m.mfine < m.mw)) {
@@ -107,10 +108,14 @@ int model_check(const deck_t *d, FILE *err)
                 2 * m.mfine);
         return 1;
     }
-    /* the surface compliance (double and single precision) and the band
-     * of K1 (twice: K1 and its factor) */
-    need = 12.0 * (2 * m.mfine / m.mh) * (2 * m.mfine / m.mh) +
-           16.0 * 3.5 * (m.mw / m.mh + 200) * 300;
+    /* the mesh itself is cheap to lay out: the band of K1 (twice: K1 and
+     * its factor), G in double and single precision and, at worst, a dense
+     * tangent on every fine-zone node */
+    me = mesh_alloc(-m.mfine, m.mfine, m.mh, m.mw, m.mdep, d->growth);
+    if (!me) return 0;              /* model_alloc names the MESH error */
+    ns = (double)(me->if1 - me->if0 + 1);
+    need = 16.0 * (me->kd + 1.0) * me->ndof + 20.0 * ns * ns;
+    mesh_free(me);
     if (need > 16.0 * 1073741824.0) {
         fprintf(err, "%s: MESH: about %.0f GiB would be needed (element size %g "
                      "eps over a fine zone %g eps wide), expected at most 16 GiB: "
