@@ -22,6 +22,7 @@ typedef struct {
     surf_t *sf;        /* SURFACE path: the compliance cache */
     newton_work *w;
     sol_t *s, *bak;    /* the state and a copy to go back to */
+    sol_t *dbak;       /* run_disp_step's own copy (bak is its caller's) */
     int full;          /* FULL path */
     int quiet;
     double e;          /* modulus of the current solve */
@@ -61,6 +62,7 @@ static void run_ctx_free(run_ctx *r)
     surf_free(r->sf);
     sol_free(r->s);
     sol_free(r->bak);
+    sol_free(r->dbak);
     model_free(r->m);
 }
 
@@ -76,6 +78,7 @@ static int run_ctx_init(run_ctx *r, const deck_t *d, int quiet)
     if (!r->full && !(r->sf = surf_alloc(r->m, stderr))) return -1;
     r->s = sol_alloc(r->m, r->full);
     r->bak = sol_alloc(r->m, r->full);
+    r->dbak = sol_alloc(r->m, r->full);
     r->w = newton_alloc(r->m, r->sf);
     {
         int nh = r->full ? r->m->mesh->ndof : r->s ? r->s->ns : 0;
@@ -85,7 +88,7 @@ static int run_ctx_init(run_ctx *r, const deck_t *d, int quiet)
         r->work = calloc((size_t)r->m->mesh->ndof, sizeof(double));
         r->up = calloc((size_t)(nh > 0 ? nh : 1), sizeof(double));
     }
-    if (!r->s || !r->bak || !r->w || !r->vis || (r->vis->narm > 0 && !r->h) ||
+    if (!r->s || !r->bak || !r->dbak || !r->w || !r->vis || (r->vis->narm > 0 && !r->h) ||
         !r->fs || !r->work || !r->up) {
         fprintf(stderr, "%s: out of memory\n", d->path);
         return -1;
@@ -115,7 +118,11 @@ static double run_maxdiff(const double *a, const double *b, int n)
 /* Displacement-controlled step to approach delta.  A plain Newton from
  * the last state first; if it fails the stable branch has ended (a jump),
  * and proximal steps (a descent of the energy) carry the surface to the
- * next stable state.  *jumped is set then. */
+ * next stable state.  *jumped is set then.  r->bak is left as it was
+ * (run_step's copy of the step's start, from which a failed step is cut).
+ * Cutting the step here instead, down to an eighth, before the proximal
+ * steps, flagged 1 step in place of 27 on a smooth mu_T = 6.08 retraction
+ * (DSTEP 0.5) for the same states, but at 2.8 times the Newton iterations. */
 static int run_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
 {
     const int nd = r->m->mesh->ndof;
@@ -123,21 +130,21 @@ static int run_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
     int k, rc;
     char why[NEWTON_MSG];
     *jumped = 0;
-    sol_copy(r->bak, r->s, nd);
+    sol_copy(r->dbak, r->s, nd);
     r->s->delta = delta;
     if (!run_solve(r, 0, 0.0, 0.0, msg)) return 0;
     if (!r->m->adhesion) return 1;
     snprintf(why, sizeof why, "%s", msg);     /* why the plain Newton failed */
-    sol_copy(r->s, r->bak, nd);
+    sol_copy(r->s, r->dbak, nd);
     r->s->delta = delta;
     *jumped = 1;
     for (k = 0; k < 400; k++) {
         /* a jump can take hundreds of proximal steps: SIGTERM stops it */
         if (run_stop_flag && !r->slide) { snprintf(msg, NEWTON_MSG, "interrupted"); return NEWTON_MAXIT; }
-        sol_copy(r->bak, r->s, nd);
+        sol_copy(r->dbak, r->s, nd);
         rc = run_solve(r, 0, 0.0, c, msg);
         if (rc) {
-            sol_copy(r->s, r->bak, nd);
+            sol_copy(r->s, r->dbak, nd);
             c *= 8;
             if (c > 1e12 * r->e) {
                 snprintf(msg, NEWTON_MSG, "no stable state found after a jump at "
@@ -146,11 +153,11 @@ static int run_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
             }
             continue;
         }
-        step = run_maxdiff(r->s->uy, r->bak->uy, r->s->ns);
+        step = run_maxdiff(r->s->uy, r->dbak->uy, r->s->ns);
         if (step < 1e-3) {
-            sol_copy(r->bak, r->s, nd);
+            sol_copy(r->dbak, r->s, nd);
             if (!run_solve(r, 0, 0.0, 0.0, msg)) return 0;
-            sol_copy(r->s, r->bak, nd);
+            sol_copy(r->s, r->dbak, nd);
         }
         c = fmax(0.5 * c, 1e-3 * r->e);
     }
