@@ -167,10 +167,18 @@ static int run_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
 }
 
 /* Force-controlled continuation from the current state to target,
- * bisecting the load increment on failure (at most NCUT times in a row). */
+ * bisecting the load increment on failure (at most NCUT times in a row).
+ * An increment that moves the contact's edges by more than RUN_RAMP_DL
+ * elements in all is taken again at half the size: in one large increment
+ * Newton can land on a state with the edges pinned short of where the
+ * quasi-static path puts them (mu_T = 6.08, F_hat = 0.012, h = eps/16: L
+ * 100.27 eps instead of 103.57 from the same deck by 100 equal
+ * increments, by the approach branch, and by h = eps/8 to 4.5e-4). */
+#define RUN_RAMP_DL 8
 static int run_force_ramp(run_ctx *r, double target, char *msg)
 {
     const int nd = r->m->mesh->ndof;
+    const double h = r->m->mesh->h;
     double f = r->s->fn, df = (target - f) / 4, fgood = f;
     int cuts = 0, rc = 0;
     while (fabs(target - fgood) > 0) {
@@ -179,6 +187,12 @@ static int run_force_ramp(run_ctx *r, double target, char *msg)
         fnew = fabs(target - fgood) <= fabs(df) ? target : fgood + df;
         sol_copy(r->bak, r->s, nd);
         rc = run_solve(r, 1, fnew, 0.0, msg);
+        if (!rc && r->m->adhesion && fabs(df) > 1e-9 * fabs(target - f) &&
+            fabs(sol_contact_length(r->s, 1) - sol_contact_length(r->bak, 1)) > RUN_RAMP_DL * h) {
+            sol_copy(r->s, r->bak, nd);      /* too far at once: half of it */
+            df *= 0.5;
+            continue;
+        }
         if (!rc) {
             fgood = fnew;
             cuts = 0;

@@ -5,16 +5,20 @@
 # OPENBLAS_NUM_THREADS=1 gives byte-identical tables (every file of the
 # output folder but run.info; the "# recip VERSION" header lines would be
 # set aside if they differed, but one binary writes one version), and run
-# with OPENBLAS_NUM_THREADS=2 tables that agree to a relative 1e-12
-# (numdiff -r 1e-12 -a 1e-300, # lines aside).  These runs do not use the
+# with OPENBLAS_NUM_THREADS=2 tables that agree to one unit in the last
+# printed digit (%16.9e: 10 digits, a unit at most 1e-9 relative: numdiff
+# -r 1.1e-9 -a 1e-300, # lines aside; two threads round the BLAS sums
+# otherwise, and a value near a rounding boundary flips its last digit:
+# measured 1.5e-10, uy at one node).  These runs do not use the
 # compliance cache (RECIP_GCACHE=off), whose state the summary's counters
 # G_columns and G_cached report; two more runs with a cache of their own
 # (the first fills it, the second reads it) give the same bytes but for
 # those two counters.  Each folder's run.info names the version
 # (= BIN --version), the BLAS, the BLAS threads (1 and 2 with OpenBLAS),
-# the host, the date and, added at the end, cpu_s, wall_s and exit 0.  Measured: the one-thread runs byte-identical;
-# with 2 threads every table value agrees to the printed digits, the
-# solver's counters (dense_lu, gmres_*) aside, which are not compared.
+# the host, the date and, added at the end, cpu_s, wall_s and exit 0.
+# Measured: the one-thread runs byte-identical; with 2 threads every table
+# value but one (profile.dat, uy at one node) byte-identical, the solver's
+# counters (dense_lu, gmres_*) aside, which are not compared.
 # About 2 s.
 . tests/lib.sh
 { echo 'TITLE     reproducibility: a short adhesive sliding run'; short_sliding; echo END; } >"$tmp/sl.deck"
@@ -38,17 +42,18 @@ for f in $files; do
     fi
     # the solver's counters may differ: two threads round the dgemv sums
     # otherwise, and a GMRES test can flip by an iteration (measured: 1656
-    # against 1657 GMRES iterations, every table value within 1e-12)
+    # against 1657 GMRES iterations, every table value within a unit of
+    # its last printed digit)
     grep -Ev '^(#|dense_lu|gmres_solves|gmres_iters) ' "$tmp/a/$f" | grep -v '^#' >"$tmp/x"
     grep -Ev '^(#|dense_lu|gmres_solves|gmres_iters) ' "$tmp/c/$f" 2>/dev/null | grep -v '^#' >"$tmp/y"
     if [ ! -f "$tmp/c/$f" ]; then
         fail "$f: missing with OPENBLAS_NUM_THREADS=2"
-    elif numdiff -q -r 1e-12 -a 1e-300 "$tmp/x" "$tmp/y" >/dev/null 2>&1; then
-        if cmp -s "$tmp/a/$f" "$tmp/c/$f"; then how="byte-identical"; else how="within 1e-12"; fi
+    elif numdiff -q -r 1.1e-9 -a 1e-300 "$tmp/x" "$tmp/y" >/dev/null 2>&1; then
+        if cmp -s "$tmp/a/$f" "$tmp/c/$f"; then how="byte-identical"; else how="within a unit of the last digit"; fi
         ok "$f: OPENBLAS_NUM_THREADS=2 agrees with 1 ($how)"
     else
-        fail "$f: OPENBLAS_NUM_THREADS=2 differs from 1 by more than 1e-12 relative:"
-        numdiff -S -r 1e-12 -a 1e-300 "$tmp/x" "$tmp/y" 2>&1 | tail -4 | sed 's/^/    /'
+        fail "$f: OPENBLAS_NUM_THREADS=2 differs from 1 by more than a unit of the last digit (1.1e-9 relative):"
+        numdiff -S -r 1.1e-9 -a 1e-300 "$tmp/x" "$tmp/y" 2>&1 | tail -4 | sed 's/^/    /'
     fi
 done
 
