@@ -32,9 +32,10 @@ plot 'doc/data/mesh_curve_mu6.dat' index 0 u 2:3 w l lc 1 t 'h = eps', \
      '' index 4 u 2:3 w l lc 6 lw 2 t 'h = eps/16'
 set title 'near the pull-off (jump flags: points)'
 set xrange [-24:-18]
-set yrange [-0.1:-0.094]
+set yrange [-0.0945:-0.0915]
 set key bottom right
 plot '' index 2 u 2:3 w l lc 3 t 'h = eps/4', '' index 2 u 2:($5 == 1 ? $3 : NaN) w p pt 7 ps 0.7 lc 3 t 'flagged jumps, eps/4', \
+     '' index 3 u 2:($5 == 1 ? $3 : NaN) w p pt 6 ps 0.7 lc 4 t 'flagged jumps, eps/8', \
      '' index 3 u 2:3 w l lc 4 t 'h = eps/8', \
      '' index 4 u 2:3 w l lc 6 lw 2 t 'h = eps/16'
 unset multiplot
