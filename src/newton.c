@@ -350,10 +350,9 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
 
 /* Interacting nodes: a window of surface nodes around the middle of the
  * nodes whose gap is below the cutoff, holding them all.  Its half-width
- * only grows
- * (with a margin), so the set keeps its size while the indenter slides
- * and an earlier factor of the tangent stays usable; nodes of the window
- * beyond the cutoff carry nothing (lj.h).  Returns the count, 0 if no
+ * only grows (with a margin), so the set keeps its size while the
+ * indenter slides and an earlier factor of the tangent stays usable;
+ * nodes of the window beyond the cutoff carry nothing (lj.h).  Returns the count, 0 if no
  * node is within the cutoff. */
 static int newton_select(newton_work *w, const sol_t *s)
 {
