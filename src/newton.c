@@ -23,7 +23,7 @@ struct newton_work {
     double *jac;      /* [(ns+1)^2] dense tangent */
     double *vec;      /* [8*(ns+1)] dense work vectors */
     int cap;          /* order jac can hold */
-    int i0;           /* idx is i0, i0+1, ...: G's block is a submatrix (-1: not) */
+    int i0;           /* idx is i0, i0+1, ... (newton_select): G's block is a submatrix */
     int win;          /* half-width of the interacting window, in nodes */
     float *luf;       /* [lucap^2] single-precision LU of an LJ tangent */
     float *zf;        /* [lucap] */
@@ -432,36 +432,24 @@ static void newton_jv(const newton_work *w, int n, int force, double ep,
     const surf_t *sf = w->sf;
     int i, k;
     double vb = force ? v[n] : 0.0, row = 0;
+    const double *a = sf->g + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
+    const double mone = -1.0, pone = 1.0;
+    const int inc = 1;
+    char tr = 'N';
     for (i = 0; i < n; i++) out[i] = ep * v[i] - gfp[i] * vb;
-    if (w->i0 >= 0) {                      /* out -= G_SS (fp .* v) by dgemv */
-        const double *a = sf->g + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
-        const double mone = -1.0, pone = 1.0;
-        const int inc = 1;
-        char tr = 'N';
-        for (k = 0; k < n; k++) {
-            t[k] = fp[k] * v[k];
-            row -= t[k];
-        }
-        if (w->fmv) {             /* half the bytes (see newton_lj_surface) */
-            const float fone = 1.0f, fzero = 0.0f;
-            const float *af = sf->gf + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
-            float *tf = w->tf, *of = w->tf + n;
-            for (k = 0; k < n; k++) tf[k] = (float)t[k];
-            sgemv_(&tr, &n, &n, &fone, af, &sf->ns, tf, &inc, &fzero, of, &inc);
-            for (i = 0; i < n; i++) out[i] -= (double)of[i];
-        } else
-            dgemv_(&tr, &n, &n, &mone, a, &sf->ns, t, &inc, &pone, out, &inc);
-        if (force) out[n] = row - fpsum * vb;
-        return;
+    for (k = 0; k < n; k++) {              /* out -= G_SS (fp .* v) */
+        t[k] = fp[k] * v[k];
+        row -= t[k];
     }
-    for (k = 0; k < n; k++) {
-        const double *ck = sf->col[w->idx[k]];
-        double tk = fp[k] * v[k];
-        t[k] = tk;
-        row -= tk;
-        if (tk != 0)
-            for (i = 0; i < n; i++) out[i] -= ck[w->idx[i]] * tk;
-    }
+    if (w->fmv) {                 /* half the bytes (see newton_lj_surface) */
+        const float fone = 1.0f, fzero = 0.0f;
+        const float *af = sf->gf + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
+        float *tf = w->tf, *of = w->tf + n;
+        for (k = 0; k < n; k++) tf[k] = (float)t[k];
+        sgemv_(&tr, &n, &n, &fone, af, &sf->ns, tf, &inc, &fzero, of, &inc);
+        for (i = 0; i < n; i++) out[i] -= (double)of[i];
+    } else
+        dgemv_(&tr, &n, &n, &mone, a, &sf->ns, t, &inc, &pone, out, &inc);
     if (force) out[n] = row - fpsum * vb;
 }
 
@@ -593,7 +581,7 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
             return NEWTON_NOCONTACT;
         }
         nn = n + (force_ctl ? 1 : 0);
-        w->i0 = n > 0 && w->idx[n - 1] - w->idx[0] == n - 1 ? w->idx[0] : -1;
+        w->i0 = n > 0 ? w->idx[0] : 0;
         if (newton_reserve_lu(w, nn > 0 ? nn : 1) || surf_need(sf, w->idx, n)) {
             free(uprev);
             return NEWTON_NOMEM;
@@ -601,7 +589,7 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
         /* inexact solves (to ETA) apply G in GMRES in single precision:
          * the product is accurate to about 1e-7, far inside ETA, at half
          * the bytes; the residual, hence the answer, stays double */
-        w->fmv = w->i0 >= 0 && eta > etat;
+        w->fmv = eta > etat;
         for (it = 1; it <= d->maxit && n > 0; it++) {
             double fsum = 0, fpsum = 0, a, du = 0, umax = 0;
             for (k = 0; k < n; k++) {
@@ -614,23 +602,15 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
                 fsum += s->trib[ik] * p;
                 fpsum += fp[k];
             }
-            /* residual e u + h - prox uprev - G f, column by column of G */
-            memset(gfv, 0, (size_t)n * sizeof(double));
-            memset(gfpv, 0, (size_t)n * sizeof(double));
-            if (w->i0 >= 0) {
+            /* residual e u + h - prox uprev - G f on the window's block of G */
+            {
                 const double *ga = sf->g + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
                 const double pone = 1.0, zero = 0.0;
                 dgemv_(&tr, &n, &n, &pone, ga, &sf->ns, f, &one, &zero, gfv, &one);
                 if (force_ctl)     /* G fp only borders the force row */
                     dgemv_(&tr, &n, &n, &pone, ga, &sf->ns, fp, &one, &zero, gfpv, &one);
-            } else
-            for (k = 0; k < n; k++) {
-                const double *ck = sf->col[w->idx[k]];
-                for (i = 0; i < n; i++) {
-                    double gik = ck[w->idx[i]];
-                    gfv[i] += gik * f[k];
-                    gfpv[i] += gik * fp[k];
-                }
+                else
+                    memset(gfpv, 0, (size_t)n * sizeof(double));
             }
             for (i = 0; i < n; i++) {
                 int ii = w->idx[i];
@@ -723,17 +703,12 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
             f[k] = -s->trib[ik] * lj_p(m->dgamma, 1.0 + newton_profile(m, s, ik) -
                                        s->delta - s->uy[ik], m->cutoff, NULL);
         }
-        /* G(:, idx) f on every node, column by column (contiguous), into dgap */
-        if (w->i0 >= 0 && n > 0) {
+        /* G(:, idx) f on every node (the window's columns are contiguous) */
+        if (n > 0) {
             const double pone = 1.0, zero = 0.0;
             dgemv_(&tr, &ns, &n, &pone, sf->col[w->i0], &ns, f, &one, &zero, dgap, &one);
-        } else {
+        } else
             memset(dgap, 0, (size_t)ns * sizeof(double));
-            for (k = 0; k < n; k++) {
-                const double *ck = sf->col[w->idx[k]];
-                for (i = 0; i < ns; i++) dgap[i] += ck[i] * f[k];
-            }
-        }
         for (i = 0; i < ns; i++)
             s->uy[i] = (dgap[i] - (h ? h[i] : 0.0) + prox * uprev[i]) / (e + prox);
         /* the forces stay those of the solved set: the history needs them */

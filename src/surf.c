@@ -155,6 +155,8 @@ static int surf_prop(surf_t *s)
         double *g = s->col[b], *sw;
         for (c = 0; c < m; c++) v[(size_t)b + (size_t)c * NS] = c == sl ? 1.0 : 0.0;
         if (b < ns - 1 && J < nb - 1) {
+            /* T_J again, as on the way down: m^3 flops, against ns m^2 a
+             * block for the dgemm, rather than ns m^2 doubles to keep them */
             band_ublock(u, J * m, m, J * m, m, uii);
             band_ublock(u, J * m, m, (J + 1) * m, m, t);
             dtrsm_("L", "U", "N", "N", &m, &m, &mone, uii, &m, t, &m);
