@@ -18,7 +18,7 @@ enum deck_sweepmode { DECK_LIST = 0, DECK_LOG = 1, DECK_LIN = 2 };
 enum deck_velprof { DECK_STEP = 0, DECK_SINE = 1 };
 
 typedef struct {
-    char name[11];             /* field name as in interface.md, e.g. "V_HAT" */
+    char name[11];             /* field name as in doc/deck.md, e.g. "V_HAT" */
     int mode;                  /* enum deck_sweepmode */
     int n;                     /* values (LIST) or count (LOG/LIN) */
     double v[DECK_MAXLIST];    /* LIST values; LOG/LIN: v[0]=start, v[1]=end */
@@ -46,7 +46,7 @@ typedef struct {
 
     /* APPROACH  DMAX/EPS  DMIN/EPS  V_HAT  DSTEP/EPS */
     int approach;              /* card present */
-    double dmax, dmin;         /* dmax required; dmin default -2; dmin < dmax */
+    double dmax, dmin;         /* dmax required; dmin default -10; dmin < dmax */
     double v_app;              /* > 0; default 1 */
     double dstep;              /* > 0 approach increment; 0 = auto */
 
@@ -68,7 +68,7 @@ typedef struct {
     /* MESH  H/EPS  WIDTH/EPS  DEPTH/EPS  GROWTH  FINE/EPS  BBAR */
     double h;                  /* fine element size; 0 = auto */
     double width, depth;       /* 0 = auto */
-    double growth;             /* geometric ratio outside the fine zone; default 1.15 */
+    double growth;             /* geometric ratio outside the fine zone; default 1.3 */
     double fine;               /* half-width of the fine zone; 0 = auto */
     int bbar;                  /* 1 (default) B-bar, 0 plain 2x2 Gauss */
 
@@ -114,6 +114,13 @@ int deck_read_mem(const char *name, const char *buf, size_t len, deck_t *d,
 
 /* Write d as a deck with every default filled in; it reads back to d. */
 void deck_echo(const deck_t *d, FILE *out);
+
+/* The one word of list[n] that w is probably a misspelling of -- one that
+ * w abbreviates (w of 3+ characters), or within 1 edit or swap of a word
+ * of up to 4 characters, 2 of a longer one -- or NULL when there is none
+ * or several.  Case matters.  The deck reader's "did you mean", and the
+ * command line's. */
+const char *deck_suggest(const char *w, const char *const *list, int n);
 
 /* Number of tasks of the sweep (1 without SWEEP). */
 long deck_ntasks(const deck_t *d);

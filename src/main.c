@@ -1,4 +1,4 @@
-/* main.c -- recip's command line (interface.md, doc/recip.1). */
+/* main.c -- recip's command line (doc/interface.md, doc/recip.1). */
 #include "deck.h"
 #include "out.h"
 #include "run.h"

@@ -29,7 +29,7 @@ double model_halfwidth(double f, double r, double estar, double dgamma)
 
 /* Default fine element size: a fraction of the contact without adhesion;
  * with adhesion also at most eps/3 and half of the cohesive zone
- * 0.37 mu_T^(-3/2) sqrt(R eps) (formulation.md sec. 5): the measured need
+ * 0.37 mu_T^(-3/2) sqrt(R eps) (doc/theory.md sec. 3): the measured need
  * for 0.2% in pull-off and contact length from mu_T = 1 to 6.08 (eps/2
  * lattice-traps the retraction at mu_T = 2), and 1% in W_hat on the
  * Fig. 5a scene (doc/verification.md, performance.md). */
@@ -55,7 +55,7 @@ static void model_setup(model_t *m, const deck_t *d)
     m->r = d->r;
     m->adhesion = d->adhesion;
     if (m->adhesion) {
-        m->dgamma = pow(d->mu_t, 1.5) / sqrt(d->r);   /* formulation.md sec. 2 */
+        m->dgamma = pow(d->mu_t, 1.5) / sqrt(d->r);   /* doc/theory.md sec. 1 */
         m->sigma_max = 16 * m->dgamma / (9 * sqrt(3.0));
         m->cutoff = d->cutoff > 0 ? d->cutoff : 10.0;
         reach = sqrt(2 * m->r * m->cutoff);

@@ -6,7 +6,7 @@
 
 #include "deck.h"
 
-/* Exit statuses of the contract (interface.md). */
+/* Exit statuses of the contract (doc/interface.md). */
 enum { RUN_OK = 0, RUN_BADDECK = 2, RUN_NUMFAIL = 3, RUN_INTERRUPTED = 4 };
 
 /* Scene-level checks beyond the deck reader's (what this build can run);

@@ -9,7 +9,7 @@
 #include <string.h>
 #include <time.h>
 
-/* The summary keys of the contract (interface.md), in sweep.dat's order. */
+/* The summary keys of the contract (doc/interface.md), in sweep.dat's order. */
 #define NKEY 10
 static const char *const sweep_keys[NKEY] = {
     "Fn_hat", "delta_eps", "L_eps", "pmax_E0s", "pulloff_Fn_hat",

@@ -5,9 +5,9 @@
 # nu = 0.49) is relaxed and at V_hat -> infinity it is glassy; in both
 # limits the sliding contact must be the static elastic contact of the same
 # load on a substrate of the relaxed modulus E0 or of the glassy modulus
-# Einf (formulation.md sec. 6: "holds in the rubbery and glassy limits of
-# sliding"), and the energy dissipated per cycle must vanish (the paper's
-# Fig. 6; formulation.md sec. 6, last item).
+# Einf (Hertz in both limits, doc/theory.md sec. 10), and the energy
+# dissipated per cycle must vanish (the paper's Fig. 6; doc/theory.md
+# sec. 10, elastic limits).
 #
 # References: static LOAD decks (no SLIDING) on an elastic substrate,
 # E0/EINF = 1, on the same mesh (MESH cards equal: H, WIDTH, DEPTH, FINE).

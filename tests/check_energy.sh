@@ -5,7 +5,7 @@
 # and the interface (LJ) energy return to their values, so the work done by
 # the indenter, W_hat = -(closed integral of F_t' dc)/(E0* R l0), must equal
 # the energy dissipated in the bulk, W_hat_bulk = integral over the cycle of
-# w^T K1 w / ((Einf - E0) tau) (formulation.md sec. 1 and 3).  The two are
+# w^T K1 w / ((Einf - E0) tau) (doc/theory.md sec. 1 and 6).  The two are
 # computed independently by recip (one from the tangential force on the
 # indenter, one from the Maxwell arms' history), so their agreement checks
 # the force F_t', the history update and the dissipation rate together.

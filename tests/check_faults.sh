@@ -1,6 +1,6 @@
 #!/bin/sh
 # check_faults.sh BIN -- numerical failures seen from outside.
-# Objective (interface.md: exit 3 "no convergence, no equilibrium: the
+# Objective (doc/interface.md: exit 3 "no convergence, no equilibrium: the
 # message says which, and where"; issue 7: "after the last cut, exit 3 with
 # the last converged state written as a checkpoint and a message naming the
 # step, position and residual"):

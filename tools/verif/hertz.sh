@@ -1,7 +1,7 @@
 #!/bin/sh
 # hertz.sh BIN -- verification study 1: Hertz line contact (no adhesion).
 # Run from the repo root:  sh tools/verif/hertz.sh bin/recip
-# Reference (formulation.md sec. 6): a = R sqrt(4 F_hat/pi) (half-width),
+# Reference (doc/theory.md sec. 10): a = R sqrt(4 F_hat/pi) (half-width),
 # p0 = E0* sqrt(F_hat/pi); R = 100 eps, nu = 0.49, F_hat = 0.012 (a = 12.36 eps).
 # Writes doc/data/hertz_mesh.dat, hertz_depth.dat, hertz_growth.dat and
 # doc/fig/hertz_mesh.png, hertz_depth.png.

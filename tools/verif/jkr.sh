@@ -5,7 +5,7 @@
 #     sh tools/verif/jkr.sh bin/recip          (all runs: about 40 min of CPU)
 #     sh tools/verif/jkr.sh bin/recip quick    (without mu_T = 6.08 at cutoff
 #                                               10: ~20 min)
-# References (formulation.md sec. 6): 2D JKR F = pi a^2/(4R) - sqrt(2 pi dgamma a),
+# References (doc/theory.md sec. 10): 2D JKR F = pi a^2/(4R) - sqrt(2 pi dgamma a),
 # pull-off F_hat_c = -1.7437 mu_T (eps/R).  The cutoff gc: the code's law is
 # LJ times a smooth step from 1 at 0.8 gc to 0 at gc (doc/theory.md sec. 2),
 # whose work of adhesion is w(gc) < dgamma; in the JKR limit the pull-off

@@ -1,6 +1,6 @@
 /* lj2d.c -- independent oracle for the adhesion studies: a rigid cylinder
  * with Lennard-Jones adhesion (Derjaguin approximation) on an elastic
- * HALF-SPACE in plane strain, units of formulation.md (eps = 1, E0* = 1).
+ * HALF-SPACE in plane strain, units of doc/theory.md sec. 1 (eps = 1, E0* = 1).
  * It shares no code with recip and discretizes differently: the pressure
  * is piecewise constant on cells of width h (collocation at the cell
  * centres), the surface displacement comes from the exact 2D half-space

@@ -1,7 +1,7 @@
 #!/bin/sh
 # md.sh BIN -- verification study 4: pull-off across mu_T = 0.1 .. 10
-# against the 2D Maugis-Dugdale model (Baney & Hui 1997; formulation.md
-# sec. 6, s0 = sigma_max, lambda = 1.026 mu_T) and against lj2d, an
+# against the 2D Maugis-Dugdale model (Baney & Hui 1997; doc/theory.md
+# sec. 10, s0 = sigma_max, lambda = 1.026 mu_T) and against lj2d, an
 # independent LJ solver on an elastic half-space (tools/verif/lj2d.c).
 # Run from the repo root:  sh tools/verif/md.sh bin/recip
 # First checks the MD equations in their limits (md2d limits), then runs

@@ -1,6 +1,6 @@
 /* md2d.c -- oracle for the verification studies: the 2D (line-contact)
  * Maugis-Dugdale model (Baney & Hui 1997; Johnson & Greenwood 2008) in the
- * units of formulation.md (eps = 1, E0* = 1), plus the 2D JKR and rigid-LJ
+ * units of doc/theory.md sec. 1 (eps = 1, E0* = 1), plus the 2D JKR and rigid-LJ
  * references.  Dugdale stress s0 = sigma_max of the LJ law, range
  * h0 = w/s0 with w = dgamma:
  *   F(a) = pi a^2/(4R) - 2 s0 sqrt(c^2 - a^2)

@@ -1,5 +1,5 @@
 # rigid.awk -- oracle: pull-off of a RIGID cylinder with the LJ law of
-# formulation.md cut at the gap gc as recip does: times the smooth step
+# doc/theory.md sec. 2 cut at the gap gc as recip does: times the smooth step
 # S(g) = 1 - 3t^2 + 2t^3, t = (g - 0.8 gc)/(0.2 gc), between 0.8 gc and gc,
 # zero beyond (doc/theory.md sec. 2; sharp = 1: the plain drop at gc).
 # Centre gap s (eps): g(x) = s + x^2/(2R) = s (1 + t^2),

@@ -5,11 +5,11 @@
 # DSTEP 0.01, MESH 0.25: h = eps/4, the rest default) at mu_T = 0.05, 0.1,
 # 0.2 with the cutoff 30 eps, and at mu_T = 0.1 with the cutoff 3 .. 30.
 # References:
-#  - the rigid cylinder, F_hat = -2.4661 mu_T^1.5 (eps/R) (formulation.md
-#    sec. 6), and the same with the code's tapered cutoff (tools/verif/rigid.awk);
+#  - the rigid cylinder, F_hat = -2.4661 mu_T^1.5 (eps/R) (doc/theory.md
+#    sec. 10), and the same with the code's tapered cutoff (tools/verif/rigid.awk);
 #  - lj2d (tools/verif/lj2d.c): the same law on an elastic half-space, same
 #    cutoff, an independent discretization, h = eps/4 (the elastic correction);
-#  - md2d: the 2D Maugis-Dugdale value (formulation.md sec. 6).
+#  - md2d: the 2D Maugis-Dugdale value (doc/theory.md sec. 10).
 # The DSTEP of 0.01 bounds the sampling error of the peak of F(delta) to
 # about 2e-4 (rigid F'' / F = -17.5 per eps^2).
 # Writes doc/data/rigid_pulloff.dat, rigid_cutoff.dat, doc/fig/rigid.png.
