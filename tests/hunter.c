@@ -1,8 +1,8 @@
 /* hunter.c -- independent oracle for steady frictionless sliding of a rigid
  * parabolic cylinder over a viscoelastic half-space (Hunter 1961, J. Appl.
- * Mech. 28, 611; formulation.md sec. 6).  Standalone C99: no recip code.
+ * Mech. 28, 611; doc/theory.md, steady sliding).  Standalone C99: no recip code.
  *
- * Units of formulation.md: eps = 1, tau = 1, E0* = 1.  Standard linear
+ * Units of doc/theory.md: eps = 1, tau = 1, E0* = 1.  Standard linear
  * solid with constant nu: J0 = 1/E0* = 1, Jinf = 1/Einf* = E0/Einf,
  * retardation time T = tau Einf/E0, relaxation length lam = V T.  In the
  * indenter's frame (motion towards +x) the downward surface deflection is
@@ -27,7 +27,9 @@
  * panels next to the collocation point and 8-point Gauss-Legendre for the
  * others (the kernel is analytic there); collocation at the N+1 nodes plus
  * int p = F gives p_0..p_N and delta for given edges.  The edges are found
- * by Newton (finite-difference Jacobian) on p_0(b1,b2) = p_N(b1,b2) = 0.
+ * by a damped Newton (finite-difference Jacobian, backtracking on |r|) on
+ * p_0(b1,b2) = p_N(b1,b2) = 0, to 1e-9 L; a speed where it fails from the
+ * last speed's edges is reached by continuation in log V.
  *
  * Outputs: the edges b1, b2 (from the indenter's axis), the contact length
  * L = b2 - b1, the friction coefficient mu = int p x dx / (R F) (the code's
@@ -132,6 +134,8 @@ typedef struct {
     double jinf, j0, lam, r, f;   /* lam = 0: relaxed, lam = inf: glassy */
     int n;
     double *x, *a, *rhs, *p;      /* nodes, matrix, right side, solution */
+    double *t;                    /* the grid on [-1, 1]: x = c + a t */
+    unsigned char *exact;         /* per panel: viscous part in closed form */
     int *ipiv;
     double delta;
 } hunter_t;
@@ -151,15 +155,32 @@ static double kern(const hunter_t *h, double d)
     return k - (h->j0 - h->jinf) * Phi(d / h->lam);
 }
 
-/* int over [ta, tb] of the two hat functions against k(x - t):
- * *ia for the one that is 1 at ta, *ib for the one that is 1 at tb. */
-static void panel(const hunter_t *h, double x, double ta, double tb,
-                  double *ia, double *ib)
+/* The quadrature rule of a panel must not change while Newton moves the
+ * edges: a switch between two rules that agree to 1e-8 makes the residual
+ * jump by that much, and Newton then bounces across the jump (whether it
+ * stops depended on the BLAS kernel's last bits).  So the near/far choice is
+ * made on the normalized grid t (scale-free: the grid is affine in the
+ * edges), and the closed-form/Gauss choice of the viscous part is frozen in
+ * h->exact by hunter_rules for a whole edge iteration. */
+
+/* h->exact[j] for the half-width a */
+static void hunter_rules(hunter_t *h, double a)
 {
+    int j;
+    for (j = 0; j < h->n; j++)
+        h->exact[j] = (unsigned char)(h->lam < 1e3 * a * (h->t[j + 1] - h->t[j]));
+}
+
+/* int over panel j of the two hat functions against k(x_i - t):
+ * *ia for the one that is 1 at x_j, *ib for the one that is 1 at x_j+1. */
+static void panel(const hunter_t *h, int i, int j, double *ia, double *ib)
+{
+    double x = h->x[i], ta = h->x[j], tb = h->x[j + 1];
     double len = tb - ta, da = x - ta, db = x - tb, sa = 0, sb = 0;
-    double dmin = fmin(fabs(da), fabs(db));
+    double tl = h->t[j + 1] - h->t[j];
+    double tmin = fmin(fabs(h->t[i] - h->t[j]), fabs(h->t[i] - h->t[j + 1]));
     int g;
-    if (dmin >= 2 * len) {           /* analytic kernel on the panel */
+    if (tmin >= 2 * tl) {            /* analytic kernel on the panel */
         for (g = 0; g < 8; g++) {
             double k = kern(h, x - (ta + GX[g] * len)) * GW[g] * len;
             sa += (1 - GX[g]) * k;
@@ -179,7 +200,7 @@ static void panel(const hunter_t *h, double x, double ta, double tb,
     }
     if (h->lam > 0 && !isinf(h->lam)) {
         double c = -(h->j0 - h->jinf), lam = h->lam;
-        if (lam < 1e3 * len) {       /* closed form, cancellation <= 1e-10 */
+        if (h->exact[j]) {           /* closed form, cancellation <= 1e-10 */
             double qa = da / lam, qb = db / lam;
             double i0 = c * lam * (P1(qa) - P1(qb));
             double i1 = c * lam * lam * (P2(qa) - P2(qb));
@@ -206,7 +227,7 @@ static int hunter_solve(hunter_t *h, double b1, double b2)
 {
     int n = h->n, m = n + 2, i, j, one = 1, info;
     double c = 0.5 * (b1 + b2), a = 0.5 * (b2 - b1);
-    for (j = 0; j <= n; j++) h->x[j] = c - a * cos(PI * j / n);
+    for (j = 0; j <= n; j++) h->x[j] = c + a * h->t[j];
     h->x[0] = b1;
     h->x[n] = b2;
     memset(h->a, 0, (size_t)m * (size_t)m * sizeof(double));
@@ -214,7 +235,7 @@ static int hunter_solve(hunter_t *h, double b1, double b2)
         double xi = h->x[i];
         for (j = 0; j < n; j++) {
             double ia, ib;
-            panel(h, xi, h->x[j], h->x[j + 1], &ia, &ib);
+            panel(h, i, j, &ia, &ib);
             h->a[IX(i, j, m)] += -2 / PI * ia;
             h->a[IX(i, j + 1, m)] += -2 / PI * ib;
         }
@@ -234,33 +255,148 @@ static int hunter_solve(hunter_t *h, double b1, double b2)
     return 0;
 }
 
-/* Newton on the edges: p_0 = p_N = 0.  b[2] in/out; returns iterations
- * or -1 on failure. */
-static int hunter_edges(hunter_t *h, double *b)
+/* Newton on the edges: p_0 = p_N = 0, with the rules frozen (see
+ * hunter_rules) and a backtracking line search on |r|.  Converged when a
+ * full Newton step is below TOL_B L: the edges then move less than that.
+ * What double precision reaches here (N = 200, measured under the Haswell,
+ * Sandybridge, Prescott and Zen kernels): the edges agree to ~1e-12 L from
+ * kernel to kernel and the residual stalls at ~1e-12 of the mean pressure,
+ * so TOL_B = 1e-9 sits well above that floor and far below any use of the
+ * edges (the recip comparisons allow 0.1 eps, i.e. 1e-2 L).  A step that no
+ * halving makes decrease |r| ends the iteration: converged if the last full
+ * step was below TOL_B * 1e2 (the floor was hit just above the tolerance),
+ * otherwise failed. */
+#define TOL_B 1e-9
+#define MAXIT 60
+
+/* residual at the edges b: r = (p_0, p_N); 0 or -1 */
+static int hunter_resid(hunter_t *h, const double *b, double *r)
 {
-    int it, k, n = h->n;
-    double r[2], jac[2][2], step = 0;
-    for (it = 0; it < 60; it++) {
-        double len = b[1] - b[0], db = 1e-7 * len, det, d0, d1, sc;
-        if (hunter_solve(h, b[0], b[1])) return -1;
-        r[0] = h->p[0];
-        r[1] = h->p[n];
-        if (it > 0 && fabs(step) < 1e-12 * len) return it;
+    if (hunter_solve(h, b[0], b[1])) return -1;
+    r[0] = h->p[0];
+    r[1] = h->p[h->n];
+    return 0;
+}
+
+/* one frozen-rule Newton from b[2] (in/out); iterations or -1 */
+static int hunter_newton(hunter_t *h, double *b)
+{
+    int it, k;
+    double r[2], jac[2][2];
+    if (hunter_resid(h, b, r)) return -1;
+    for (it = 1; it <= MAXIT; it++) {
+        double len = b[1] - b[0], db = 1e-7 * len, det, d[2], sc, t, nr, stepmax;
+        nr = fmax(fabs(r[0]), fabs(r[1]));
         for (k = 0; k < 2; k++) {
-            double bb[2] = {b[0], b[1]};
+            double bb[2] = {b[0], b[1]}, rr[2];
             bb[k] += db;
-            if (hunter_solve(h, bb[0], bb[1])) return -1;
-            jac[0][k] = (h->p[0] - r[0]) / db;
-            jac[1][k] = (h->p[n] - r[1]) / db;
+            if (hunter_resid(h, bb, rr)) return -1;
+            jac[0][k] = (rr[0] - r[0]) / db;
+            jac[1][k] = (rr[1] - r[1]) / db;
         }
         det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
-        if (det == 0) return -1;
-        d0 = -(jac[1][1] * r[0] - jac[0][1] * r[1]) / det;
-        d1 = -(-jac[1][0] * r[0] + jac[0][0] * r[1]) / det;
-        sc = fmax(fabs(d0), fabs(d1)) > 0.2 * len ? 0.2 * len / fmax(fabs(d0), fabs(d1)) : 1;
-        b[0] += sc * d0;
-        b[1] += sc * d1;
-        step = sc * fmax(fabs(d0), fabs(d1));
+        if (det == 0 || !isfinite(det)) return -1;
+        d[0] = -(jac[1][1] * r[0] - jac[0][1] * r[1]) / det;
+        d[1] = -(-jac[1][0] * r[0] + jac[0][0] * r[1]) / det;
+        stepmax = fmax(fabs(d[0]), fabs(d[1]));
+        if (stepmax < TOL_B * len) {
+            b[0] += d[0];
+            b[1] += d[1];
+            return hunter_resid(h, b, r) ? -1 : it;
+        }
+        sc = stepmax > 0.2 * len ? 0.2 * len / stepmax : 1;   /* keep L > 0 */
+        for (t = sc; ; t *= 0.5) {
+            double bt[2] = {b[0] + t * d[0], b[1] + t * d[1]}, rt[2];
+            if (bt[1] > bt[0] && !hunter_resid(h, bt, rt) &&
+                fmax(fabs(rt[0]), fabs(rt[1])) < (1 - 1e-4 * t) * nr) {
+                b[0] = bt[0];
+                b[1] = bt[1];
+                r[0] = rt[0];
+                r[1] = rt[1];
+                break;
+            }
+            if (t < 1e-3 * sc) {     /* no descent: the noise floor, or lost */
+                if (stepmax < 1e2 * TOL_B * len) return hunter_resid(h, b, r) ? -1 : it;
+                return -1;
+            }
+        }
+    }
+    return -1;
+}
+
+/* the edges for h->lam from the guess b[2] (in/out); iterations or -1.
+ * The rules are set from the guess, then once more from the answer: the
+ * result does not depend on where the iteration started. */
+static int hunter_edges(hunter_t *h, double *b)
+{
+    int its, more;
+    hunter_rules(h, 0.5 * (b[1] - b[0]));
+    its = hunter_newton(h, b);
+    if (its < 0) return -1;
+    hunter_rules(h, 0.5 * (b[1] - b[0]));
+    more = hunter_newton(h, b);
+    return more < 0 ? -1 : its + more;
+}
+
+/* the first guess at lam: Hertz with a compliance between J0 and Jinf,
+ * shifted forward by the slow-sliding shift (bounded) */
+static void hunter_guess(const hunter_t *h, double e0einf, double *b)
+{
+    double a0 = sqrt(4 * h->r * h->f / PI), jeff;
+    jeff = h->jinf + (h->j0 - h->jinf) / (1 + h->lam / a0);
+    a0 = sqrt(4 * h->r * h->f * jeff / PI);
+    b[0] = -a0 + fmin((1 - e0einf) * h->lam, 0.3 * a0);
+    b[1] = a0 + fmin((1 - e0einf) * h->lam, 0.3 * a0);
+}
+
+/* lam for V_hat */
+static double hunter_lam(double v, double e0einf)
+{
+    return isinf(v) ? INFINITY : v / e0einf;   /* V T, T = tau Einf/E0 */
+}
+
+/* The edges at speed v.  From b (the last speed's answer, or the guess
+ * when have == 0); if Newton fails there, continuation in log V from the
+ * last converged speed vfrom (or from V_hat = 1e-3, where the guess is
+ * nearly the relaxed Hertz solution), halving the log step on failure.
+ * Iterations (all of them) or -1. */
+static int hunter_at(hunter_t *h, double e0einf, double v, double *b, int have, double vfrom)
+{
+    double b0[2], bc[2], vc, lv, dl;
+    int its, tot = 0, k;
+    h->lam = hunter_lam(v, e0einf);
+    if (!have) hunter_guess(h, e0einf, b);
+    b0[0] = b[0];
+    b0[1] = b[1];
+    its = hunter_edges(h, b);
+    if (its >= 0 || isinf(v) || v <= 0) return its;
+    if (!have || !(vfrom > 0) || isinf(vfrom)) {
+        vfrom = 1e-3;
+        h->lam = hunter_lam(vfrom, e0einf);
+        hunter_guess(h, e0einf, b0);
+        if ((its = hunter_edges(h, b0)) < 0) return -1;
+        tot += its;
+    }
+    vc = vfrom;
+    bc[0] = b0[0];
+    bc[1] = b0[1];
+    lv = log(v);
+    dl = lv - log(vc);
+    for (k = 0; k < 200 && fabs(dl) > 1e-6; k++) {
+        double vn = fabs(lv - log(vc)) <= fabs(dl) ? v : vc * exp(dl), bn[2] = {bc[0], bc[1]};
+        h->lam = hunter_lam(vn, e0einf);
+        its = hunter_edges(h, bn);
+        if (its < 0) { dl *= 0.5; continue; }
+        tot += its;
+        vc = vn;
+        bc[0] = bn[0];
+        bc[1] = bn[1];
+        if (vc == v) {
+            b[0] = bc[0];
+            b[1] = bc[1];
+            return tot;
+        }
+        dl = copysign(fmin(2 * fabs(dl), fabs(lv - log(vc))), lv - log(vc));
     }
     return -1;
 }
@@ -347,7 +483,7 @@ int main(int argc, char **argv)
     hunter_t h;
     int n = 400, ai = 1, k, m;
     const char *prof = NULL;
-    double e0einf, b[2] = {0, 0}, a0;
+    double e0einf, b[2] = {0, 0}, vprev = 0;
     memset(&h, 0, sizeof h);
     if (argc > 1 && !strcmp(argv[1], "-t")) return selftest();
     while (ai < argc && argv[ai][0] == '-' && argv[ai][1] && !strchr("0123456789.", argv[ai][1])) {
@@ -377,25 +513,20 @@ int main(int argc, char **argv)
     h.rhs = malloc((size_t)m * sizeof(double));
     h.ipiv = malloc((size_t)m * sizeof(int));
     h.a = malloc((size_t)m * (size_t)m * sizeof(double));
-    if (!h.x || !h.p || !h.rhs || !h.ipiv || !h.a) { fprintf(stderr, "hunter: out of memory\n"); return 1; }
+    h.t = malloc((size_t)(n + 1) * sizeof(double));
+    h.exact = malloc((size_t)n);
+    if (!h.x || !h.p || !h.rhs || !h.ipiv || !h.a || !h.t || !h.exact) { fprintf(stderr, "hunter: out of memory\n"); return 1; }
+    for (k = 0; k <= n; k++) h.t[k] = -cos(PI * k / n);
+    h.t[0] = -1;
+    h.t[n] = 1;
     printf("# hunter: E0/Einf %g R/eps %g F_hat %g, N = %d panels\n", e0einf, h.r, h.f / h.r, n);
     printf("# V_hat lam/eps b1/eps b2/eps L/eps mu xc/eps pmax/E0* x_pmax/eps delta/eps its\n");
     for (k = ai + 3; k < argc; k++) {
         double v = num(argv[k], "V_HAT"), mu = 0, pm = 0, xpm = 0;
         int its, j;
-        h.lam = isinf(v) ? INFINITY : v / e0einf;   /* V T, T = tau Einf/E0 */
-        if (k == ai + 3) {
-            /* first guess: Hertz with a compliance between J0 and Jinf,
-             * shifted forward by the slow-sliding shift (bounded) */
-            double jeff;
-            a0 = sqrt(4 * h.r * h.f / PI);
-            jeff = h.jinf + (h.j0 - h.jinf) / (1 + h.lam / a0);
-            a0 = sqrt(4 * h.r * h.f * jeff / PI);
-            b[0] = -a0 + fmin((1 - e0einf) * h.lam, 0.3 * a0);
-            b[1] = a0 + fmin((1 - e0einf) * h.lam, 0.3 * a0);
-        }
-        its = hunter_edges(&h, b);
+        its = hunter_at(&h, e0einf, v, b, k > ai + 3, vprev);
         if (its < 0) { fprintf(stderr, "hunter: no convergence at V_hat = %g\n", v); return 1; }
+        vprev = v;
         hunter_solve(&h, b[0], b[1]);
         for (j = 0; j < n; j++) {
             double ta = h.x[j], len = h.x[j + 1] - ta;
