@@ -34,7 +34,7 @@ CFLAGS   := $(STD) $(WARN) $(OPT) -DRECIP_VERSION='"$(VERSION)"'
 LDFLAGS  := $(OPT)
 
 # Debian packages the build and the tests need (installed by `make deps`).
-DEBS     := libopenblas-dev liblapack-dev libcmocka-dev numdiff gnuplot-nox
+DEBS     := libopenblas-dev liblapack-dev libcmocka-dev numdiff gnuplot-nox valgrind
 SUDO     := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 SRC      := $(filter-out src/main.c,$(wildcard src/*.c))
@@ -42,7 +42,7 @@ OBJ      := $(SRC:src/%.c=$(BUILD)/%.o)
 TESTSRC  := $(wildcard tests/test_*.c)
 TESTBIN  := $(TESTSRC:tests/%.c=$(BUILD)/%)
 
-.PHONY: all deps run test unit regress bench figures clean install sweep slurm fuzz FORCE
+.PHONY: all deps run test test-kernels unit regress bench figures clean install sweep slurm fuzz FORCE
 .DEFAULT_GOAL := all
 
 all: deps $(BIN)
@@ -86,6 +86,12 @@ run: all
 test: all $(TESTBIN)
 	@$(TESTENV) tests/run.sh $(BUILD) $(BIN)
 
+# The numerical checks again under other OpenBLAS kernels (Haswell, Prescott,
+# SkylakeX where the CPU has AVX-512): results must not hang on BLAS's last
+# bits (tests/kernels.sh; RECIP_KERNELS="..." to choose).
+test-kernels: all $(TESTBIN)
+	@$(TESTENV) tests/kernels.sh $(BUILD) $(BIN)
+
 # The deck reader under libFuzzer (tests/fuzz_deck.c; tools/fuzz.sh SECONDS
 # runs it): clang with its fuzzer runtime (Debian: clang libclang-rt-14-dev).
 FUZZCC   ?= clang
@@ -110,8 +116,11 @@ sweep: all
 # The paper's figures (doc/figures.md): tools/figures/figures.sh runs each
 # input/fig*.deck sweep that is not complete and up to date into output/figN/
 # (2 tasks at a time; JOBS=N to change), then draws output/figures/figN.png.
+# (the sub-make is passed as $(SUBMAKE): a recipe line naming MAKE itself
+# would run even under `make -n`)
+SUBMAKE   = $(MAKE)
 figures: all
-	@MAKE="$(MAKE)" sh tools/figures/figures.sh
+	@MAKE="$(SUBMAKE)" sh tools/figures/figures.sh
 
 slurm: all
 	@test -n "$(DECK)" || { echo "usage: make slurm DECK=file.deck [OUT=dir]" >&2; exit 2; }

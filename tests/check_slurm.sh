@@ -7,23 +7,28 @@
 # within 120 s with a sweep.dat equal (numdiff, # lines aside) to a serial
 # run's, every task's status 0, and the collect job's log silent.
 #
-# Needs root and the Debian packages slurm-wlm and munge; without them it
-# prints "skip: ..." and exits 0 (as it does when a daemon cannot start in
-# this sandbox).  It stops the daemons it started, by their pids.
+# Needs root and the Debian packages slurm-wlm and munge; without them, or
+# when a daemon cannot start here, it prints "SKIP why" and exits 77
+# (tests/run.sh counts it as skipped).  Under CI (CI=true), where .ci/run
+# installs both, any of these is a failure: SLURM support must not break
+# unseen.  It stops the daemons it started, by their pids.
 # Run from the repository root: sh tests/check_slurm.sh bin/recip.
 bin=${1:-bin/recip}
+# skip WHY: this check cannot run here (a failure under CI, see above)
+skip() {
+    if [ "${CI:-}" = true ]; then echo "FAIL CI=true and $*"; exit 1; fi
+    echo "SKIP $*"; exit 77
+}
 case $bin in /*) ;; */*) bin=$(pwd)/$bin ;; esac
 sbatch_script=$(pwd)/tools/recip.sbatch
 
 for p in slurmctld slurmd munged sbatch scontrol; do
     if ! command -v "$p" >/dev/null 2>&1 && [ ! -x "/usr/sbin/$p" ]; then
-        echo "skip: slurm not installed (no $p; apt-get install slurm-wlm munge)"
-        exit 0
+        skip "slurm not installed (no $p; apt-get install slurm-wlm munge)"
     fi
 done
 if [ "$(id -u)" != 0 ]; then
-    echo "skip: starting a SLURM cluster needs root (SlurmUser=root)"
-    exit 0
+    skip "starting a SLURM cluster needs root (SlurmUser=root)"
 fi
 [ -f "$sbatch_script" ] || { echo "FAIL no tools/recip.sbatch (run from the repository root)"; exit 1; }
 PATH=$PATH:/usr/sbin
@@ -49,7 +54,6 @@ trap 'exit 1' INT TERM HUP
 bad=0
 ok() { echo "ok   $*"; }
 fail() { echo "FAIL $*"; bad=1; }
-skip() { echo "skip: $*"; exit 0; }
 logtail() { [ -f "$1" ] && tail -n 5 "$1" | sed 's/^/    /'; }
 
 # --- munged, with its own key and socket

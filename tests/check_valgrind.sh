@@ -7,15 +7,16 @@
 # a short adhesive APPROACH (7 steps each way), a short adhesive SLIDING run
 # (MESH 0.5, stroke 5 eps, one cycle) and a malformed deck (exit 2).
 # Suppressions: tests/valgrind.supp, library frames only (it says why).
-# Skips (exit 0, with a message) without valgrind, or when BIN is built with
-# AddressSanitizer (make test SANITIZE=1: ASan and valgrind do not mix).
+# Skips (exit 77, with the reason) when BIN is built with AddressSanitizer
+# (make test SANITIZE=1: ASan and valgrind do not mix), and without
+# valgrind (`make deps` installs it; under CI=true its absence fails).
 # About 35 s of CPU (valgrind slows OpenBLAS's kernels down ~100x).
 . tests/lib.sh
 if ! command -v valgrind >/dev/null 2>&1; then
-    echo "skip: valgrind not installed (apt-get install valgrind)"; exit 0
+    need "valgrind not installed (apt-get install valgrind)"
 fi
 if ldd "$bin" 2>/dev/null | grep -q libasan || nm "$bin" 2>/dev/null | grep -q __asan_init; then
-    echo "skip: $bin is built with AddressSanitizer; memcheck needs the plain build (bin/recip)"; exit 0
+    skip "$bin is built with AddressSanitizer; memcheck needs the plain build (bin/recip)"
 fi
 supp=$(dirname "$0")/valgrind.supp
 vg() {   # vg NAME EXPECTED-STATUS: memcheck BIN on TMP/NAME.deck

@@ -4,6 +4,10 @@
 #   tmp               a private folder, removed on exit
 #   bad               0; fail sets it to 1 (the script exits $bad)
 #   ok MSG / fail MSG one result line
+#   skip WHY          this check cannot run here: "SKIP WHY", exit 77
+#                     (tests/run.sh counts it as skipped, never passed)
+#   need WHY          a prerequisite .ci/run provides: skip, but under CI
+#                     (CI=true) a failure, so that a broken setup is seen
 #   card NAME F...    a deck card: NAME in 10 columns, then 10 per field
 #   key DIR KEY       KEY's value in DIR/summary.dat (nan if missing)
 #   one NAME          run $tmp/NAME.deck into $tmp/NAME: stderr in
@@ -17,6 +21,8 @@ trap 'rm -rf "$tmp"' EXIT
 bad=0
 ok() { echo "ok   $*"; }
 fail() { echo "FAIL $*"; bad=1; }
+skip() { echo "SKIP $*"; exit 77; }
+need() { [ "${CI:-}" = true ] && { echo "FAIL CI=true and $*"; exit 1; }; skip "$*"; }
 card() { printf '%-10s' "$1"; shift; for _cf in "$@"; do printf '%10s' "$_cf"; done; printf '\n'; }
 key() { awk -v k="$2" '$1 == k { v = $2 } END { print (v == "" ? "nan" : v) }' "$1/summary.dat" 2>/dev/null; }
 one() { "$bin" -q -o "$tmp/$1" "$tmp/$1.deck" 2>"$tmp/$1.err"; echo $? >"$tmp/$1.rc"; }

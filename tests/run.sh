@@ -2,10 +2,14 @@
 # run.sh BUILD [BIN] -- the whole test suite: unit tests, bad decks, analytic
 # checks, regression tables, run with the binary BIN (default bin/recip;
 # `make test SANITIZE=1` passes bin/recip-san).  Prints one line per part
-# and a closing "N passed, N failed"; exits non-zero on any failure.
+# (PASS, FAIL or SKIP with its reason) and a closing
+# "N passed, N failed, N skipped"; exits non-zero on any failure.
+# A part that exits 77 could not run (a missing tool, say): it is counted as
+# skipped, never as passed, and its log's last "SKIP" line gives the reason.
 # RECIP_QUICK=1 skips the slow checks named in $slow (each named as SKIP):
 # those that took 30 s or more under ASan (2 busy cores) when listed,
 # check_slurm (daemons, not memory) and check_valgrind (skips under ASan).
+# RECIP_PARTS="name ..." runs only the parts named (tests/kernels.sh).
 # Sanitizer reports written to BUILD/sanitizer.* (the Makefile's log_path
 # under SANITIZE=1) fail the suite even where a check ignored the crash.
 build=${1:-build/opt}
@@ -14,12 +18,26 @@ slow="check_claims check_elastic check_extremes check_hunter check_loadpath chec
 rm -f "$build"/sanitizer.*
 pass=0
 fail=0
+skip=0
 failed=""
-part() {   # part NAME CMD...: run a part, log into build/test-NAME.log
+skipped=""
+wanted() {  # wanted NAME: in RECIP_PARTS, or no RECIP_PARTS
+    [ -z "${RECIP_PARTS:-}" ] && return 0
+    case " $RECIP_PARTS " in *" $1 "*) return 0 ;; esac
+    return 1
+}
+part() {   # part NAME CMD...: run a part, log into BUILD/test-NAME.log
     name=$1; shift
+    wanted "$name" || return 0
     log="$build/test-$name.log"
-    if "$@" >"$log" 2>&1; then
+    "$@" >"$log" 2>&1
+    rc=$?
+    if [ "$rc" -eq 0 ]; then
         pass=$((pass + 1)); echo "PASS $name"
+    elif [ "$rc" -eq 77 ]; then
+        skip=$((skip + 1)); skipped="$skipped $name"
+        why=$(grep '^SKIP' "$log" | tail -n 1 | sed 's/^SKIP *//')
+        echo "SKIP $name (${why:-no reason given})"
     else
         fail=$((fail + 1)); failed="$failed $name"; echo "FAIL $name (see $log)"
         tail -n 20 "$log" | sed 's/^/    /'
@@ -29,12 +47,12 @@ for t in "$build"/test_*; do
     [ -x "$t" ] || continue
     part "$(basename "$t")" "$t"
 done
-skipped=""
 for s in tests/check_*.sh; do
     [ -f "$s" ] || continue
     n=$(basename "$s" .sh)
+    wanted "$n" || continue
     case "${RECIP_QUICK:-0}: $slow " in
-        "1:"*" $n "*) skipped="$skipped $n"; echo "SKIP $n (RECIP_QUICK=1)"; continue ;;
+        "1:"*" $n "*) skip=$((skip + 1)); skipped="$skipped $n"; echo "SKIP $n (RECIP_QUICK=1: a slow check)"; continue ;;
     esac
     part "$n" sh "$s" "$bin"
 done
@@ -45,6 +63,7 @@ for r in "$build"/sanitizer.*; do
     fail=$((fail + 1)); echo "FAIL sanitizer report $r"
     head -n 30 "$r" | sed 's/^/    /'
 done
-[ -n "$skipped" ] && echo "skipped (RECIP_QUICK=1):$skipped"
-echo "$pass passed, $fail failed"
+[ -n "$failed" ] && echo "failed:$failed"
+[ -n "$skipped" ] && echo "skipped:$skipped"
+echo "$pass passed, $fail failed, $skip skipped"
 [ "$fail" -eq 0 ]
