@@ -75,6 +75,9 @@ typedef struct {
     int last[NCARD];               /* line of the last one */
     int sweep_line[DECK_MAXSWEEP]; /* line of the first SWEEP of each name */
     int every_line;                /* line of OUTPUT EVERY, 0 = none */
+    int guess[NCARD];              /* line of the first misspelling of each
+                                      card (reported there, not as missing) */
+    int comma_line;                /* line of the first comma error, 0 = none */
 } reader;
 
 /* One card split into its fields. */
@@ -162,10 +165,8 @@ static int osa(const char *a, const char *b)
     return m[la][lb];
 }
 
-/* The one name of list[n] that w (upper case) is probably a misspelling
- * of -- a word of 3+ letters it begins with, or one within 1 edit (short
- * names) or 2 edits -- or NULL when there is none or several. */
-static const char *suggest(const char *w, const char *const *list, int n)
+/* The one name of list[n] that w is probably a misspelling of; see deck.h. */
+const char *deck_suggest(const char *w, const char *const *list, int n)
 {
     const char *best = NULL;
     int i, bestd = 99, nbest = 0;
@@ -622,7 +623,7 @@ static void card_sweep(reader *r, deck_t *d, const cardline *c)
     for (j = 0; j < NSWNAME && strcmp(nm, names[j]) != 0; j++)
         ;
     if (j == NSWNAME) {
-        if (nm[0] && (sug = suggest(nm, names, NSWNAME)) != NULL)
+        if (nm[0] && (sug = deck_suggest(nm, names, NSWNAME)) != NULL)
             snprintf(need, sizeof need, "a field name: did you mean %s?", sug);
         else
             snprintf(need, sizeof need, "one of E0/EINF, NU, R/EPS, MU_T, "
@@ -702,7 +703,7 @@ static void line_label(const char *s, size_t n, char *lab)
         i++;
     while (i < n && k < FW) {
         unsigned char ch = (unsigned char)s[i++];
-        if (ch <= ' ' || ch >= 0x7f || ch == '$')
+        if (ch <= ' ' || ch >= 0x7f || ch == '$' || ch == ',')
             break;
         lab[k++] = (char)toupper(ch);
     }
@@ -720,6 +721,95 @@ static void note_card(reader *r, int id, int line)
     if (!r->first[id])
         r->first[id] = line;
     r->last[id] = line;
+}
+
+/* Note that a misspelled keyword on line was taken for card id (-1:
+ * none): the mistake is reported there, not again as a missing card. */
+static void guess_card(reader *r, int id, int line)
+{
+    if (id >= 0 && !r->guess[id])
+        r->guess[id] = line;
+}
+
+/* Card id was given, or a misspelling of it reported. */
+static int seen(const reader *r, int id)
+{
+    return r->first[id] || r->guess[id];
+}
+
+/* A free-format line, s[0..n) before any $ comment, its first comma in
+ * column col (0-based): "MATERIAL, 0.1, 0.49" as CalculiX users type, or
+ * "LOAD      0,012".  Every field after the comma would be wrong in its
+ * own way: one error per line instead, the format explained on the
+ * deck's first such line, with the line laid out in columns when it can
+ * be.  lab is the keyword before the comma. */
+static void comma_err(reader *r, int line, const char *lab, const char *s,
+                      size_t n, size_t col)
+{
+    char ex[NCOL + 1], why[96] = "";
+    size_t pos = 0, len, b;
+    int id = card_lookup(lab), nf = -1, fit = id >= 0 && id != C_TITLE;
+    const char *sug = id < 0 ? deck_suggest(lab, card_name, NCARD) : NULL;
+
+    /* laid out only when the comma follows the keyword ("LOAD      0,012"
+     * is a decimal comma, not free format) */
+    while (pos < n && s[pos] == ' ')
+        pos++;
+    while (pos < n && s[pos] != ' ' && s[pos] != ',')
+        pos++;
+    for (b = pos; b < col && s[b] == ' '; b++)
+        ;
+    fit &= b == col;
+    pos = 0;
+
+    if (id >= 0 && id != C_END)
+        note_card(r, id, line);
+    else
+        guess_card(r, id >= 0 ? id : sug ? card_lookup(sug) : -1, line);
+    if (id < 0)
+        snprintf(why, sizeof why, "; nor is \"%s\" a card%s%s%s", lab,
+                 sug ? " (did you mean " : "", sug ? sug : "", sug ? "?)" : "");
+    if (r->comma_line) {
+        rd_err(r, line, lab, "comma in column %lu, expected fixed 10-column "
+               "fields without commas (see line %d)%s", (unsigned long)col + 1,
+               r->comma_line, why);
+        return;
+    }
+    r->comma_line = line;
+    /* the words between commas and blanks (",," leaves a field blank) into
+     * fixed columns, each value right-justified in 9 (a 10th would touch
+     * the field before) */
+    ex[0] = '\0';
+    while (fit && pos < n) {
+        size_t a;
+        while (pos < n && s[pos] == ' ')
+            pos++;
+        if (pos == n)
+            break;
+        for (a = pos; pos < n && s[pos] != ',' && s[pos] != ' '; pos++)
+            ;
+        len = strlen(ex);
+        if (nf >= NFIELD || pos - a >= (nf < 0 ? (size_t)FW + 1 : (size_t)FW))
+            fit = 0;
+        else if (nf < 0)
+            snprintf(ex, sizeof ex, "%-10.*s", (int)(pos - a), s + a);
+        else
+            snprintf(ex + len, sizeof ex - len, "%10.*s", (int)(pos - a), s + a);
+        nf++;
+        while (pos < n && s[pos] == ' ')
+            pos++;
+        if (pos < n && s[pos] == ',')
+            pos++;
+    }
+    len = strlen(ex);
+    while (len > 0 && ex[len - 1] == ' ')
+        ex[--len] = '\0';
+    rd_err(r, line, lab, "comma in column %lu, expected fixed columns: cards "
+           "are not free format, commas separate nothing (nor are they decimal "
+           "points); the keyword goes in columns 1-10, each value in its own "
+           "10-column field (11-20, 21-30, ..., 71-80)%s%s%s%s",
+           (unsigned long)col + 1, fit && nf > 0 ? ", as in \"" : "",
+           fit && nf > 0 ? ex : "", fit && nf > 0 ? "\"" : "", why);
 }
 
 typedef void (*card_fn)(reader *, deck_t *, const cardline *);
@@ -777,6 +867,19 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
         return;                    /* blank line or comment */
     r->ncard++;
     line_label(s, last, lab);
+    {
+        const char *comma = memchr(s, ',', last);
+        size_t a = 0, b;
+        while (s[a] == ' ')
+            a++;
+        for (b = a; b < last && s[b] != ' '; b++)
+            ;
+        /* a TITLE is text: commas welcome */
+        if (comma && !(b - a == 5 && card_lookup(lab) == C_TITLE)) {
+            comma_err(r, line, lab, s, last, (size_t)(comma - s));
+            return;
+        }
+    }
     if (last > NCOL) {
         size_t m = last - NCOL;
         rd_err(r, line, lab, "text past column 80: \"%.*s%s\" (%lu more "
@@ -829,13 +932,14 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
         return;
     }
     if (id < 0) {
-        const char *sug = suggest(lab, card_name, NCARD);
+        const char *sug = deck_suggest(lab, card_name, NCARD);
+        char all[160];
+        guess_card(r, sug ? card_lookup(sug) : -1, line);
+        word_list(card_name, NCARD, all, sizeof all);
         if (sug)
             rd_err(r, line, lab, "unknown card \"%s\", did you mean %s?", lab, sug);
         else
-            rd_err(r, line, lab, "unknown card \"%s\", expected one of TITLE, "
-                   "MATERIAL, INDENTER, ADHESION, LOAD, APPROACH, SLIDING, MESH, "
-                   "SOLVER, OUTPUT, PRONY, SWEEP or END", lab);
+            rd_err(r, line, lab, "unknown card \"%s\", expected one of %s", lab, all);
         return;
     }
     if (id == C_END) {
@@ -906,15 +1010,17 @@ static void finish(reader *r, deck_t *d)
                "MATERIAL, INDENTER, LOAD or APPROACH, and END");
         return;
     }
-    if (!r->ended)
+    /* a card whose keyword was misspelled is not missing as well */
+    if (!r->ended && !r->guess[C_END])
         rd_err(r, line, "END", "missing END card, expected END after the last card");
-    if (!r->first[C_MATERIAL])
+    if (!seen(r, C_MATERIAL))
         rd_err(r, line, "MATERIAL", "missing card, expected a MATERIAL card "
                "(fields E0/EINF NU)");
-    if (!r->first[C_INDENTER])
+    if (!seen(r, C_INDENTER))
         rd_err(r, line, "INDENTER", "missing card, expected an INDENTER card "
                "(field R/EPS)");
-    if (!r->first[C_LOAD] && !r->first[C_APPROACH] && !(d->sliding && d->has_delta_fix))
+    if (!seen(r, C_LOAD) && !seen(r, C_APPROACH) && !r->guess[C_SLIDING] &&
+        !(d->sliding && d->has_delta_fix))
         rd_err(r, line, "DECK", "neither LOAD nor APPROACH given, expected one "
                "of them (LOAD: force control, APPROACH: displacement control)");
     if (r->first[C_LOAD] && r->first[C_APPROACH]) {
@@ -932,10 +1038,10 @@ static void finish(reader *r, deck_t *d)
         rd_err(r, r->first[C_SLIDING], "SLIDING", "field 7 (DELTA/EPS) is given "
                "together with LOAD (line %d), expected one of them (LOAD: force "
                "control, DELTA/EPS: fixed approach)", r->first[C_LOAD]);
-    if (r->first[C_RUNIN] && !d->sliding)
+    if (r->first[C_RUNIN] && !seen(r, C_SLIDING))
         rd_err(r, r->first[C_RUNIN], "RUNIN", "given without SLIDING, expected "
                "a SLIDING card (RUNIN sets the run-in of a sliding run)");
-    if (d->sliding && !d->has_delta_fix && !r->first[C_LOAD])
+    if (d->sliding && !d->has_delta_fix && !seen(r, C_LOAD))
         rd_err(r, r->first[C_SLIDING], "SLIDING", "neither LOAD nor field 7 "
                "(DELTA/EPS) given, expected a LOAD card (force control) or "
                "DELTA/EPS (a fixed approach)");
@@ -948,7 +1054,7 @@ static void finish(reader *r, deck_t *d)
         if (fabs(sum - 1) > 1e-6)
             rd_err(r, r->last[C_PRONY], "PRONY", "the WEIGHTs of the %d arms sum "
                    "to %.9G, expected 1 (within 1E-6)", d->nprony, sum);
-        if (!e0swept && d->e0_einf >= 1)
+        if (!e0swept && d->e0_einf >= 1 && !r->guess[C_MATERIAL])
             rd_err(r, r->first[C_PRONY], "PRONY", "arms given with E0/EINF = 1 "
                    "(elastic), expected E0/EINF < 1 on the MATERIAL card");
     }
@@ -956,14 +1062,14 @@ static void finish(reader *r, deck_t *d)
     for (s = 0; s < d->nsweep; s++) {
         const deck_sweep *sw = &d->sweep[s];
         const char *need = NULL;
-        if (!strcmp(sw->name, "FN_HAT") && !r->first[C_LOAD])
+        if (!strcmp(sw->name, "FN_HAT") && !seen(r, C_LOAD))
             need = "LOAD";
-        else if (!strcmp(sw->name, "MU_T") && !r->first[C_ADHESION])
+        else if (!strcmp(sw->name, "MU_T") && !seen(r, C_ADHESION))
             need = "ADHESION";
-        else if (!strcmp(sw->name, "STROKE/EPS") && !r->first[C_SLIDING])
+        else if (!strcmp(sw->name, "STROKE/EPS") && !seen(r, C_SLIDING))
             need = "SLIDING";
-        else if (!strcmp(sw->name, "V_HAT") && !r->first[C_SLIDING]
-                 && !r->first[C_APPROACH])
+        else if (!strcmp(sw->name, "V_HAT") && !seen(r, C_SLIDING)
+                 && !seen(r, C_APPROACH))
             need = "SLIDING or APPROACH";
         if (need)
             rd_err(r, r->sweep_line[s], "SWEEP", "field 1 (NAME) is \"%s\", "

@@ -4,8 +4,11 @@
 # For each tests/bad/NN-name.deck, run from the repository root
 #     BIN -q -o TMP/out tests/bad/NN-name.deck
 # and check that it exits with status 2, that its stderr matches the
-# extended regex in tests/bad/NN-name.expect (one line), that TMP/out was not
-# created and that nothing appeared in output/ or in the current directory.
+# extended regex on the first line of tests/bad/NN-name.expect, that TMP/out
+# was not created and that nothing appeared in output/ or in the current
+# directory.  An optional second line "errors N" also asks for exactly N
+# errors ("recip: N error(s) in ..."): a mistake reported once, not again
+# in other words.
 # Prints "ok NN-name" or "FAIL NN-name: reason" per deck, then
 # "N passed, N failed"; exits non-zero if any deck failed.
 set -u
@@ -51,6 +54,7 @@ for deck in tests/bad/*.deck; do
         why="no $expect"
     else
         re=$(head -n 1 "$expect")
+        nerr=$(sed -n '2s/^errors \([0-9][0-9]*\)$/\1/p' "$expect")
         rm -rf "$tmp/out"
         snapshot >"$tmp/before"
         $limit "$bin" -q -o "$tmp/out" "$deck" >"$tmp/stdout" 2>"$tmp/stderr"
@@ -64,6 +68,8 @@ for deck in tests/bad/*.deck; do
             why="exit status $rc, expected 2"
         elif ! grep -Eaq -e "$re" "$tmp/stderr"; then
             why="stderr does not match /$re/: $(head -n 3 "$tmp/stderr" | tr '\n' '|')"
+        elif [ -n "$nerr" ] && ! grep -Eq "^recip: $nerr errors? in " "$tmp/stderr"; then
+            why="expected $nerr error(s): $(grep -E '^recip: [0-9]+ errors? in' "$tmp/stderr")"
         elif [ -e "$tmp/out" ]; then
             why="the output folder was created"
         elif ! cmp -s "$tmp/before" "$tmp/after"; then

@@ -685,11 +685,24 @@ static void test_error_counts(void **state)
         { MAT IND LOAD, 1, "t.deck:3: END: missing END" },
         { MAT IND "APPROACH         1.0\n" LOAD "END\n", 1,
           "t.deck:4: LOAD: given together with APPROACH (line 3)" },
-        { "MATRIAL          0.1\n" IND LOAD "END\n", 2, "did you mean MATERIAL?" },
-        { "MAT              0.1\n" IND LOAD "END\n", 2, "did you mean MATERIAL?" },
+        /* a misspelled card is reported once, not again as missing */
+        { "MATRIAL          0.1\n" IND LOAD "END\n", 1, "did you mean MATERIAL?" },
+        { "MAT              0.1\n" IND LOAD "END\n", 1, "did you mean MATERIAL?" },
         { MAT IND LOAD "SLDING             1        20\nEND\n", 1,
           "did you mean SLIDING?" },
-        { MAT IND LOAD "ENDD\n", 2, "did you mean END?" },
+        { MAT IND LOAD "ENDD\n", 1, "did you mean END?" },
+        { MAT IND "LAOD           0.012\nEND\n", 1, "did you mean LOAD?" },
+        { MAT "INDENTR          100\n" LOAD "SWEEP     R/EPS     LIST       100       200\n"
+          "END\n", 1, "did you mean INDENTER?" },
+        { MAT IND LOAD "SLIDNG             1        20\nRUNIN\nEND\n", 1,
+          "did you mean SLIDING?" },
+        { "FOO\n" MIN_DECK, 1, "expected one of TITLE, MATERIAL, INDENTER, ADHESION, "
+          "LOAD, APPROACH, SLIDING, MESH, SOLVER, OUTPUT, PRONY, SWEEP, RUNIN or END" },
+        /* commas: one error a line, the card known */
+        { MAT IND "LOAD      0,012\nEND\n", 1, "t.deck:3: LOAD: comma in column 12" },
+        { MAT "INDENTER, 100\n" LOAD "END\n", 1,
+          "t.deck:2: INDENTER: comma in column 9, expected fixed columns" },
+        { "TITLE     Hertz, line contact\n" MIN_DECK, 0, "" },
         { MAT "INDENTER\t100\n" LOAD "END\n", 1, "tab character in column 9" },
         { MAT "   INDENTER      100\n" LOAD "END\n", 1, "starts in column 4" },
         { MAT "INDENTER100\n" LOAD "END\n", 1, "runs past column 10" },
@@ -746,6 +759,64 @@ static void test_error_counts(void **state)
                      cases[i].nerr, cases[i].msg, msg);
         free(msg);
     }
+}
+
+/* A free-format deck: one error per line, each naming its line and card,
+ * the format explained once, with the line laid out in columns; no error
+ * about the cards it names being missing. */
+static void test_free_format(void **state)
+{
+    static const char text[] =
+        "*HEADING\n"
+        "MATERIAL, 0.1, 0.49\n"
+        "INDENTER,100.0\n"
+        "load,   0.012 $ a comment, with a comma\n"
+        "END\n";
+    char *msg = NULL, *p;
+    deck_t d;
+    int n, k = 0;
+    (void)state;
+    n = rd_msg(text, &d, &msg);
+    assert_int_equal(n, 4);
+    assert_int_equal(nlines(msg), 4);
+    assert_non_null(strstr(msg, "t.deck:1: *HEADING: unknown card"));
+    assert_non_null(strstr(msg, "t.deck:2: MATERIAL: comma in column 9, expected "
+                                "fixed columns: cards are not free format"));
+    assert_non_null(strstr(msg, "as in \"MATERIAL         0.1      0.49\""));
+    assert_non_null(strstr(msg, "t.deck:3: INDENTER: comma in column 9, expected "
+                                "fixed 10-column fields without commas (see line 2)"));
+    assert_non_null(strstr(msg, "t.deck:4: LOAD: comma in column 5"));
+    for (p = msg; (p = strstr(p, "free format")) != NULL; p++)
+        k++;
+    assert_int_equal(k, 1);
+    free(msg);
+    /* the layout shown reads back */
+    assert_int_equal(rd("MATERIAL         0.1      0.49\n" IND LOAD "END\n", &d), 0);
+    /* a blank field between two commas stays blank; a value too wide for
+     * its field, no layout */
+    n = rd_msg("MATERIAL,,0.3\n" IND LOAD "END\n", &d, &msg);
+    assert_int_equal(n, 1);
+    assert_non_null(strstr(msg, "as in \"MATERIAL  " B10 "       0.3\""));
+    free(msg);
+    n = rd_msg("MATERIAL, 0.1000000000\n" IND LOAD "END\n", &d, &msg);
+    assert_int_equal(n, 1);
+    assert_null(strstr(msg, "as in"));
+    free(msg);
+}
+
+/* deck_suggest, the reader's and the command line's "did you mean". */
+static void test_suggest(void **state)
+{
+    static const char *const opt[] = { "-o", "-q", "--echo", "--list", "--task",
+                                       "--collect", "--restart", "--help",
+                                       "--version" };
+    (void)state;
+    assert_string_equal(deck_suggest("--restrat", opt, 9), "--restart");
+    assert_string_equal(deck_suggest("--colect", opt, 9), "--collect");
+    assert_string_equal(deck_suggest("-restart", opt, 9), "--restart");
+    assert_string_equal(deck_suggest("--res", opt, 9), "--restart");
+    assert_null(deck_suggest("-x", opt, 9));          /* -o and -q: which? */
+    assert_null(deck_suggest("--frobnicate", opt, 9));
 }
 
 /* A megabyte line is one error, and the rest of the deck is still read. */
@@ -886,6 +957,8 @@ int main(void)
         cmocka_unit_test(test_echo_layout),
         cmocka_unit_test(test_after_end),
         cmocka_unit_test(test_error_counts),
+        cmocka_unit_test(test_free_format),
+        cmocka_unit_test(test_suggest),
         cmocka_unit_test(test_long_line),
         cmocka_unit_test(test_too_many_errors),
         cmocka_unit_test(test_random_input),
