@@ -86,7 +86,12 @@ int main(int argc, char **argv)
 
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
-        if (!strcmp(a, "-o") && i + 1 < argc) outdir = argv[++i];
+        if (!strcmp(a, "-o") && i + 1 < argc) {
+            if (!*(outdir = argv[++i])) {
+                fprintf(stderr, "recip: -o: an empty folder name, expected a folder\n");
+                return RUN_BADDECK;
+            }
+        }
         else if (!strcmp(a, "-q")) quiet = 1;
         else if (!strcmp(a, "--echo")) echo = 1;
         else if (!strcmp(a, "--list")) list = 1;
@@ -182,21 +187,37 @@ int main(int argc, char **argv)
         double c0 = out_clock(1), w0 = out_clock(0);
         struct stat st;
         int existed = stat(dir, &st) == 0;
-        if (out_mkdir(dir) || (!restart && write_echo(d, dir, deckpath, 0, start))) {
-            fprintf(stderr, "recip: cannot write deck.echo and run.info into %s\n", dir);
+        /* a folder that cannot be used is the user's to fix, as a bad
+         * deck is: exit 2, nothing written (a folder made here removed) */
+        if (out_mkdir(dir)) {
+            fprintf(stderr, "recip: cannot use the output folder %s: %s\n", dir,
+                    out_error_for(dir));
             free(d);
-            return RUN_NUMFAIL;
+            return RUN_BADDECK;
+        }
+        if (!restart && write_echo(d, dir, deckpath, 0, start)) {
+            fprintf(stderr, "recip: cannot write deck.echo and run.info into %s: %s\n",
+                    dir, out_error());
+            if (!existed) {
+                char path[4200];
+                snprintf(path, sizeof path, "%s/deck.echo", dir);
+                remove(path);
+                rmdir(dir);
+            }
+            free(d);
+            return RUN_BADDECK;
         }
         rc = run_scene(d, dir, quiet, restart);
         if (restart && rc == RUN_BADDECK && !existed)
             rmdir(dir);            /* made here for nothing (if still empty) */
         if (restart && rc != RUN_BADDECK && write_echo(d, dir, deckpath, 1, start)) {
-            fprintf(stderr, "recip: cannot write deck.echo and run.info into %s\n", dir);
+            fprintf(stderr, "recip: cannot write deck.echo and run.info into %s: %s\n",
+                    dir, out_error());
             if (!rc) rc = RUN_NUMFAIL;
         }
         if (!(restart && rc == RUN_BADDECK) &&
             out_runtime(dir, out_clock(1) - c0, out_clock(0) - w0, rc)) {
-            fprintf(stderr, "recip: cannot write run.info into %s\n", dir);
+            fprintf(stderr, "recip: cannot write run.info into %s: %s\n", dir, out_error());
             if (!rc) rc = RUN_NUMFAIL;
         }
     }

@@ -14,18 +14,52 @@
 char *openblas_get_config(void) __attribute__((weak));
 int openblas_get_num_threads(void) __attribute__((weak));
 
+/* The last failure, "PATH: reason" (out_error), and where the reason
+ * starts. */
+static char out_why[4400] = "no error";
+static size_t out_at = 0;
+
+/* Record that path failed with errno e (0: what); errno is left e.  -1. */
+static int out_fail(const char *path, int e, const char *what)
+{
+    int n = snprintf(out_why, sizeof out_why, "%s: ", path);
+    out_at = n > 0 && (size_t)n < sizeof out_why ? (size_t)n : 0;
+    snprintf(out_why + out_at, sizeof out_why - out_at, "%s", e ? strerror(e) : what);
+    errno = e;
+    return -1;
+}
+
+const char *out_error(void)
+{
+    return out_why;
+}
+
+const char *out_error_for(const char *path)
+{
+    size_t n = strlen(path);
+    if (out_at == n + 2 && !strncmp(out_why, path, n)) return out_why + out_at;
+    return out_why;
+}
+
 int out_mkdir(const char *dir)
 {
     char buf[4096];
+    struct stat st;
     size_t k, n = strlen(dir);
-    if (n == 0 || n >= sizeof buf) return -1;
+    if (n == 0) return out_fail("''", ENOENT, NULL);
+    if (n >= sizeof buf) return out_fail(dir, ENAMETOOLONG, NULL);
     memcpy(buf, dir, n + 1);
     for (k = 1; k <= n; k++) {
         if (buf[k] != '/' && buf[k] != '\0') continue;
         buf[k] = '\0';
-        if (mkdir(buf, 0777) && errno != EEXIST) return -1;
+        /* the component that cannot be made is the one named */
+        if (mkdir(buf, 0777) && errno != EEXIST) return out_fail(buf, errno, NULL);
         buf[k] = k < n ? '/' : '\0';
     }
+    /* EEXIST also for a file in the way, and a folder must take files */
+    if (stat(dir, &st)) return out_fail(dir, errno, NULL);
+    if (!S_ISDIR(st.st_mode)) return out_fail(dir, ENOTDIR, NULL);
+    if (access(dir, W_OK | X_OK)) return out_fail(dir, errno, NULL);
     return 0;
 }
 
@@ -35,31 +69,43 @@ int out_open(out_t *o, const char *dir, const char *name)
     int b = snprintf(o->tmp, sizeof o->tmp, "%s/.%s.%ld.tmp", dir, name,
                      (long)getpid());
     o->f = NULL;
-    if (a < 0 || b < 0 || (size_t)a >= sizeof o->dst || (size_t)b >= sizeof o->tmp)
-        return -1;
+    if (a < 0 || b < 0 || (size_t)a >= sizeof o->dst || (size_t)b >= sizeof o->tmp) {
+        o->tmp[0] = '\0';          /* nothing for out_abort to remove */
+        return out_fail(a < 0 || (size_t)a >= sizeof o->dst ? dir : o->dst,
+                        ENAMETOOLONG, NULL);
+    }
     o->f = fopen(o->tmp, "w");
-    return o->f ? 0 : -1;
+    return o->f ? 0 : out_fail(o->tmp, errno, NULL);
 }
 
 int out_close(out_t *o)
 {
-    int bad;
-    if (!o->f) return -1;
-    bad = ferror(o->f) != 0;
-    bad |= fclose(o->f) != 0;
+    int e = 0;
+    if (!o->f) return out_fail(o->dst, EBADF, NULL);
+    /* a write that failed earlier fails again on the flush, with errno */
+    if (fflush(o->f)) e = errno ? errno : EIO;
+    else if (ferror(o->f)) e = EIO;
+    if (fclose(o->f) && !e) e = errno ? errno : EIO;
     o->f = NULL;
-    if (bad || rename(o->tmp, o->dst)) {
+    if (e) {
         remove(o->tmp);
-        return -1;
+        return out_fail(o->dst, e, NULL);
+    }
+    if (rename(o->tmp, o->dst)) {
+        e = errno;
+        remove(o->tmp);
+        return out_fail(o->dst, e, NULL);
     }
     return 0;
 }
 
 void out_abort(out_t *o)
 {
+    int e = errno;
     if (o->f) fclose(o->f);
     o->f = NULL;
-    remove(o->tmp);
+    if (o->tmp[0]) remove(o->tmp);
+    errno = e;
 }
 
 void out_header(out_t *o, const char *what, int ncol, const char *const *labels)
@@ -114,8 +160,9 @@ int out_runtime(const char *dir, double cpu_s, double wall_s, int rc)
     int put = 0;
     FILE *old;
     out_t o;
-    if (snprintf(path, sizeof path, "%s/run.info", dir) >= (int)sizeof path) return -1;
-    if (!(old = fopen(path, "r"))) return -1;
+    if (snprintf(path, sizeof path, "%s/run.info", dir) >= (int)sizeof path)
+        return out_fail(dir, ENAMETOOLONG, NULL);
+    if (!(old = fopen(path, "r"))) return out_fail(path, errno, NULL);
     if (out_open(&o, dir, "run.info")) { fclose(old); return -1; }
     while (fgets(line, sizeof line, old)) {
         /* this run's keys go above those of the runs it resumed */

@@ -15,14 +15,25 @@ typedef struct {
     char dst[4096];     /* DIR/NAME once closed */
 } out_t;
 
-/* Create directory dir and its parents (like mkdir -p).  0 or -1. */
+/* Create directory dir and its parents (like mkdir -p), and make sure it
+ * is a folder this process can write into.  0, or -1 with errno set (the
+ * component that could not be made, ENOTDIR for a file in the way). */
 int out_mkdir(const char *dir);
 
-/* Open DIR/NAME for writing through a temporary file.  0 or -1. */
+/* Open DIR/NAME for writing through a temporary file.  0, or -1 with
+ * errno set. */
 int out_open(out_t *o, const char *dir, const char *name);
 
-/* Flush, close and rename into place.  0, or -1 (the temporary removed). */
+/* Flush, close and rename into place.  0, or -1 with errno set (the
+ * temporary removed). */
 int out_close(out_t *o);
+
+/* The last failure of out_mkdir, out_open or out_close as "PATH: reason"
+ * (strerror), for messages. */
+const char *out_error(void);
+
+/* The same, without "PATH: " when PATH is path (a message names it). */
+const char *out_error_for(const char *path);
 
 /* Drop a table being written (error path). */
 void out_abort(out_t *o);

@@ -193,18 +193,27 @@ int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int rest
     deck_t *t;
     double c0 = out_clock(1), w0 = out_clock(0);
     int rc;
-    if (sweep_taskdir(dir, k, tdir, sizeof tdir) || out_mkdir(tdir)) {
-        fprintf(stderr, "recip: cannot create the folder of task %ld in %s\n", k, dir);
-        return RUN_NUMFAIL;
+    if (sweep_taskdir(dir, k, tdir, sizeof tdir)) {
+        fprintf(stderr, "recip: the folder of task %ld in %s: %s\n", k, dir, strerror(ENAMETOOLONG));
+        return RUN_BADDECK;
+    }
+    if (out_mkdir(tdir)) {
+        fprintf(stderr, "recip: cannot use the folder of task %ld, %s: %s\n", k, tdir,
+                out_error_for(tdir));
+        return RUN_BADDECK;
     }
     /* a rerun: what an earlier run left must not pass for this one's (a
      * restart leaves the folder alone until its checkpoint is accepted) */
     if (!restart) {
         snprintf(path, sizeof path, "%s/status", tdir);
-        if (remove(path) && errno != ENOENT) goto io;
+        if (remove(path) && errno != ENOENT) goto stale;
         snprintf(path, sizeof path, "%s/summary.dat", tdir);
-        if (remove(path) && errno != ENOENT) goto io;
-        if (sweep_task_echo(d, k, tdir, 0)) goto io;
+        if (remove(path) && errno != ENOENT) goto stale;
+        if (sweep_task_echo(d, k, tdir, 0)) {
+            fprintf(stderr, "recip: cannot write deck.echo and run.info into %s: %s\n",
+                    tdir, out_error());
+            return RUN_BADDECK;
+        }
     }
     if (!quiet) {
         sweep_describe(d, k, desc, sizeof desc);
@@ -217,18 +226,22 @@ int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int rest
     rc = run_scene(t, tdir, quiet, restart);
     free(t);
     if (restart && rc == RUN_BADDECK) return rc;   /* refused: nothing touched */
-    if (restart && sweep_task_echo(d, k, tdir, 1)) goto io;
-    if (out_runtime(tdir, out_clock(1) - c0, out_clock(0) - w0, rc)) goto io;
+    if ((restart && sweep_task_echo(d, k, tdir, 1)) ||
+        out_runtime(tdir, out_clock(1) - c0, out_clock(0) - w0, rc)) goto io;
     if (sweep_write_status(tdir, rc)) {
-        fprintf(stderr, "recip: cannot write %s/status\n", tdir);
+        fprintf(stderr, "recip: cannot write the status of task %ld: %s\n", k, out_error());
         return rc ? rc : RUN_NUMFAIL;
     }
     if (rc)
         fprintf(stderr, "recip: task %ld failed (exit status %d)\n", k, rc);
     return rc;
 io:
-    fprintf(stderr, "recip: cannot write into %s\n", tdir);
+    fprintf(stderr, "recip: cannot write into %s: %s\n", tdir, out_error());
     return RUN_NUMFAIL;
+stale:
+    fprintf(stderr, "recip: cannot remove what an earlier run left in %s: %s: %s\n",
+            tdir, path, strerror(errno));
+    return RUN_BADDECK;
 }
 
 /* DIR/deck.echo: the deck of the whole sweep. */
@@ -244,9 +257,14 @@ int sweep_run_all(const deck_t *d, const char *dir, int quiet)
 {
     long nt = deck_ntasks(d), k, nfail = 0;
     int rc;
-    if (out_mkdir(dir) || sweep_write_echo(d, dir)) {
-        fprintf(stderr, "recip: cannot write into %s\n", dir);
-        return RUN_NUMFAIL;
+    if (out_mkdir(dir)) {
+        fprintf(stderr, "recip: cannot use the output folder %s: %s\n", dir,
+                out_error_for(dir));
+        return RUN_BADDECK;
+    }
+    if (sweep_write_echo(d, dir)) {
+        fprintf(stderr, "recip: cannot write deck.echo into %s: %s\n", dir, out_error());
+        return RUN_BADDECK;
     }
     for (k = 0; k < nt; k++) {
         rc = sweep_run_task(d, k, dir, quiet, 0);
@@ -535,7 +553,13 @@ int sweep_collect(const deck_t *d, const char *dir, int quiet)
         free(t);
         return RUN_NUMFAIL;
     }
-    if (out_mkdir(dir) || sweep_write_echo(d, dir)) goto io;
+    if (out_mkdir(dir) || sweep_write_echo(d, dir)) {
+        fprintf(stderr, "recip: collect: cannot use the output folder %s: %s\n", dir,
+                out_error_for(dir));
+        free(r);
+        free(t);
+        return RUN_BADDECK;
+    }
 
     snprintf(lab[ncol++], sizeof lab[0], "task task number, folder task-NNNN");
     for (s = 0; s < d->nsweep; s++)
@@ -553,11 +577,14 @@ int sweep_collect(const deck_t *d, const char *dir, int quiet)
     for (k = 0; k < nt; k++) {
         double v[NKEY];
         FILE *m;
-        if (sweep_taskdir(dir, k, tdir, sizeof tdir)) goto io;
+        if (sweep_taskdir(dir, k, tdir, sizeof tdir)) {
+            errno = ENAMETOOLONG;
+            goto sys;
+        }
         m = open_memstream(&expect, &elen);
-        if (!m) goto io;
+        if (!m) goto sys;
         sweep_echo_task(d, k, m);
-        if (fclose(m)) goto io;
+        if (fclose(m)) goto sys;
         sweep_read_task(tdir, expect, &r[k], v);
         free(expect);
         expect = NULL;
@@ -616,9 +643,14 @@ int sweep_collect(const deck_t *d, const char *dir, int quiet)
     free(r);
     free(t);
     return bad ? RUN_NUMFAIL : RUN_OK;
+sys:
+    fprintf(stderr, "recip: collect: task %ld: %s\n", k, strerror(errno));
+    goto fail;
 io:
+    fprintf(stderr, "recip: collect: cannot write the tables into %s: %s\n", dir,
+            out_error());
+fail:
     if (o.f) out_abort(&o);
-    fprintf(stderr, "recip: collect: cannot write the tables into %s\n", dir);
     free(r);
     free(t);
     free(expect);

@@ -1,0 +1,56 @@
+#!/bin/sh
+# check_cli.sh BIN -- the command line's contract as a new user meets it
+# (doc/interface.md: 0 ok, 2 bad deck or usage with nothing written, 3
+# numerical failure, 4 interrupted).
+# Objective: (1) an output folder that cannot be made or used (/proc/nope,
+# a file in the way, under a file, deck.echo a folder) exits 2 naming the
+# folder and the system's reason, and writes nothing; so do a sweep, a
+# --task and a --collect.
+# About 1 s.
+. tests/lib.sh
+case $bin in /*) ;; */*) bin=$(pwd)/$bin ;; esac
+# the state of a folder: names, sizes and contents
+state() { (cd "$1" && find . -mindepth 1 -printf '%P %s\n' | sort && find . -type f -exec cat {} + | cksum); }
+load="$tmp/load.deck"
+printf '%s\n' 'MATERIAL         1.0      0.49' 'INDENTER       100.0' 'LOAD           0.012' END >"$load"
+sweep="$tmp/sweep.deck"
+printf '%s\n' 'MATERIAL         1.0      0.49' 'INDENTER       100.0' 'LOAD           0.012' \
+    'SWEEP     FN_HAT    LIST           0.004     0.008' END >"$sweep"
+
+# (1) output folders that cannot be used: exit 2, the folder and the reason
+mkdir "$tmp/w" && : >"$tmp/w/file" && mkdir -p "$tmp/w/old/deck.echo"
+state "$tmp/w" >"$tmp/w.before"
+outdir() {   # outdir WHAT DIR REASON [options]
+    _what=$1 _dir=$2 _why=$3; shift 3
+    "$bin" -q "$@" -o "$_dir" "$load" 2>"$tmp/o.err"; _rc=$?
+    if [ $_rc -eq 2 ] && grep -Fq "$_dir" "$tmp/o.err" && grep -Fq "$_why" "$tmp/o.err"; then
+        ok "(1) -o $_what: exit 2, '$(head -n 1 "$tmp/o.err")'"
+    else
+        fail "(1) -o $_what: exit $_rc (expected 2 naming $_dir and '$_why'): $(cat "$tmp/o.err")"
+    fi
+}
+outdir /proc/nope /proc/nope "No such file or directory"
+outdir "a file" "$tmp/w/file" "Not a directory"
+outdir "a folder under a file" "$tmp/w/file/sub" "Not a directory"
+outdir "a folder whose deck.echo is a folder" "$tmp/w/old" "Is a directory"
+if [ "$(id -u)" != 0 ]; then   # root writes anywhere
+    mkdir "$tmp/ro" && chmod 555 "$tmp/ro"
+    outdir "a folder in a read-only folder" "$tmp/ro/sub" "Permission denied"
+else
+    echo "skip (1) a read-only parent: running as root"
+fi
+"$bin" -q -o '' "$load" 2>"$tmp/o.err"; rc=$?
+[ $rc -eq 2 ] && grep -q -- '-o' "$tmp/o.err" && ok "(1) -o '': exit 2" || fail "(1) -o '': exit $rc: $(cat "$tmp/o.err")"
+for how in "" "--task 1" "--collect"; do
+    # shellcheck disable=SC2086
+    "$bin" -q $how -o /proc/nope "$sweep" 2>"$tmp/o.err"; rc=$?
+    if [ $rc -eq 2 ] && grep -Fq "/proc/nope: No such file or directory" "$tmp/o.err"; then
+        ok "(1) sweep ${how:-run}, -o /proc/nope: exit 2, '$(head -n 1 "$tmp/o.err")'"
+    else
+        fail "(1) sweep ${how:-run}, -o /proc/nope: exit $rc: $(cat "$tmp/o.err")"
+    fi
+done
+state "$tmp/w" >"$tmp/w.after"
+cmp -s "$tmp/w.before" "$tmp/w.after" && ok "(1) nothing written into the folders refused" \
+    || { fail "(1) the refused folders changed:"; diff "$tmp/w.before" "$tmp/w.after"; }
+exit $bad
