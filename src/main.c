@@ -4,6 +4,7 @@
 #include "run.h"
 #include "sweep.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -40,6 +41,29 @@ static void usage(FILE *f)
         "  --help        this text;  --version  the code version\n"
         "exit status: 0 ok, 2 bad deck or usage, 3 numerical failure, "
         "4 interrupted\n");
+}
+
+/* "unknown option", with the deck reader's "did you mean" when the
+ * option is probably a misspelling of one (--restrat), else the usage. */
+static void unknown_option(const char *a)
+{
+    static const char *const opt[] = { "-o", "-q", "--echo", "--list", "--task",
+                                       "--collect", "--restart", "--help",
+                                       "--version" };
+    char low[32];
+    const char *sug = NULL;
+    size_t k;
+    for (k = 0; a[k] && k + 1 < sizeof low; k++)
+        low[k] = (char)tolower((unsigned char)a[k]);
+    low[k] = '\0';
+    if (!a[k]) sug = deck_suggest(low, opt, (int)(sizeof opt / sizeof opt[0]));
+    if (sug) {
+        fprintf(stderr, "recip: unknown option '%s', did you mean %s? (recip --help "
+                        "lists the options)\n", a, sug);
+        return;
+    }
+    fprintf(stderr, "recip: unknown option '%s'\n", a);
+    usage(stderr);
 }
 
 /* DIR/deck.echo (the deck with every default) and DIR/run.info.  0 or -1. */
@@ -112,8 +136,7 @@ int main(int argc, char **argv)
             usage(stderr);
             return RUN_BADDECK;
         } else if (a[0] == '-' && a[1] != '\0') {
-            fprintf(stderr, "recip: unknown option '%s'\n", a);
-            usage(stderr);
+            unknown_option(a);
             return RUN_BADDECK;
         } else if (!deckpath) deckpath = a;
         else {

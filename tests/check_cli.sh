@@ -5,7 +5,8 @@
 # Objective: (1) an output folder that cannot be made or used (/proc/nope,
 # a file in the way, under a file, deck.echo a folder) exits 2 naming the
 # folder and the system's reason, and writes nothing; so do a sweep, a
-# --task and a --collect.
+# --task and a --collect.  (3) A misspelled option (--restrat, --colect)
+# exits 2 with "did you mean" the option; an unknown one with the usage.
 # About 1 s.
 . tests/lib.sh
 case $bin in /*) ;; */*) bin=$(pwd)/$bin ;; esac
@@ -53,4 +54,17 @@ done
 state "$tmp/w" >"$tmp/w.after"
 cmp -s "$tmp/w.before" "$tmp/w.after" && ok "(1) nothing written into the folders refused" \
     || { fail "(1) the refused folders changed:"; diff "$tmp/w.before" "$tmp/w.after"; }
+
+# (3) misspelled options
+for o in --restrat:--restart --colect:--collect -restart:--restart --taks:--task; do
+    "$bin" -q "${o%%:*}" "$load" 2>"$tmp/o.err"; rc=$?
+    if [ $rc -eq 2 ] && grep -Fq "unknown option '${o%%:*}', did you mean ${o#*:}?" "$tmp/o.err"; then
+        ok "(3) ${o%%:*}: exit 2, did you mean ${o#*:}?"
+    else
+        fail "(3) ${o%%:*}: exit $rc: $(cat "$tmp/o.err")"
+    fi
+done
+"$bin" -q --frobnicate "$load" 2>"$tmp/o.err"; rc=$?
+[ $rc -eq 2 ] && grep -q "^usage: recip" "$tmp/o.err" && ! grep -q "did you mean" "$tmp/o.err" \
+    && ok "(3) --frobnicate: exit 2, the usage" || fail "(3) --frobnicate: exit $rc: $(cat "$tmp/o.err")"
 exit $bad
