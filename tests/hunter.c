@@ -258,14 +258,15 @@ static int hunter_solve(hunter_t *h, double b1, double b2)
 /* Newton on the edges: p_0 = p_N = 0, with the rules frozen (see
  * hunter_rules) and a backtracking line search on |r|.  Converged when a
  * full Newton step is below TOL_B L: the edges then move less than that.
- * What double precision reaches here (N = 200, measured under the Haswell,
- * Sandybridge, Prescott and Zen kernels): the edges agree to ~1e-12 L from
- * kernel to kernel and the residual stalls at ~1e-12 of the mean pressure,
- * so TOL_B = 1e-9 sits well above that floor and far below any use of the
- * edges (the recip comparisons allow 0.1 eps, i.e. 1e-2 L).  A step that no
- * halving makes decrease |r| ends the iteration: converged if the last full
- * step was below TOL_B * 1e2 (the floor was hit just above the tolerance),
- * otherwise failed. */
+ * What double precision reaches here (N = 200, V_hat = 3): one unit in
+ * the last place of b2 moves p_N by 4.6e-9 (the rounded grid next to the
+ * edge), while dp_N/db2 is ~20, so no Newton step falls below ~2.5e-11 L;
+ * the edges agree to 4.5e-11 L between the Zen, Haswell, Prescott and
+ * Sandybridge kernels.  TOL_B = 1e-9 sits 40 times above that floor and
+ * far below any use of the edges (the recip comparisons allow 0.1 eps,
+ * i.e. 1e-2 L).  A step that no halving makes decrease |r| ends the
+ * iteration: converged if the full step was below 1e2 TOL_B L (the floor
+ * was hit just above the tolerance), otherwise failed. */
 #define TOL_B 1e-9
 #define MAXIT 60
 
