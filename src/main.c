@@ -183,6 +183,12 @@ int main(int argc, char **argv)
         free(d);
         return RUN_BADDECK;
     }
+    if (restart && !echo && !list && (collect || (d->nsweep > 0 && !taskarg))) {
+        fprintf(stderr, "recip: --restart resumes one run: %s\n", collect ?
+                "not with --collect" : "name the task of the sweep to resume (--task N)");
+        free(d);
+        return RUN_BADDECK;
+    }
     if (echo) {
         if (taskarg) sweep_echo_task(d, task, stdout);
         else deck_echo(d, stdout);
@@ -210,6 +216,11 @@ int main(int argc, char **argv)
         double c0 = out_clock(1), w0 = out_clock(0);
         struct stat st;
         int existed = stat(dir, &st) == 0;
+        /* a refused restart is told before anything is made */
+        if (restart && run_restart_check(d, dir, stderr)) {
+            free(d);
+            return RUN_BADDECK;
+        }
         /* a folder that cannot be used is the user's to fix, as a bad
          * deck is: exit 2, nothing written (a folder made here removed) */
         if (out_mkdir(dir)) {
@@ -231,8 +242,6 @@ int main(int argc, char **argv)
             return RUN_BADDECK;
         }
         rc = run_scene(d, dir, quiet, restart);
-        if (restart && rc == RUN_BADDECK && !existed)
-            rmdir(dir);            /* made here for nothing (if still empty) */
         if (restart && rc != RUN_BADDECK && write_echo(d, dir, deckpath, 1, start)) {
             fprintf(stderr, "recip: cannot write deck.echo and run.info into %s: %s\n",
                     dir, out_error());

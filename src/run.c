@@ -9,6 +9,7 @@
 #include "visco.h"
 #include "vtk.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -747,6 +748,112 @@ static void ck_io(run_ck *c, void *p, size_t n, int save)
     else c->bad |= fread(p, 1, n, c->f) != n;
 }
 
+/* The checkpoint's header: a magic, the format number, the code version
+ * that wrote it (RECIP_VERSION, NUL-padded to RUN_CK_VLEN), the deck's
+ * hash; run_ck_io then the dimensions and the state.  Format 1 (magic
+ * "RECIPCK") named no build.  Whatever changes the bytes run_ck_io writes
+ * bumps RUN_CK_FORMAT; another build of the same format writes the same
+ * layout, but its state may steer the iterates differently, so it is
+ * refused too unless RECIP_RESTART_FORCE=1 (doc/theory.md, restart). */
+#define RUN_CK_FORMAT 2u
+#define RUN_CK_VLEN 64
+static const char run_ck_magic[8] = { 'R', 'E', 'C', 'I', 'P', 'C', 'K', 'V' };
+static const char run_ck_magic1[8] = "RECIPCK";
+
+/* Write (save = 1) or read and check the header of d's checkpoint.  On
+ * load: 0 when it may be resumed (*other set when only the
+ * RECIP_RESTART_FORCE let another build's through, then its version in
+ * ver), else 1 with what is wrong in why ("the checkpoint PATH " goes
+ * before it). */
+static int run_ck_head(run_ck *c, const deck_t *d, int save, char *why, size_t n,
+                       int *other, char ver[RUN_CK_VLEN])
+{
+    char magic[8], mine[RUN_CK_VLEN];
+    unsigned int fmt = RUN_CK_FORMAT;
+    unsigned long long hash = run_deck_hash(d), h = hash;
+    const char *force = getenv("RECIP_RESTART_FORCE");
+    memset(mine, 0, sizeof mine);
+    snprintf(mine, sizeof mine, "%s", RECIP_VERSION);
+    memcpy(magic, run_ck_magic, sizeof magic);
+    memcpy(ver, mine, RUN_CK_VLEN);
+    *other = 0;
+    ck_io(c, magic, sizeof magic, save);
+    if (save) {
+        ck_io(c, &fmt, sizeof fmt, 1);
+        ck_io(c, ver, RUN_CK_VLEN, 1);
+        ck_io(c, &h, sizeof h, 1);
+        return c->bad;
+    }
+    if (!c->bad && !memcmp(magic, run_ck_magic1, sizeof magic)) {
+        snprintf(why, n, "was written by an older build of recip (checkpoint format 1, "
+                 "which names no build); this is recip %s (format %u), which cannot "
+                 "resume it: the run must start afresh (run it without --restart)",
+                 mine, RUN_CK_FORMAT);
+        return 1;
+    }
+    if (!c->bad && memcmp(magic, run_ck_magic, sizeof magic)) {
+        snprintf(why, n, "is not a recip checkpoint (damaged?)");
+        return 1;
+    }
+    ck_io(c, &fmt, sizeof fmt, 0);
+    ck_io(c, ver, RUN_CK_VLEN, 0);
+    ck_io(c, &h, sizeof h, 0);
+    if (c->bad) {
+        snprintf(why, n, "is damaged (shorter than its header)");
+        return 1;
+    }
+    ver[RUN_CK_VLEN - 1] = '\0';
+    if (fmt != RUN_CK_FORMAT) {
+        snprintf(why, n, "was written by recip %.63s in checkpoint format %u; this is "
+                 "recip %s (format %u), which cannot read it: the run must start "
+                 "afresh (run it without --restart)", ver, fmt, mine, RUN_CK_FORMAT);
+        return 1;
+    }
+    if (strcmp(ver, mine)) {
+        if (!force || strcmp(force, "1")) {
+            snprintf(why, n, "was written by recip %.63s; this is recip %s: the run "
+                     "must start afresh (run it without --restart), or, to go on with "
+                     "this build, set RECIP_RESTART_FORCE=1 (the same checkpoint format "
+                     "%u; the tables may then differ from an uninterrupted run's in the "
+                     "last digits)", ver, mine, RUN_CK_FORMAT);
+            return 1;
+        }
+        *other = 1;
+    }
+    if (h != hash) {
+        snprintf(why, n, "does not belong to this deck (another deck's, or damaged)");
+        return 1;
+    }
+    return 0;
+}
+
+int run_restart_check(const deck_t *d, const char *dir, FILE *err)
+{
+    char path[4200], why[600], ver[RUN_CK_VLEN];
+    run_ck c;
+    int other, bad;
+    if (!d->sliding) {
+        fprintf(err, "%s: --restart: nothing to restart: %s run writes no checkpoint "
+                "(only SLIDING runs do, and the others are short): run it again "
+                "without --restart\n", d->path, d->approach ? "an APPROACH" : "a LOAD");
+        return RUN_BADDECK;
+    }
+    snprintf(path, sizeof path, "%s/checkpoint", dir);
+    if (!(c.f = fopen(path, "rb"))) {
+        fprintf(err, "%s: --restart: no checkpoint %s (%s): nothing to resume; run "
+                "without --restart to start afresh\n", d->path, path, strerror(errno));
+        return RUN_BADDECK;
+    }
+    c.bad = 0;
+    bad = run_ck_head(&c, d, 0, why, sizeof why, &other, ver);
+    fclose(c.f);
+    if (bad) {
+        fprintf(err, "%s: --restart: the checkpoint %s %s\n", d->path, path, why);
+        return RUN_BADDECK;
+    }
+    return 0;
+}
+
 /* The bytes of a table being written (its temporary file), or on load
  * their replay into the new temporary file. */
 static void ck_table(run_ck *c, out_t *o, int save)
@@ -786,15 +893,16 @@ static int run_ck_io(run_ctx *r, run_sl *sl, double *ringf, double *ringl,
     sol_t *s = r->s;
     visco_t *v = r->vis;
     size_t ns = (size_t)s->ns, nh = (size_t)v->n, na = (size_t)v->narm;
-    unsigned long long hash = run_deck_hash(r->d), h2 = hash;
     long dims[5] = {(long)ns, (long)nh, (long)na, (long)nring, (long)nsnap}, d2[5];
-    char magic[8] = "RECIPCK";
-    int k;
+    char why[600], ver[RUN_CK_VLEN];
+    int k, other;
     memcpy(d2, dims, sizeof d2);
-    ck_io(&c, magic, sizeof magic, save);
-    ck_io(&c, &h2, sizeof h2, save);
+    if (run_ck_head(&c, r->d, save, why, sizeof why, &other, ver)) return 2;
+    if (other)
+        fprintf(stderr, "recip: warning: resuming a checkpoint of recip %s with recip %s "
+                "(RECIP_RESTART_FORCE=1)\n", ver, RECIP_VERSION);
     ck_io(&c, d2, sizeof d2, save);
-    if (!save && (memcmp(magic, "RECIPCK", 8) || h2 != hash || memcmp(d2, dims, sizeof d2)))
+    if (!save && memcmp(d2, dims, sizeof d2))
         return 2;                              /* another deck's checkpoint */
     ck_io(&c, sl, sizeof *sl, save);
     ck_io(&c, &r->ftp, sizeof r->ftp, save);
@@ -1143,11 +1251,11 @@ int run_scene(const deck_t *d, const char *dir, int quiet, int restart)
 {
     run_ctx r;
     int rc;
+    if (restart && run_restart_check(d, dir, stderr)) return RUN_BADDECK;
     if (run_ctx_init(&r, d, quiet)) {
         run_ctx_free(&r);
         return RUN_NUMFAIL;
     }
-    /* LOAD and APPROACH runs are short: a restart runs them again */
     rc = d->sliding ? run_slide(&r, dir, restart) : d->approach ? run_approach(&r, dir)
                                                                : run_static(&r, dir);
     if (!d->sliding && rc == RUN_OK && run_stop_flag) rc = RUN_INTERRUPTED;

@@ -18,6 +18,13 @@ int run_check(const deck_t *d, FILE *err);
  * run from DIR/checkpoint.  Returns an exit status. */
 int run_scene(const deck_t *d, const char *dir, int quiet, int restart);
 
+/* --restart of deck d in dir: refused (a message on err, RUN_BADDECK)
+ * unless d is a SLIDING deck and DIR/checkpoint is one of this deck,
+ * written by this build in this checkpoint format (another build's of the
+ * same format when RECIP_RESTART_FORCE=1).  Reads the checkpoint's header
+ * only: call it before making folders or the mesh.  0 when it may go on. */
+int run_restart_check(const deck_t *d, const char *dir, FILE *err);
+
 /* Catch SIGTERM and SIGINT: the run writes a checkpoint at the end of the
  * step under way and returns RUN_INTERRUPTED. */
 void run_signals(void);

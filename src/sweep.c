@@ -193,13 +193,25 @@ int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int rest
     deck_t *t;
     double c0 = out_clock(1), w0 = out_clock(0);
     int rc;
+    if (!(t = malloc(sizeof *t))) {
+        fprintf(stderr, "recip: out of memory\n");
+        return RUN_NUMFAIL;
+    }
+    sweep_apply(d, k, t);
     if (sweep_taskdir(dir, k, tdir, sizeof tdir)) {
         fprintf(stderr, "recip: the folder of task %ld in %s: %s\n", k, dir, strerror(ENAMETOOLONG));
+        free(t);
+        return RUN_BADDECK;
+    }
+    /* a refused restart is told before anything is made */
+    if (restart && run_restart_check(t, tdir, stderr)) {
+        free(t);
         return RUN_BADDECK;
     }
     if (out_mkdir(tdir)) {
         fprintf(stderr, "recip: cannot use the folder of task %ld, %s: %s\n", k, tdir,
                 out_error_for(tdir));
+        free(t);
         return RUN_BADDECK;
     }
     /* a rerun: what an earlier run left must not pass for this one's (a
@@ -212,6 +224,7 @@ int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int rest
         if (sweep_task_echo(d, k, tdir, 0)) {
             fprintf(stderr, "recip: cannot write deck.echo and run.info into %s: %s\n",
                     tdir, out_error());
+            free(t);
             return RUN_BADDECK;
         }
     }
@@ -220,9 +233,6 @@ int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int rest
         fprintf(stderr, "recip: task %ld of %ld (%s) into %s\n", k,
                 deck_ntasks(d), desc, tdir);
     }
-    t = malloc(sizeof *t);
-    if (!t) return RUN_NUMFAIL;
-    sweep_apply(d, k, t);
     rc = run_scene(t, tdir, quiet, restart);
     free(t);
     if (restart && rc == RUN_BADDECK) return rc;   /* refused: nothing touched */
@@ -241,6 +251,7 @@ io:
 stale:
     fprintf(stderr, "recip: cannot remove what an earlier run left in %s: %s: %s\n",
             tdir, path, strerror(errno));
+    free(t);
     return RUN_BADDECK;
 }
 

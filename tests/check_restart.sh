@@ -6,6 +6,13 @@
 # steers the iterates is in the checkpoint; only the per-process counters
 # of summary.dat differ).  (2) SIGKILL midway leaves no table that looks
 # complete: every table is written to a temporary file and renamed whole.
+# (3) A checkpoint names the build and format that wrote it: one of another
+# build (its version field edited) is refused, exit 2 naming both builds,
+# the folder unchanged, and resumed with a warning under
+# RECIP_RESTART_FORCE=1; one of another format (or the old format 1) is
+# refused even then.  (4) --restart of a deck without SLIDING, or without
+# a checkpoint, exits 2 before the mesh is made (no "mesh:" line) and
+# creates nothing.
 . tests/lib.sh
 # the default deck on a finer mesh (MESH 0.25: about 3 s on an idle
 # machine), signalled once its sliding has begun (the history table's
@@ -34,6 +41,7 @@ for sig in TERM INT; do
         echo "FAIL SIG$sig: exit status $rc (expected 4), checkpoint $(ls "$out" | tr '\n' ' ')"; bad=1; continue
     fi
     [ -f "$out/history.dat" ] && { echo "FAIL SIG$sig: history.dat exists before the run ended"; bad=1; }
+    [ $sig = TERM ] && cp -r "$out" "$tmp/ver"
     "$bin" -q -o "$out" --restart "$deck"; rc=$?
     [ "$rc" -eq 0 ] || { echo "FAIL SIG$sig: --restart exit status $rc"; bad=1; continue; }
     for t in history.dat cycles.dat snapshots.dat profile.dat summary.dat; do
@@ -44,10 +52,48 @@ for sig in TERM INT; do
     done
     [ -f "$out/checkpoint" ] && { echo "FAIL SIG$sig: checkpoint left after the finished run"; bad=1; }
 done
-# --restart without a checkpoint, or with another deck's: exit 2
-"$bin" -q -o "$tmp/none" --restart "$deck" 2>"$tmp/err"; rc=$?
-if [ "$rc" -eq 2 ] && grep -q "no checkpoint" "$tmp/err"; then echo "ok   --restart without a checkpoint: exit 2"
-else echo "FAIL --restart without a checkpoint: exit $rc: $(cat "$tmp/err")"; bad=1; fi
+# (4) --restart without a checkpoint, or of a deck that writes none: exit
+# 2 before the mesh, nothing created
+"$bin" -o "$tmp/none" --restart "$deck" 2>"$tmp/err"; rc=$?
+if [ "$rc" -eq 2 ] && grep -q "no checkpoint" "$tmp/err" && ! grep -q "mesh:" "$tmp/err" && [ ! -e "$tmp/none" ]; then
+    echo "ok   --restart without a checkpoint: exit 2 before the mesh, nothing created"
+else echo "FAIL --restart without a checkpoint: exit $rc: $(cat "$tmp/err"); $(ls -d "$tmp/none" 2>/dev/null)"; bad=1; fi
+for c in "LOAD           0.012" "APPROACH         1.0"; do
+    printf '%s\n' 'MATERIAL         0.1      0.49' 'INDENTER       100.0' "$c" END >"$tmp/ns.deck"
+    mkdir -p "$tmp/ns" && : >"$tmp/ns/checkpoint"
+    "$bin" -o "$tmp/ns" --restart "$tmp/ns.deck" 2>"$tmp/err"; rc=$?
+    if [ "$rc" -eq 2 ] && grep -q "nothing to restart" "$tmp/err" && ! grep -q "mesh:" "$tmp/err" &&
+       [ "$(ls -A "$tmp/ns")" = checkpoint ]; then
+        echo "ok   --restart of the ${c%% *} deck: exit 2, nothing to restart, before the mesh"
+    else echo "FAIL --restart of the ${c%% *} deck: exit $rc: $(cat "$tmp/err"); $(ls -A "$tmp/ns")"; bad=1; fi
+done
+# (3) another build's checkpoint: the version, 64 bytes after the magic (8)
+# and the format (4, little-endian here)
+state() { (cd "$1" && find . -mindepth 1 -printf '%P %s\n' | sort && cat ./* | cksum); }
+mine=$("$bin" --version | sed 's/^recip //')
+cp -r "$tmp/ver" "$tmp/fmt" && cp -r "$tmp/ver" "$tmp/fmt1"
+{ printf 'v0-other-build'; head -c 50 /dev/zero; } | dd of="$tmp/ver/checkpoint" bs=1 seek=12 conv=notrunc 2>/dev/null
+state "$tmp/ver" >"$tmp/before"
+"$bin" -q -o "$tmp/ver" --restart "$deck" 2>"$tmp/err"; rc=$?
+state "$tmp/ver" >"$tmp/after"
+if [ $rc -eq 2 ] && grep -Fq "was written by recip v0-other-build; this is recip $mine: the run must start afresh" "$tmp/err" &&
+   grep -q RECIP_RESTART_FORCE "$tmp/err" && cmp -s "$tmp/before" "$tmp/after"; then
+    echo "ok   another build's checkpoint: exit 2 naming both builds, the folder unchanged"
+else echo "FAIL another build's checkpoint: exit $rc: $(cat "$tmp/err")"; bad=1; fi
+RECIP_RESTART_FORCE=1 "$bin" -q -o "$tmp/ver" --restart "$deck" 2>"$tmp/err"; rc=$?
+grep -Ev "$counters" "$tmp/full/cycles.dat" >"$tmp/a"; grep -Ev "$counters" "$tmp/ver/cycles.dat" >"$tmp/b" 2>/dev/null
+if [ $rc -eq 0 ] && grep -q "warning: resuming a checkpoint of recip v0-other-build" "$tmp/err" && cmp -s "$tmp/a" "$tmp/b"; then
+    echo "ok   RECIP_RESTART_FORCE=1: another build's checkpoint resumed, with a warning"
+else echo "FAIL RECIP_RESTART_FORCE=1: exit $rc: $(cat "$tmp/err")"; bad=1; fi
+printf '\003\000\000\000' | dd of="$tmp/fmt/checkpoint" bs=1 seek=8 conv=notrunc 2>/dev/null
+printf 'RECIPCK\000' | dd of="$tmp/fmt1/checkpoint" bs=1 seek=0 conv=notrunc 2>/dev/null
+for f in fmt:"in checkpoint format 3; this is recip $mine (format 2), which cannot read it" \
+         fmt1:"older build of recip (checkpoint format 1"; do
+    RECIP_RESTART_FORCE=1 "$bin" -q -o "$tmp/${f%%:*}" --restart "$deck" 2>"$tmp/err"; rc=$?
+    if [ $rc -eq 2 ] && grep -Fq "${f#*:}" "$tmp/err" && grep -q "must start afresh" "$tmp/err"; then
+        echo "ok   checkpoint ${f%%:*}: refused even with RECIP_RESTART_FORCE=1: $(cut -c 1-150 "$tmp/err")"
+    else echo "FAIL checkpoint ${f%%:*}: exit $rc: $(cat "$tmp/err")"; bad=1; fi
+done
 # SIGKILL: no complete-looking table
 out="$tmp/kill"
 "$bin" -q -o "$out" "$deck" & pid=$!
