@@ -458,7 +458,15 @@ static int run_approach(run_ctx *r, const char *dir)
     }
     if (out_close(&o) || run_profile(m, s, dir) || out_open(&so, dir, "summary.dat"))
         goto fail;
-    run_summary_head(&so, "displacement-controlled approach and retraction (E0)");
+    if (r->vis->narm > 0) {
+        /* time steps at V_HAT from rest: the modulus is rate dependent */
+        char what[200];
+        snprintf(what, sizeof what, "displacement-controlled approach and retraction at "
+                 "V_hat = %.6g on the viscoelastic substrate, from rest (rate dependent: "
+                 "between E0, relaxed, and Einf = E0/%.6g, glassy)", d->v_app, d->e0_einf);
+        run_summary_head(&so, what);
+    } else
+        run_summary_head(&so, "displacement-controlled approach and retraction (E0)");
     run_summary_state(&so, r);
     fprintf(so.f, "pulloff_Fn_hat %.12g\n", pull / m->r);
     fprintf(so.f, "jump_in_delta  %.12g\n", jin);
@@ -1135,7 +1143,10 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
             sl.change = isnan(sl.wprev) ? NAN : (sl.w - sl.wprev) / (fabs(sl.w) > 0 ? fabs(sl.w) : 1.0);
             fprintf(oc.f, "%4d %16.9e %16.9e %16.9e %16.9e %16.9e\n", sl.cyc, sl.w, sl.wb,
                     sl.w != 0 ? (sl.wb - sl.w) / sl.w : 0.0, sl.change, sl.len0);
-            if (!r->quiet)
+            if (!r->quiet && isnan(sl.change))   /* no cycle before to compare */
+                fprintf(stderr, "recip: cycle %d: W_hat = %.6g (bulk %.6g), change - "
+                                "(first cycle)\n", sl.cyc, sl.w, sl.wb);
+            else if (!r->quiet)
                 fprintf(stderr, "recip: cycle %d: W_hat = %.6g (bulk %.6g), change %.3g\n",
                         sl.cyc, sl.w, sl.wb, sl.change);
             sl.wprev = sl.w;

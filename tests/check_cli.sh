@@ -7,6 +7,9 @@
 # folder and the system's reason, and writes nothing; so do a sweep, a
 # --task and a --collect.  (3) A misspelled option (--restrat, --colect)
 # exits 2 with "did you mean" the option; an unknown one with the usage.
+# (6) The first cycle's progress line says "change -", no nan.  (8) The
+# summary header of a viscoelastic APPROACH says that the response is rate
+# dependent at its V_hat, not "(E0)"; an elastic one's keeps "(E0)".
 # About 1 s.
 . tests/lib.sh
 case $bin in /*) ;; */*) bin=$(pwd)/$bin ;; esac
@@ -67,4 +70,29 @@ done
 "$bin" -q --frobnicate "$load" 2>"$tmp/o.err"; rc=$?
 [ $rc -eq 2 ] && grep -q "^usage: recip" "$tmp/o.err" && ! grep -q "did you mean" "$tmp/o.err" \
     && ok "(3) --frobnicate: exit 2, the usage" || fail "(3) --frobnicate: exit $rc: $(cat "$tmp/o.err")"
+
+# (6) progress lines of a sliding run (the default deck, half a second)
+"$bin" -o "$tmp/def" input/default.deck 2>"$tmp/def.err"; rc=$?
+c1=$(grep '^recip: cycle 1:' "$tmp/def.err")
+if [ $rc -eq 0 ] && echo "$c1" | grep -q 'change - (first cycle)$' && ! grep -qi 'nan' "$tmp/def.err" &&
+   grep -Eq '^recip: cycle 2: .*change -?[0-9]' "$tmp/def.err"; then
+    ok "(6) progress: '$c1', cycle 2 with a number"
+else
+    fail "(6) progress lines: exit $rc: $(grep cycle "$tmp/def.err")"
+fi
+
+# (8) the APPROACH summary header: viscoelastic (rate dependent) and elastic
+appr() { printf '%s\n' "MATERIAL  $(printf '%10s' "$1")      0.49" 'INDENTER       100.0' 'ADHESION         2.0' \
+             'APPROACH         0.5      -3.0       2.0       0.1' 'MESH             0.5     300.0      60.0' END; }
+appr 0.1 >"$tmp/av.deck"; appr 1.0 >"$tmp/ae.deck"
+one av; one ae
+h1=$(sed -n 2p "$tmp/av/summary.dat" 2>/dev/null); h2=$(sed -n 2p "$tmp/ae/summary.dat" 2>/dev/null)
+if [ "$(cat "$tmp/av.rc")" = 0 ] && echo "$h1" | grep -q 'at V_hat = 2 on the viscoelastic substrate.*rate dependent' &&
+   ! echo "$h1" | grep -q '(E0)'; then
+    ok "(8) viscoelastic APPROACH: '$h1'"
+else
+    fail "(8) viscoelastic APPROACH header: '$h1' (exit $(cat "$tmp/av.rc"))"
+fi
+[ "$(cat "$tmp/ae.rc")" = 0 ] && [ "$h2" = "# displacement-controlled approach and retraction (E0)" ] \
+    && ok "(8) elastic APPROACH: '$h2'" || fail "(8) elastic APPROACH header: '$h2'"
 exit $bad
