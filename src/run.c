@@ -236,8 +236,11 @@ static int run_vtk(run_ctx *r, const char *dir, long step, double t)
     for (k = 0; k < r->d->nvtk; k++)
         if ((long)r->d->vtk[k] == step) break;
     if (k == r->d->nvtk) return 0;
-    if (model_factor(r->m, stderr) || !(buf = calloc((size_t)nv * nd, sizeof(double))))
+    if (model_factor(r->m, stderr)) return -1;
+    if (!(buf = calloc((size_t)nv * nd, sizeof(double)))) {
+        fprintf(stderr, "%s: out of memory writing the fields of step %ld\n", r->d->path, step);
         return -1;
+    }
     run_forces(r);
     /* buf: [0] u, [1] v, [2..] w_k */
     if (r->full) {
@@ -260,7 +263,8 @@ static int run_vtk(run_ctx *r, const char *dir, long step, double t)
     rc = vtk_write(m, dir, name, buf, buf + nd, narm ? buf + 2 * nd : NULL, narm,
                    v->de, v->tau, t, r->s->c);
     free(buf);
-    if (rc) fprintf(stderr, "%s: cannot write %s/%s\n", r->d->path, dir, name);
+    if (rc) fprintf(stderr, "%s: cannot write the fields of step %ld: %s\n", r->d->path,
+                    step, out_error());
     return rc;
 }
 
@@ -348,6 +352,7 @@ static int run_static(run_ctx *r, const char *dir)
     double target = d->fn_hat * m->r;
     int i, rc;
     out_t o;
+    o.f = NULL;
     s->c = 0.0;
     if (!m->adhesion) {
         /* the Hertz half-width is a good first active set */
@@ -366,7 +371,7 @@ static int run_static(run_ctx *r, const char *dir)
         return RUN_NUMFAIL;
     }
     if (run_profile(m, s, dir) || out_open(&o, dir, "summary.dat")) goto fail;
-    if (run_vtk(r, dir, 0, 0.0)) goto fail;
+    if (run_vtk(r, dir, 0, 0.0)) goto fail_quiet;
     run_summary_head(&o, "static normal contact on the relaxed substrate (E0)");
     run_summary_state(&o, r);
     fprintf(o.f, "newton_iters   %d\n", s->iters);
@@ -374,7 +379,9 @@ static int run_static(run_ctx *r, const char *dir)
     if (out_close(&o)) goto fail;
     return RUN_OK;
 fail:
-    fprintf(stderr, "%s: cannot write the tables into %s\n", d->path, dir);
+    fprintf(stderr, "%s: cannot write the tables into %s: %s\n", d->path, dir, out_error());
+fail_quiet:
+    if (o.f) out_abort(&o);            /* no table half written */
     return RUN_NUMFAIL;
 }
 
@@ -397,6 +404,7 @@ static int run_approach(run_ctx *r, const char *dir)
     int nup = (int)ceil((d->dmax - d->dmin) / dstep - 1e-9), k, rc, jumped;
     char msg[NEWTON_MSG] = "";
     out_t o, so;
+    o.f = so.f = NULL;
     if (out_open(&o, dir, "approach.dat")) goto fail;
     out_header(&o, "displacement-controlled approach and retraction", 8, lab);
     s->c = 0.0;
@@ -451,7 +459,7 @@ static int run_approach(run_ctx *r, const char *dir)
         if (jumped && phase > 0 && isnan(jin)) jin = delta;
         if (jumped && phase < 0) jout = delta;
         if (phase < 0 && s->fn < pull) pull = s->fn;
-        if (run_vtk(r, dir, k, k > 0 ? (double)k * dstep / d->v_app : 0.0)) goto fail;
+        if (run_vtk(r, dir, k, k > 0 ? (double)k * dstep / d->v_app : 0.0)) goto fail_quiet;
         fprintf(o.f, "%6d %3d %16.9e %16.9e %16.9e %16.9e %2d %3d\n", k, phase,
                 delta, s->fn / m->r, sol_contact_length(s, m->adhesion),
                 sol_pmax(s), jumped, s->iters);
@@ -475,7 +483,10 @@ static int run_approach(run_ctx *r, const char *dir)
     if (out_close(&so)) goto fail;
     return RUN_OK;
 fail:
-    fprintf(stderr, "%s: cannot write the tables into %s\n", d->path, dir);
+    fprintf(stderr, "%s: cannot write the tables into %s: %s\n", d->path, dir, out_error());
+fail_quiet:
+    if (o.f) out_abort(&o);            /* no table half written */
+    if (so.f) out_abort(&so);
     return RUN_NUMFAIL;
 }
 
@@ -959,12 +970,19 @@ static int run_ck_save(run_ctx *r, run_sl *sl, double *ringf, double *ringl,
                        out_t *oc, const char *dir)
 {
     out_t o;
-    if (out_open(&o, dir, "checkpoint")) return -1;
+    if (out_open(&o, dir, "checkpoint")) goto fail;
+    errno = 0;
     if (run_ck_io(r, sl, ringf, ringl, nring, snap, nsnap, oh, oc, o.f, 1)) {
+        int e = errno ? errno : EIO;
         out_abort(&o);
+        fprintf(stderr, "%s: cannot write the checkpoint %s: %s\n", r->d->path, o.dst,
+                strerror(e));
         return -1;
     }
-    return out_close(&o);
+    if (!out_close(&o)) return 0;
+fail:
+    fprintf(stderr, "%s: cannot write the checkpoint: %s\n", r->d->path, out_error());
+    return -1;
 }
 
 static int run_slide(run_ctx *r, const char *dir, int restart)
@@ -998,7 +1016,7 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
 
     snprintf(ckpath, sizeof ckpath, "%s/checkpoint", dir);
     memset(&sl, 0, sizeof sl);
-    oh.f = oc.f = NULL;
+    oh.f = oc.f = osum.f = NULL;
     if (out_open(&oh, dir, "history.dat") || out_open(&oc, dir, "cycles.dat")) goto fail_io;
     ringf = calloc((size_t)nwin + 1, sizeof(double));
     ringl = calloc((size_t)nwin + 1, sizeof(double));
@@ -1076,7 +1094,7 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
             row = (run_row){sl.t, s->c, 1, s->delta, s->fn, run_ft(s), fnow, lnow, 0,
                             r->diss, s->iters};
             if (r->nstep % d->every == 0) run_row_write(oh.f, m, &row);
-            if (run_vtk(r, dir, r->nstep, sl.t)) goto fail_io;
+            if (run_vtk(r, dir, r->nstep, sl.t)) goto fail_vtk;
             if (sl.step >= nwin) {
                 double fo = ringf[sl.step % (nwin + 1)], lo = ringl[sl.step % (nwin + 1)];
                 double tolf = d->wtol * fabs(fnow) + 1e-6 * m->r, toll = d->wtol * lnow + 1e-6;
@@ -1185,7 +1203,7 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
         row = (run_row){sl.t, s->c, sl.dirn, s->delta, s->fn, run_ft(s), r->ftp, lnow,
                         sl.len0, r->diss, s->iters};
         if (r->nstep % d->every == 0 || sl.j == nleg) run_row_write(oh.f, m, &row);
-        if (run_vtk(r, dir, r->nstep, sl.t)) goto fail_io;
+        if (run_vtk(r, dir, r->nstep, sl.t)) goto fail_vtk;
         sl.j++;
         run_progress(r, &ck, "cycles", sl.travel, runmax + 2.0 * l0 * d->ncycles, 0);
         if (run_stop_flag) goto interrupted;
@@ -1229,19 +1247,22 @@ fail_step:
     k = run_ck_save(r, &sl, ringf, ringl, nwin + 1, snap, nsnap, &oh, &oc, dir);
     fprintf(stderr, "%s: SLIDING: the step from c/eps = %g (t_hat = %g, step %ld) "
                     "failed after %d bisections: %s%s\n", d->path, s->c, sl.t, r->nstep,
-            d->ncut, msg, k ? "" : "; the last converged state is in the checkpoint");
+            d->ncut, msg, k ? "; no checkpoint written" :
+            "; the last converged state is in the checkpoint");
 fail_num:
     rc = RUN_NUMFAIL;
 fail_num_quiet:
-    if (oh.f) out_abort(&oh);
+    if (oh.f) out_abort(&oh);          /* no table half written */
     if (oc.f) out_abort(&oc);
+    if (osum.f) out_abort(&osum);
     goto done;
 fail_mem:
     fprintf(stderr, "%s: out of memory\n", d->path);
     rc = RUN_NUMFAIL;
     goto fail_num_quiet;
 fail_io:
-    fprintf(stderr, "%s: cannot write the tables into %s\n", d->path, dir);
+    fprintf(stderr, "%s: cannot write the tables into %s: %s\n", d->path, dir, out_error());
+fail_vtk:                           /* run_vtk has said why */
     rc = RUN_NUMFAIL;
     goto fail_num_quiet;
 done:

@@ -10,6 +10,11 @@
 # (6) The first cycle's progress line says "change -", no nan.  (8) The
 # summary header of a viscoelastic APPROACH says that the response is rate
 # dependent at its V_hat, not "(E0)"; an elastic one's keeps "(E0)".
+# (9) A table that cannot be written during the run (a folder where a VTK
+# field file or the checkpoint goes) ends the run with exit 3 (a table
+# that cannot be written, doc/interface.md), the message naming the file
+# and the reason, and leaves no temporary .NAME.PID.tmp and no summary.dat
+# behind: LOAD, APPROACH, SLIDING, and a failed sliding step.
 # About 1 s.
 . tests/lib.sh
 case $bin in /*) ;; */*) bin=$(pwd)/$bin ;; esac
@@ -95,4 +100,36 @@ else
 fi
 [ "$(cat "$tmp/ae.rc")" = 0 ] && [ "$h2" = "# displacement-controlled approach and retraction (E0)" ] \
     && ok "(8) elastic APPROACH: '$h2'" || fail "(8) elastic APPROACH header: '$h2'"
+
+# (9) write failures during the run: no table half written
+notmp() { find "$1" -name '.*.tmp' | tr '\n' ' '; }
+vtkfail() {  # vtkfail NAME STEP: $tmp/NAME.deck with OUTPUT VTK STEP
+    mkdir -p "$tmp/$1/$(printf 'field-%06d.vtk' "$2")"
+    one "$1"
+    _rc=$(cat "$tmp/$1.rc")
+    if [ "$_rc" = 3 ] && grep -Eq "cannot write the fields of step $2: .*field-0*$2\.vtk: Is a directory" "$tmp/$1.err" &&
+       [ -z "$(notmp "$tmp/$1")" ] && [ ! -e "$tmp/$1/summary.dat" ]; then
+        ok "(9) $1, VTK step $2 cannot be written: exit 3, no .tmp, no summary.dat: '$(head -n 1 "$tmp/$1.err")'"
+    else
+        fail "(9) $1, VTK step $2 cannot be written: exit $_rc, left: $(notmp "$tmp/$1") $(ls "$tmp/$1" | tr '\n' ' '): $(cat "$tmp/$1.err")"
+    fi
+}
+{ head -n 3 "$load"; echo 'OUTPUT    VTK              0'; echo END; } >"$tmp/vload.deck"
+{ appr 1.0 | grep -v '^END'; echo 'OUTPUT    VTK              4'; echo END; } >"$tmp/vappr.deck"
+{ short_sliding; echo 'OUTPUT    VTK              3'; echo END; } >"$tmp/vslide.deck"
+vtkfail vload 0
+vtkfail vappr 4
+vtkfail vslide 3
+# a failed sliding step (MAXIT 12, no bisection, DSTEP 6: check_faults (2))
+# whose checkpoint cannot be written
+{ short_sliding | sed 's/^SLIDING .*/SLIDING          1.0      10.0         1       6.0/'
+  printf '%-10s%10s%10s%10s%10s%10s\n' SOLVER SURFACE '' '' 12 0; echo END; } >"$tmp/ck.deck"
+mkdir -p "$tmp/ck/checkpoint"
+one ck
+if [ "$(cat "$tmp/ck.rc")" = 3 ] && grep -q "cannot write the checkpoint: .*checkpoint: Is a directory" "$tmp/ck.err" &&
+   grep -q "; no checkpoint written" "$tmp/ck.err" && [ -z "$(notmp "$tmp/ck")" ]; then
+    ok "(9) a failed step whose checkpoint cannot be written: exit 3, said so, no .tmp"
+else
+    fail "(9) a failed step, checkpoint a folder: exit $(cat "$tmp/ck.rc"), left: $(notmp "$tmp/ck"): $(cat "$tmp/ck.err")"
+fi
 exit $bad
