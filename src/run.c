@@ -1291,6 +1291,9 @@ int run_scene(const deck_t *d, const char *dir, int quiet, int restart)
     rc = d->sliding ? run_slide(&r, dir, restart) : d->approach ? run_approach(&r, dir)
                                                                : run_static(&r, dir);
     if (!d->sliding && rc == RUN_OK && run_stop_flag) rc = RUN_INTERRUPTED;
+    /* G's columns are good whatever the run's end; a cache that cannot be
+     * written is warned of, not the run's failure */
+    if (r.sf) surf_save(r.sf);
     run_ctx_free(&r);
     return rc;
 }

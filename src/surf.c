@@ -4,6 +4,7 @@
 #include "lapack.h"
 #include "out.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -80,25 +81,44 @@ static void surf_load(surf_t *s)
     fclose(f);
 }
 
-/* Write every column held (loaded ones included) to the cache, through a
+/* Every column held (loaded ones included) into the cache, through a
  * temporary file and a rename: readers see an old file or a whole new one,
  * and concurrent writers of one mesh each leave a valid file. */
-static void surf_save(const surf_t *s)
+int surf_save(const surf_t *s)
 {
+    static int warned = 0;          /* a sweep's tasks share one process */
     const char *dir = surf_dir();
+    FILE *err = s->err ? s->err : stderr;
     out_t o;
-    char name[64];
+    char name[64], why[4400];
     int j, bad = 0;
-    if (!dir || s->ncol == 0 || out_mkdir(dir)) return;
+    if (!dir || s->ncol == 0) return 0;
     snprintf(name, sizeof name, "G-%016llx.bin", s->key);
-    if (out_open(&o, dir, name)) return;
+    if (out_mkdir(dir) || out_open(&o, dir, name)) {
+        snprintf(why, sizeof why, "%s", out_error());
+        goto fail;
+    }
+    errno = 0;
     bad |= fwrite(&s->key, sizeof s->key, 1, o.f) != 1;
     bad |= fwrite(&s->ns, sizeof s->ns, 1, o.f) != 1;
     bad |= fwrite(s->done, 1, (size_t)s->ns, o.f) != (size_t)s->ns;
     for (j = 0; j < s->ns && !bad; j++)
         if (s->done[j]) bad |= fwrite(s->col[j], sizeof(double), (size_t)s->ns, o.f) != (size_t)s->ns;
-    if (bad) out_abort(&o);
-    else out_close(&o);
+    if (bad) {
+        snprintf(why, sizeof why, "%s: %s", o.dst, strerror(errno ? errno : EIO));
+        out_abort(&o);              /* the partial file removed */
+        goto fail;
+    }
+    if (!out_close(&o)) return 0;
+    snprintf(why, sizeof why, "%s", out_error());
+fail:
+    /* only time is lost: the next run on this mesh computes G again */
+    if (!warned)
+        fprintf(err, "recip: warning: cannot write the cache of G (RECIP_GCACHE): %s; "
+                     "the run goes on, and the next run on this mesh computes G again\n",
+                why);
+    warned = 1;
+    return -1;
 }
 
 /* The whole of G by block propagation, for meshes numbered column by
@@ -229,7 +249,6 @@ surf_t *surf_alloc(model_t *m, FILE *err)
 surf_t *surf_free(surf_t *s)
 {
     if (!s) return NULL;
-    if (s->ncol > 0 && s->done) surf_save(s);
     free(s->col);
     free(s->done);
     free(s->g);

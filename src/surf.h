@@ -41,7 +41,14 @@ typedef struct {
 /* Cache for model m (factors K1 if not yet done).  NULL on failure. */
 surf_t *surf_alloc(model_t *m, FILE *err);
 
-/* Free s; returns NULL. */
+/* Write the columns held (when some were computed here) into the cache
+ * file of the mesh, through a rename.  A cache that cannot be written
+ * costs time, not the run: a warning naming the file and the reason (once
+ * per process) on the err of surf_alloc, the partial file removed, and -1;
+ * else 0. */
+int surf_save(const surf_t *s);
+
+/* Free s (no I/O: surf_save writes the cache); returns NULL. */
 surf_t *surf_free(surf_t *s);
 
 /* Make sure the columns idx[0..n-1] exist (computed nblk at a time; the

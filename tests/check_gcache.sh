@@ -6,6 +6,10 @@
 # once both finish and leave a valid file; a damaged cache file is ignored
 # (the columns are computed again, the answer unchanged); another mesh
 # gets its own file.  Measured when written: 602 columns, 5.1 s -> 4.0 s.
+# A cache that cannot be written (RECIP_GCACHE under a file, a folder where
+# the cache file goes) costs time, not the run: exit 0, the same tables,
+# one warning naming the path and the reason (once for all the tasks of a
+# sweep), no partial file left.
 . tests/lib.sh
 export RECIP_GCACHE="$tmp/cache"
 deck="$tmp/d.deck"
@@ -53,4 +57,24 @@ sed 's/^MESH             0.5/MESH            0.45/' "$deck" >"$tmp/e.deck"
 n=$(ls "$RECIP_GCACHE" | grep -c '^G-')
 [ "$n" = 2 ] && [ "$(key G_cached "$tmp/e1")" = 0 ] && echo "ok   another mesh: its own cache file ($n files)" \
     || { echo "FAIL another mesh: $n files, cached $(key G_cached "$tmp/e1")"; bad=1; }
+# a cache that cannot be written
+: >"$tmp/afile"
+RECIP_GCACHE="$tmp/afile/cache" "$bin" -q -o "$tmp/u1" "$deck" 2>"$tmp/u1.err"; rc=$?
+if [ $rc -eq 0 ] && same "$tmp/r1" "$tmp/u1" && [ "$(grep -c 'warning: cannot write the cache of G' "$tmp/u1.err")" = 1 ] &&
+   grep -Fq "$tmp/afile/cache: Not a directory" "$tmp/u1.err"; then
+    ok "RECIP_GCACHE under a file: exit 0, same tables, one warning: $(grep 'cache of G' "$tmp/u1.err" | cut -c 1-120)"
+else fail "RECIP_GCACHE under a file: exit $rc: $(cat "$tmp/u1.err")"; fi
+RECIP_GCACHE="$tmp/c2" "$bin" -q -o "$tmp/u2" "$deck" 2>/dev/null
+f=$(basename "$(ls "$tmp"/c2/G-*.bin)") && rm "$tmp/c2/$f" && mkdir "$tmp/c2/$f"
+RECIP_GCACHE="$tmp/c2" "$bin" -q -o "$tmp/u2" "$deck" 2>"$tmp/u2.err"; rc=$?
+left=$(ls -A "$tmp/c2" | grep -v "^$f\$")
+if [ $rc -eq 0 ] && same "$tmp/r1" "$tmp/u2" && grep -Fq "$tmp/c2/$f: Is a directory" "$tmp/u2.err" && [ -z "$left" ]; then
+    ok "a folder where the cache file goes: exit 0, same tables, warned, no partial file"
+else fail "a folder where the cache file goes: exit $rc, left '$left': $(cat "$tmp/u2.err")"; fi
+printf '%s\n' 'MATERIAL         1.0      0.49' 'INDENTER       100.0' 'LOAD           0.012' \
+    'SWEEP     FN_HAT    LIST           0.004     0.008     0.012' END >"$tmp/sw.deck"
+RECIP_GCACHE="$tmp/afile/cache" "$bin" -q -o "$tmp/u3" "$tmp/sw.deck" 2>"$tmp/u3.err"; rc=$?
+n=$(grep -c 'warning: cannot write the cache of G' "$tmp/u3.err")
+[ $rc -eq 0 ] && [ "$n" = 1 ] && ok "a sweep of 3 tasks, cache unwritable: exit 0, warned once" \
+    || fail "a sweep of 3 tasks, cache unwritable: exit $rc, $n warnings"
 exit $bad
