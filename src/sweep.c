@@ -28,6 +28,8 @@ static const char *const sweep_key_labels[NKEY] = {
     "cycles_run SLIDING: cycles run after the run-in"
 };
 enum { KEY_W = 5, KEY_WBULK = 6 };
+/* The keys whose values are counts: written as integers. */
+static const int sweep_key_int[NKEY] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 1 };
 
 /* What the collect found in a task folder. */
 enum { T_OK, T_MISSING, T_UNFINISHED, T_FAILED, T_STALE, T_NSTATE };
@@ -607,6 +609,8 @@ int sweep_collect(const deck_t *d, const char *dir, int quiet)
             fprintf(o.f, " %16.9e", sweep_get(t, d->sweep[s].name));
         for (i = 0; i < NKEY; i++)
             if (isnan(v[i])) fprintf(o.f, " %16s", "nan");
+            else if (sweep_key_int[i] && v[i] == floor(v[i]) && fabs(v[i]) < 1e15)
+                fprintf(o.f, " %16.0f", v[i]);
             else fprintf(o.f, " %16.9e", v[i]);
         fprintf(o.f, " %3d\n", r[k].state == T_OK ? 0 :
                                r[k].state == T_FAILED ? r[k].status : -1);

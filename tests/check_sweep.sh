@@ -8,7 +8,8 @@
 # (Fn_hat = FN_HAT, and the Hertz half-width grows as sqrt(R)); --list says
 # 6; --collect names a missing, a failed and a stale task and exits 3;
 # --task 6 and a bad SLURM_ARRAY_TASK_ID exit 2 and write nothing; a small
-# sliding sweep over V_HAT writes sweep-W_vs_V.dat, one block per FN_HAT;
+# sliding sweep over V_HAT writes sweep-W_vs_V.dat, one block per FN_HAT,
+# and its sweep.dat gives cycles_run (a count) as an integer;
 # --task N --restart of a finished task is refused and changes nothing.
 # Run from the repository root: sh tests/check_sweep.sh bin/recip.
 . tests/lib.sh
@@ -191,6 +192,13 @@ if [ -f "$tmp/s/sweep-W_vs_V.dat" ] && [ ! -e "$tmp/s/sweep-W_vs_MU.dat" ] &&
     ok "sweep-W_vs_V.dat: 2 blocks (FN_HAT), V_HAT ascending, W_hat and W_hat_bulk as in sweep.dat"
 else
     fail "sweep-W_vs_V.dat"; grep -v "^# col" "$tmp/s/sweep-W_vs_V.dat" 2>/dev/null
+fi
+# the counts are integers in sweep.dat: cycles_run (column 13) and status
+if rows "$tmp/s/sweep.dat" | awk '{ n++; if ($13 !~ /^[0-9]+$/ || $14 !~ /^-?[0-9]+$/) { print; bad = 1 } }
+                                  END { exit bad || n != 4 }'; then
+    ok "sweep.dat: cycles_run and status written as integers ($(rows "$tmp/s/sweep.dat" | awk '{ printf " %s", $13 }'))"
+else
+    fail "sweep.dat: cycles_run not an integer"
 fi
 # --restart of a finished task without a checkpoint: refused (exit 2), the
 # task's folder left as it was (its summary and status 0 still there)
