@@ -37,7 +37,7 @@ static void usage(FILE *f)
         "                (default $SLURM_ARRAY_TASK_ID when set); a sweep deck\n"
         "                without --task runs every task in turn, then collects\n"
         "  --collect     merge the finished tasks of a sweep into DIR/sweep.dat\n"
-        "  --restart     resume from the checkpoint in the output folder\n"
+        "  --restart     resume a sliding run from the checkpoint in the output folder\n"
         "  --help        this text;  --version  the code version\n"
         "exit status: 0 ok, 2 bad deck or usage, 3 numerical failure, "
         "4 interrupted\n");
