@@ -222,7 +222,8 @@ int main(int argc, char **argv)
             return RUN_BADDECK;
         }
         /* a folder that cannot be used is the user's to fix, as a bad
-         * deck is: exit 2, nothing written (a folder made here removed) */
+         * deck is: exit 2, nothing written (a folder made here for
+         * nothing removed again) */
         if (out_mkdir(dir)) {
             fprintf(stderr, "recip: cannot use the output folder %s: %s\n", dir,
                     out_error_for(dir));

@@ -75,7 +75,7 @@ int out_open(out_t *o, const char *dir, const char *name)
                         ENAMETOOLONG, NULL);
     }
     o->f = fopen(o->tmp, "w");
-    return o->f ? 0 : out_fail(o->tmp, errno, NULL);
+    return o->f ? 0 : out_fail(o->dst, errno, NULL);   /* the name users know */
 }
 
 int out_close(out_t *o)
