@@ -55,8 +55,8 @@ for run in load approach sliding; do
     n=0; miss=""
     for k in $keys; do
         n=$((n + 1))
-        documented "$k" "$out" || miss="$miss $k (output.md)"
-        documented "$k" "$itf" || miss="$miss $k (interface.md)"
+        documented "$k" "$out" || miss="$miss $k ($out)"
+        documented "$k" "$itf" || miss="$miss $k ($itf)"
     done
     if [ -n "$miss" ] || [ "$n" -eq 0 ]; then fail "$run run: summary keys not documented:$miss"
     else ok "$run run: its $n summary keys are in doc/output.md and doc/interface.md"; fi
