@@ -6,7 +6,8 @@
 # have, and outside doc/ the contract is cited by its path doc/interface.md;
 # (2) every summary.dat key that a LOAD run (no adhesion), an APPROACH run
 # (adhesion) and a short sliding run write is documented in doc/output.md
-# and doc/interface.md, and every file they write in doc/output.md;
+# and doc/interface.md, and every file they write in doc/output.md; both
+# quote the solver counters that tests/regress.sh leaves out of a diff;
 # (3) every option that --help prints, every exit status it names and
 # every card of doc/deck.md is in doc/interface.md.  About 1 s of CPU.
 . tests/lib.sh
@@ -72,6 +73,12 @@ for run in load approach sliding; do
     done
     [ -z "$miss" ] || fail "$run run: run.info keys not in doc/output.md:$miss"
 done
+
+# the counters a diff must leave out: output.md quotes regress.sh's list
+c=$(sed -n "s/^ *counters='\(.*\)'$/\1/p" tests/regress.sh | head -1)
+if [ -n "$c" ] && grep -F -q "$c" "$out" && grep -F -q "$c" "$itf"; then
+    ok "the solver counters of tests/regress.sh are quoted in $out and $itf"
+else fail "the counters of tests/regress.sh ($c) are not quoted as they are in $out and $itf"; fi
 
 # (3) the command line and the cards
 "$bin" --help >"$tmp/help" || fail "--help: exit status $?"
