@@ -44,6 +44,11 @@ static double model_auto_h(const model_t *m, const deck_t *d)
     return h;
 }
 
+double model_h_auto(const model_t *m)
+{
+    return model_auto_h(m, m->deck);
+}
+
 /* The scene's scalars and the mesh sizes (no allocation). */
 static void model_setup(model_t *m, const deck_t *d)
 {

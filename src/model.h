@@ -50,6 +50,10 @@ int model_check(const deck_t *d, FILE *err);
  * node and direction of the failing pivot. */
 int model_factor(model_t *m, FILE *err);
 
+/* The automatic fine element size of the scene of m (what MESH H/EPS 0
+ * gives), whatever the deck set. */
+double model_h_auto(const model_t *m);
+
 /* Contact half-width estimate for force f (per length, E* = estar):
  * Hertz for f >= 0 without adhesion, 2D JKR on its stable branch with
  * adhesion (the pull-off half-width past the pull-off load). */

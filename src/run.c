@@ -317,6 +317,19 @@ static void run_summary_mesh(out_t *o, const run_ctx *r)
     fprintf(o->f, "G_cached       %ld\n", r->sf ? r->sf->nload : 0L);
 }
 
+/* The result line of an APPROACH run on stderr: the pull-off force and
+ * where the jumps were (NaN: none). */
+static void run_approach_result(double pull, double jin, double jout, const char *dir)
+{
+    char in[64], out[64];
+    if (isnan(jin)) snprintf(in, sizeof in, "no jump-in");
+    else snprintf(in, sizeof in, "jump-in at delta/eps = %.6g", jin);
+    if (isnan(jout)) snprintf(out, sizeof out, "no jump-out");
+    else snprintf(out, sizeof out, "jump-out at delta/eps = %.6g", jout);
+    fprintf(stderr, "recip: result: pull-off F_hat = %.6g; %s, %s (%s/summary.dat)\n",
+            pull, in, out, dir);
+}
+
 /* Bring the indenter into contact by displacement control, from DMIN-like
  * separation until there is contact, F >= flow and F rises with delta
  * (two steps without a jump): the branch that force control can follow. */
@@ -377,6 +390,10 @@ static int run_static(run_ctx *r, const char *dir)
     fprintf(o.f, "newton_iters   %d\n", s->iters);
     run_summary_mesh(&o, r);
     if (out_close(&o)) goto fail;
+    if (!r->quiet)
+        fprintf(stderr, "recip: result: at F_hat = %.6g: L/eps = %.6g, delta/eps = %.6g, "
+                "pmax/E0* = %.6g (%s/summary.dat)\n", s->fn / m->r,
+                sol_contact_length(s, m->adhesion), s->delta, sol_pmax(s), dir);
     return RUN_OK;
 fail:
     fprintf(stderr, "%s: cannot write the tables into %s: %s\n", d->path, dir, out_error());
@@ -481,6 +498,8 @@ static int run_approach(run_ctx *r, const char *dir)
     fprintf(so.f, "jump_out_delta %.12g\n", jout);
     run_summary_mesh(&so, r);
     if (out_close(&so)) goto fail;
+    if (!r->quiet)
+        run_approach_result(pull / m->r, jin, jout, dir);
     return RUN_OK;
 fail:
     fprintf(stderr, "%s: cannot write the tables into %s: %s\n", d->path, dir, out_error());
@@ -1111,8 +1130,11 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
         sl.ft_steady = r->ftp;
         if (!sl.steady)
             fprintf(stderr, "recip: warning: steady sliding not reached after a run-in "
-                            "of %g eps (relaxation length %g eps); see summary key "
-                            "steady\n", sl.travel, lam);
+                            "of %g eps (relaxation length %g eps; summary key steady 0): "
+                            "L0 and Ft_steady are not the steady values; raise RUNIN "
+                            "TRAVEL/EPS to %.4g or more (3 relaxation lengths), or MODE "
+                            "FULL to run it whole\n", sl.travel, lam,
+                    fmax(3 * lam, 2 * sl.travel));
         sl.phase = d->ncycles > 0 ? 2 : 3;
         sl.cyc = 1;
         sl.leg = sl.j = 0;
@@ -1232,6 +1254,15 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
     run_summary_mesh(&osum, r);
     if (out_close(&osum)) goto fail_io;
     remove(ckpath);
+    if (!r->quiet) {
+        char wtxt[96] = "no cycles (NCYCLES 0)";
+        if (d->ncycles > 0)
+            snprintf(wtxt, sizeof wtxt, "W_hat = %.6g (bulk %.6g)", sl.w, sl.wb);
+        fprintf(stderr, "recip: result: %s, L0/eps = %.6g, %d cycle%s run, %s "
+                "(%s/summary.dat)\n", wtxt, sl.len0, sl.cycdone, sl.cycdone == 1 ? "" : "s",
+                d->ncycles == 0 ? "steady sliding only" :
+                sl.periodic ? "periodic" : "NOT periodic yet", dir);
+    }
     rc = RUN_OK;
     goto done;
 interrupted:
@@ -1279,6 +1310,45 @@ int run_check(const deck_t *d, FILE *err)
     return model_check(d, err);
 }
 
+/* Warnings for a deck that runs but whose answer will be poor, each naming
+ * the card and field to change (doc/deck.md, "Warnings").  On stderr, -q
+ * or not: they are about the answer, not the progress. */
+static void run_warn(const run_ctx *r)
+{
+    const deck_t *d = r->d;
+    const model_t *m = r->m;
+    double hauto = model_h_auto(m), l = 2 * m->a_est;
+    /* twice the bound: h = eps/4 at mu_T = 6.08 (bound eps/8) is 1.5% off
+     * in pull-off; within the bound, 0.1-0.2% (doc/verification.md) */
+    if (m->adhesion && d->h > 2 * hauto)
+        fprintf(stderr, "recip: warning: %s: MESH H/EPS %g is %.3g times the automatic "
+                "size %.4g eps for this adhesion (eps/3, half the cohesive zone, a/32): "
+                "expect errors above 1%% in L and the pull-off; set MESH H/EPS to at "
+                "most %.4g, or 0 for the automatic size\n", d->path, d->h, d->h / hauto,
+                hauto, hauto);
+    if (!d->sliding) return;
+    if (d->stroke < l)
+        fprintf(stderr, "recip: warning: %s: SLIDING STROKE/EPS %g is shorter than the "
+                "contact length (about %.3g eps): the pressure cannot invert at a "
+                "reversal and W_hat may even come out negative; set SLIDING STROKE/EPS "
+                "to at least %.3g\n", d->path, d->stroke, l, l);
+    if (m->lam > d->stroke && d->ncycles > 0) {
+        /* the cycle map contracts by about exp(-2 stroke / lambda) a cycle */
+        double q = exp(-2 * d->stroke / m->lam);
+        double n = ceil(log(fmax(d->wtol, 1e-12)) / log(q));
+        fprintf(stderr, "recip: warning: %s: SLIDING STROKE/EPS %g is shorter than the "
+                "relaxation length V tau Einf/E0 = %.4g eps: each cycle removes only "
+                "%.2g of the start-up transient, so about %.0f cycles are needed to settle "
+                "to WTOL %g (NCYCLES is %d); raise SLIDING NCYCLES, or lengthen STROKE/EPS\n",
+                d->path, d->stroke, m->lam, 1 - q, n, d->wtol, d->ncycles);
+    }
+    if (d->sstep > 0 && m->lam > 0 && d->sstep > m->lam)
+        fprintf(stderr, "recip: warning: %s: SLIDING DSTEP/EPS %g is longer than the "
+                "relaxation length V tau Einf/E0 = %.4g eps: a step outlasts the "
+                "material's memory; set SLIDING DSTEP/EPS to at most %.3g, or 0 for "
+                "one element\n", d->path, d->sstep, m->lam, m->lam);
+}
+
 int run_scene(const deck_t *d, const char *dir, int quiet, int restart)
 {
     run_ctx r;
@@ -1288,6 +1358,7 @@ int run_scene(const deck_t *d, const char *dir, int quiet, int restart)
         run_ctx_free(&r);
         return RUN_NUMFAIL;
     }
+    run_warn(&r);
     rc = d->sliding ? run_slide(&r, dir, restart) : d->approach ? run_approach(&r, dir)
                                                                : run_static(&r, dir);
     if (!d->sliding && rc == RUN_OK && run_stop_flag) rc = RUN_INTERRUPTED;

@@ -1,0 +1,45 @@
+#!/bin/sh
+# check_warn.sh BIN -- warnings for decks that run but whose answer will be
+# poor.  Objective: each warning fires on a deck made to provoke it, names
+# the card and field to change and the value to set, and a sound deck
+# (input/default.deck, and an adhesive LOAD at the automatic mesh) stays
+# silent.  The decks are small (about 2 s of CPU in all).
+#   mesh     ADHESION 1.0 with MESH 5.0 (15x the automatic size eps/3)
+#   stroke   STROKE/EPS 1 against a contact about 25 eps long
+#   memory   V_hat 10 (relaxation length 100 eps) over a 10 eps stroke:
+#            about exp(-0.2) a cycle, 35 cycles to settle to WTOL 1e-3
+#   dstep    DSTEP/EPS 0.5 at V_hat 0.01 (relaxation length 0.1 eps)
+#   runin    RUNIN TRAVEL/EPS 20 at V_hat 10 (relaxation length 100 eps)
+. tests/lib.sh
+
+base() {   # base LOAD: the cards of a small adhesive scene
+    card MATERIAL 0.1 0.49; card INDENTER 100.0; card ADHESION 1.0 5.0; card LOAD "$1"
+}
+{ base 0.012; card MESH 5.0; echo END; } >"$tmp/mesh.deck"
+{ base 0.005; card SLIDING 1.0 1.0 1 0.5; card MESH 0.5 300.0 60.0; echo END; } >"$tmp/stroke.deck"
+{ base 0.005; card SLIDING 10.0 10.0 1 0.5; card MESH 1.0 0 0; echo END; } >"$tmp/memory.deck"
+{ base 0.005; card SLIDING 0.01 40.0 1 0.5; card MESH 0.5 300.0 60.0; echo END; } >"$tmp/dstep.deck"
+{ base 0.005; card SLIDING 10.0 20.0 0 0.5; card RUNIN 20.0; card MESH 0.5 300.0 60.0; echo END; } >"$tmp/runin.deck"
+{ base 0.012; echo END; } >"$tmp/sound.deck"
+
+# expect NAME PATTERN WHAT: stderr of the run of NAME matches PATTERN
+expect() {
+    if grep -q "warning: .*$2" "$tmp/$1.err"; then ok "$1: warns of $3"
+    else fail "$1: no warning of $3 (pattern '$2'); stderr was:"; sed 's/^/    /' "$tmp/$1.err"; fi
+}
+for n in mesh stroke memory dstep runin sound; do one "$n"; done
+expect mesh 'MESH H/EPS 5 is .* set MESH H/EPS to at most 0.33' "a coarse adhesive mesh, with the bound"
+expect stroke 'SLIDING STROKE/EPS 1 is shorter than the contact length.*set SLIDING STROKE/EPS to at least' "a stroke shorter than the contact"
+expect memory 'STROKE/EPS 10 is shorter than the relaxation length .* = 100 eps.*about 35 cycles.*raise SLIDING NCYCLES' "a stroke shorter than the material's memory, and how many cycles"
+expect dstep 'SLIDING DSTEP/EPS 0.5 is longer than the relaxation length .* = 0.1 eps.*at most 0.1' "a step longer than the memory"
+expect runin 'steady sliding not reached.*raise RUNIN TRAVEL/EPS' "an unsteady run-in, naming RUNIN TRAVEL"
+for n in mesh stroke memory dstep runin sound; do
+    [ "$(cat "$tmp/$n.rc")" = 0 ] || fail "$n: exit $(cat "$tmp/$n.rc") (a warning must not stop the run)"
+done
+# sound decks: not a word of warning
+"$bin" -q -o "$tmp/default" input/default.deck 2>"$tmp/default.err"
+for n in sound default; do
+    if grep -q warning "$tmp/$n.err"; then fail "$n: a sound deck warned:"; sed 's/^/    /' "$tmp/$n.err"
+    else ok "$n: a sound deck runs without a warning"; fi
+done
+exit $bad
