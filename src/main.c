@@ -1,5 +1,6 @@
 /* main.c -- recip's command line (doc/interface.md, doc/recip.1). */
 #include "deck.h"
+#include "model.h"
 #include "out.h"
 #include "run.h"
 #include "sweep.h"
@@ -73,6 +74,7 @@ static int write_echo(const deck_t *d, const char *dir, const char *deckpath,
     out_t o;
     if (out_open(&o, dir, "deck.echo")) return -1;
     deck_echo(d, o.f);
+    model_echo_auto(d, o.f);
     if (out_close(&o)) return -1;
     return out_runinfo(dir, deckpath, restart, start);
 }
@@ -191,7 +193,10 @@ int main(int argc, char **argv)
     }
     if (echo) {
         if (taskarg) sweep_echo_task(d, task, stdout);
-        else deck_echo(d, stdout);
+        else {
+            deck_echo(d, stdout);
+            if (d->nsweep == 0) model_echo_auto(d, stdout);
+        }
         free(d);
         return 0;
     }

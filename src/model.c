@@ -99,6 +99,51 @@ static void model_setup(model_t *m, const deck_t *d)
     m->mw = d->width > 0 ? d->width : 2 * (m->mfine + m->mdep);
 }
 
+double model_dstep_auto(double h)
+{
+    return fmin(0.05, h / 2);
+}
+
+/* "auto" where the deck left the field 0, "set" where it gave a value */
+static const char *model_how(double given)
+{
+    return given > 0 ? "set" : "auto";
+}
+
+void model_echo_auto(const deck_t *d, FILE *out)
+{
+    model_t m;
+    mesh_t *me;
+    double h, fine, width, depth;
+    memset(&m, 0, sizeof m);
+    model_setup(&m, d);
+    me = 2 * m.mfine < m.mw ? mesh_alloc(-m.mfine, m.mfine, m.mh, m.mw, m.mdep, d->growth)
+                            : NULL;
+    if (!me) return;                /* the run itself names the MESH error */
+    h = me->h;
+    fine = 0.5 * (me->x[me->if1] - me->x[me->if0]);
+    width = me->x[me->nnx - 1] - me->x[0];
+    depth = -me->y[0];
+    fprintf(out, "$ What this deck runs with (comments; the code's choice where a field is 0):\n");
+    fprintf(out, "$   MESH      H/EPS %.6g (%s), WIDTH/EPS %.6g (%s), DEPTH/EPS %.6g (%s), "
+            "FINE/EPS %.6g (%s; half-width)\n", h, model_how(d->h), width, model_how(d->width),
+            depth, model_how(d->depth), fine, model_how(d->fine));
+    fprintf(out, "$             %d x %d nodes, %d unknowns, half-bandwidth %d\n", me->nnx, me->nny,
+            me->ndof, me->kd);
+    if (d->adhesion)
+        fprintf(out, "$   ADHESION  CUTOFF/EPS %.6g (%s)\n", m.cutoff, model_how(d->cutoff));
+    if (d->approach)
+        fprintf(out, "$   APPROACH  DSTEP/EPS %.6g (%s)\n",
+                d->dstep > 0 ? d->dstep : model_dstep_auto(h), model_how(d->dstep));
+    if (d->sliding) {
+        fprintf(out, "$   SLIDING   DSTEP/EPS %.6g (%s), WTOL %.6g; relaxation length %.6g eps\n",
+                d->sstep > 0 ? d->sstep : h, model_how(d->sstep), d->wtol, m.lam);
+        fprintf(out, "$   RUNIN     TRAVEL/EPS %.6g (%s: at most; %s)\n", m.runin,
+                model_how(d->runin), d->runin_full ? "FULL: all of it" : "AUTO: until steady");
+    }
+    mesh_free(me);
+}
+
 int model_check(const deck_t *d, FILE *err)
 {
     model_t m;

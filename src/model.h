@@ -54,6 +54,14 @@ int model_factor(model_t *m, FILE *err);
  * gives), whatever the deck set. */
 double model_h_auto(const model_t *m);
 
+/* The approach increment DSTEP/EPS 0 gives on a mesh of fine size h. */
+double model_dstep_auto(double h);
+
+/* The values the scene of deck d runs with where the deck leaves them to
+ * the code (0 = auto), and the mesh as laid out, as `$` comment lines on
+ * out: a deck echo followed by them reads back as the same deck. */
+void model_echo_auto(const deck_t *d, FILE *out);
+
 /* Contact half-width estimate for force f (per length, E* = estar):
  * Hertz for f >= 0 without adhesion, 2D JKR on its stable branch with
  * adhesion (the pull-off half-width past the pull-off load). */

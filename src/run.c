@@ -336,7 +336,7 @@ static void run_approach_result(double pull, double jin, double jout, const char
 static int run_engage(run_ctx *r, double flow, char *msg)
 {
     const deck_t *d = r->d;
-    double dstep = d->dstep > 0 ? d->dstep : fmin(0.05, r->m->mesh->h / 2);
+    double dstep = d->dstep > 0 ? d->dstep : model_dstep_auto(r->m->mesh->h);
     double delta = r->m->adhesion ? -1.0 : 0.0, fprev = 0;
     int jumped, rc, k, prev = 0;
     r->s->delta = delta;
@@ -416,7 +416,7 @@ static int run_approach(run_ctx *r, const char *dir)
     const deck_t *d = r->d;
     model_t *m = r->m;
     sol_t *s = r->s;
-    double dstep = d->dstep > 0 ? d->dstep : fmin(0.05, m->mesh->h / 2);
+    double dstep = d->dstep > 0 ? d->dstep : model_dstep_auto(m->mesh->h);
     double pull = 0.0, jin = NAN, jout = NAN, lprev = 0.0;
     int nup = (int)ceil((d->dmax - d->dmin) / dstep - 1e-9), k, rc, jumped;
     char msg[NEWTON_MSG] = "";
@@ -1327,9 +1327,12 @@ static void run_warn(const run_ctx *r)
                 "most %.4g, or 0 for the automatic size\n", d->path, d->h, d->h / hauto,
                 hauto, hauto);
     if (!d->sliding) return;
-    if (d->stroke < l)
-        fprintf(stderr, "recip: warning: %s: SLIDING STROKE/EPS %g is shorter than the "
-                "contact length (about %.3g eps): the pressure cannot invert at a "
+    /* half the contact: the regression decks' 20 eps strokes under 30-40 eps
+     * contacts still balance their cycles to 1%; STROKE/EPS 1 under 35 eps
+     * gives a negative W_hat */
+    if (d->stroke < 0.5 * l)
+        fprintf(stderr, "recip: warning: %s: SLIDING STROKE/EPS %g is shorter than half "
+                "the contact length (about %.3g eps): the pressure cannot invert at a "
                 "reversal and W_hat may even come out negative; set SLIDING STROKE/EPS "
                 "to at least %.3g\n", d->path, d->stroke, l, l);
     if (m->lam > d->stroke && d->ncycles > 0) {

@@ -1,5 +1,6 @@
 /* sweep.c -- the tasks of a SWEEP deck (see sweep.h, doc/batch.md). */
 #include "sweep.h"
+#include "model.h"
 #include "out.h"
 #include "run.h"
 
@@ -167,6 +168,7 @@ void sweep_echo_task(const deck_t *d, long k, FILE *out)
     fprintf(out, "$ task %ld of %ld of the sweep %s: %s\n", k, deck_ntasks(d),
             d->path, desc);
     deck_echo(t, out);
+    model_echo_auto(t, out);
     free(t);
 }
 

@@ -132,4 +132,28 @@ if [ "$(cat "$tmp/ck.rc")" = 3 ] && grep -q "cannot write the checkpoint: .*chec
 else
     fail "(9) a failed step, checkpoint a folder: exit $(cat "$tmp/ck.rc"), left: $(notmp "$tmp/ck"): $(cat "$tmp/ck.err")"
 fi
+# (10) --echo and deck.echo show what ran where the deck says 0 (auto):
+# the element size, width, depth, fine zone, cutoff, steps, run-in, as
+# comments; the echo reads back as the same deck; the element size equals
+# summary.dat's h_eps (to the 6 digits printed)
+"$bin" --echo input/default.deck >"$tmp/e1.deck" 2>"$tmp/e1.err"
+"$bin" --echo "$tmp/e1.deck" >"$tmp/e2.deck" 2>>"$tmp/e1.err"
+if cmp -s "$tmp/e1.deck" "$tmp/e2.deck" &&
+   grep -q '^\$ *MESH *H/EPS [0-9.]* (auto), WIDTH/EPS [0-9.]* (auto), DEPTH/EPS [0-9.]* (auto), FINE/EPS' "$tmp/e1.deck" &&
+   grep -q '^\$ *ADHESION *CUTOFF/EPS 10 (auto)' "$tmp/e1.deck" &&
+   grep -q '^\$ *SLIDING *DSTEP/EPS [0-9.]* (auto), WTOL 0.001' "$tmp/e1.deck" &&
+   grep -q '^\$ *RUNIN *TRAVEL/EPS [0-9.]* (auto' "$tmp/e1.deck"; then
+    ok "(10) --echo shows the automatic values as comments and reads back as the same deck"
+else
+    fail "(10) --echo: automatic values missing, or the echo does not read back:"; tail -n 8 "$tmp/e1.deck"; cat "$tmp/e1.err"
+fi
+{ card MATERIAL 1.0 0.49; card INDENTER 100.0; card LOAD 0.012; card MESH 0 0 100; echo END; } >"$tmp/auto.deck"
+one auto
+h=$(sed -n 's/^\$ *MESH *H\/EPS \([0-9.]*\) (auto).*/\1/p' "$tmp/auto/deck.echo")
+if awk -v a="$h" -v b="$(key "$tmp/auto" h_eps)" 'BEGIN { d = a / b - 1; exit !(a != "" && d < 5e-6 && d > -5e-6) }' &&
+   grep -q '^\$ *MESH .*DEPTH/EPS 100 (set)' "$tmp/auto/deck.echo"; then
+    ok "(10) deck.echo: H/EPS $h (auto) as run (h_eps $(key "$tmp/auto" h_eps)), DEPTH/EPS 100 (set)"
+else
+    fail "(10) deck.echo's H/EPS '$h' against h_eps $(key "$tmp/auto" h_eps), or DEPTH not (set):"; tail -n 5 "$tmp/auto/deck.echo"
+fi
 exit $bad

@@ -29,7 +29,7 @@ expect() {
 }
 for n in mesh stroke memory dstep runin sound; do one "$n"; done
 expect mesh 'MESH H/EPS 5 is .* set MESH H/EPS to at most 0.33' "a coarse adhesive mesh, with the bound"
-expect stroke 'SLIDING STROKE/EPS 1 is shorter than the contact length.*set SLIDING STROKE/EPS to at least' "a stroke shorter than the contact"
+expect stroke 'SLIDING STROKE/EPS 1 is shorter than half the contact length.*set SLIDING STROKE/EPS to at least' "a stroke shorter than the contact"
 expect memory 'STROKE/EPS 10 is shorter than the relaxation length .* = 100 eps.*about 35 cycles.*raise SLIDING NCYCLES' "a stroke shorter than the material's memory, and how many cycles"
 expect dstep 'SLIDING DSTEP/EPS 0.5 is longer than the relaxation length .* = 0.1 eps.*at most 0.1' "a step longer than the memory"
 expect runin 'steady sliding not reached.*raise RUNIN TRAVEL/EPS' "an unsteady run-in, naming RUNIN TRAVEL"
