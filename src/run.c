@@ -263,6 +263,8 @@ static int run_vtk(run_ctx *r, const char *dir, long step, double t)
     rc = vtk_write(m, dir, name, buf, buf + nd, narm ? buf + 2 * nd : NULL, narm,
                    v->de, v->tau, t, r->s->c);
     free(buf);
+    /* the collection again after every field file: whole at any stop */
+    if (!rc) rc = vtk_collection(dir, r->d->vtk, r->d->nvtk);
     if (rc) fprintf(stderr, "%s: cannot write the fields of step %ld: %s\n", r->d->path,
                     step, out_error());
     return rc;

@@ -3,6 +3,9 @@
 #include "elem.h"
 #include "out.h"
 
+#include <stdlib.h>
+#include <string.h>
+
 /* Nodal displacements of element (ex, ey) from the dof vector x. */
 static void vtk_elem(const mesh_t *me, int ex, int ey, const double *x,
                      double xe[4], double ye[4], double ue[8])
@@ -65,4 +68,60 @@ int vtk_write(const model_t *m, const char *dir, const char *name,
             fprintf(f, "%.9g\n", dd);
         }
     return out_close(&o);
+}
+
+typedef struct {
+    long step;
+    double t, c;
+} vtk_entry;
+
+static int vtk_by_time(const void *a, const void *b)
+{
+    const vtk_entry *x = a, *y = b;
+    return x->t < y->t ? -1 : x->t > y->t ? 1 : (x->step > y->step) - (x->step < y->step);
+}
+
+/* t and c of DIR/NAME from its second line; 0, or -1 if it is not there */
+static int vtk_stamp(const char *dir, const char *name, double *t, double *c)
+{
+    char path[4096], line[512];
+    FILE *f;
+    int ok = 0;
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    if (!(f = fopen(path, "r"))) return -1;
+    if (fgets(line, sizeof line, f) && fgets(line, sizeof line, f)) {
+        const char *p = strstr(line, "t/tau = ");
+        ok = p && sscanf(p, "t/tau = %lf, c/eps = %lf", t, c) == 2;
+    }
+    fclose(f);
+    return ok ? 0 : -1;
+}
+
+int vtk_collection(const char *dir, const double *step, int n)
+{
+    vtk_entry *e = malloc((size_t)(n > 0 ? n : 1) * sizeof *e);
+    int i, k = 0, rc;
+    char name[64];
+    out_t o;
+    if (!e) return -1;
+    for (i = 0; i < n; i++) {
+        snprintf(name, sizeof name, "field-%06ld.vtk", (long)step[i]);
+        if (!vtk_stamp(dir, name, &e[k].t, &e[k].c)) e[k++].step = (long)step[i];
+    }
+    qsort(e, (size_t)k, sizeof *e, vtk_by_time);
+    if (out_open(&o, dir, "fields.pvd")) {
+        free(e);
+        return -1;
+    }
+    fprintf(o.f, "<?xml version=\"1.0\"?>\n<!-- recip %s: the field files of this run, "
+            "for ParaView (File > Open fields.pvd); timestep is t/tau, position_eps the "
+            "indenter's axis c/eps -->\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+            "  <Collection>\n", RECIP_VERSION);
+    for (i = 0; i < k; i++)
+        fprintf(o.f, "    <DataSet timestep=\"%.9g\" position_eps=\"%.9g\" part=\"0\" "
+                "file=\"field-%06ld.vtk\"/>\n", e[i].t, e[i].c, e[i].step);
+    fprintf(o.f, "  </Collection>\n</VTKFile>\n");
+    free(e);
+    rc = out_close(&o);
+    return rc;
 }

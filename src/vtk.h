@@ -15,4 +15,11 @@ int vtk_write(const model_t *m, const char *dir, const char *name,
               const double *u, const double *v, const double *w, int narm,
               const double *de, const double *tau, double t, double c);
 
+/* DIR/fields.pvd, a ParaView collection of the field files
+ * DIR/field-NNNNNN.vtk of the steps step[0..n-1] that exist, in time
+ * order, each with its time t/tau (timestep) and the indenter's axis c/eps
+ * (attribute position_eps), read back from the file's own header: it is
+ * right after a --restart too.  Returns 0 or -1. */
+int vtk_collection(const char *dir, const double *step, int n);
+
 #endif

@@ -156,4 +156,27 @@ if awk -v a="$h" -v b="$(key "$tmp/auto" h_eps)" 'BEGIN { d = a / b - 1; exit !(
 else
     fail "(10) deck.echo's H/EPS '$h' against h_eps $(key "$tmp/auto" h_eps), or DEPTH not (set):"; tail -n 5 "$tmp/auto/deck.echo"
 fi
+# (11) a run with VTK output writes fields.pvd, a ParaView collection that
+# names every field file once, in time order, with the time and the
+# indenter's axis of the file's own header
+{ short_sliding; echo 'OUTPUT    VTK             10         1         3'; echo END; } >"$tmp/pvd.deck"
+one pvd
+nv=$(ls "$tmp/pvd"/field-*.vtk 2>/dev/null | wc -l)
+if [ "$(cat "$tmp/pvd.rc")" = 0 ] && [ -f "$tmp/pvd/fields.pvd" ] &&
+   awk -v dir="$tmp/pvd" -v nv="$nv" '
+       /<VTKFile type="Collection"/ { open_ = 1 } /<\/VTKFile>/ { close_ = 1 }
+       /<DataSet / { n++
+           t = $0; sub(/.*timestep="/, "", t); sub(/".*/, "", t)
+           c = $0; sub(/.*position_eps="/, "", c); sub(/".*/, "", c)
+           f = $0; sub(/.*file="/, "", f); sub(/".*/, "", f)
+           if (seen[f]++) bad = 1
+           if (n > 1 && t + 0 < tp) bad = 1; tp = t + 0
+           getline h1 < (dir "/" f); getline h2 < (dir "/" f); close(dir "/" f)
+           want = sprintf("t/tau = %s, c/eps = %s ", t, c)
+           if (index(h2, want) == 0) { bad = 1; print "pvd entry " f ": " want " not in its header: " h2 } }
+       END { exit !(open_ && close_ && n == nv && n == 3 && !bad) }' "$tmp/pvd/fields.pvd"; then
+    ok "(11) fields.pvd names the $nv field files once, in time order, with their headers' time and axis"
+else
+    fail "(11) fields.pvd (exit $(cat "$tmp/pvd.rc"), $nv field files):"; cat "$tmp/pvd/fields.pvd" 2>&1 | head -12
+fi
 exit $bad
