@@ -1,0 +1,13 @@
+# lastcycle.awk -- the last reciprocating cycle of a history.dat: the row
+# where the last -x leg starts from (the reversal, the last row of the leg
+# before it) and every row after it (the -x leg, then the +x leg), so that
+# the rows close the loop.  Prints nothing (exit 1) when the history holds
+# no reversal from +x to -x (NCYCLES 0: the run-in only).
+# Usage: awk -f tools/plot/lastcycle.awk DIR/history.dat
+!/^#/ && NF { n++; row[n] = $0; dir[n] = $3 }
+END {
+    s = 0
+    for (i = 2; i <= n; i++) if (dir[i] < 0 && dir[i - 1] > 0) s = i - 1
+    if (s == 0) exit 1
+    for (i = s; i <= n; i++) print row[i]
+}
