@@ -10,8 +10,12 @@
 #                                     OUT/sweep.dat from the tasks
 #
 # OUT defaults to output/<DECK without .deck>, as for bin/recip.  BIN is
-# the binary: by default $RECIP, else bin/recip (--submit makes it absolute
-# and passes it to the jobs).  Extra sbatch options: SBATCH_ARGS (split at
+# the binary: by default $RECIP, else the recip beside this script
+# (../bin/recip from the source tree's tools/, ../../bin/recip from an
+# installed PREFIX/share/recip/), else bin/recip in the current folder, else
+# recip on PATH (--submit makes it absolute and passes it to the jobs).
+# Installed, `recip-slurm DECK [OUT]` runs `--submit` from any folder.
+# Extra sbatch options: SBATCH_ARGS (split at
 # blanks, e.g. SBATCH_ARGS="--partition=short --time=1:00:00") or sbatch's
 # own input variables (SBATCH_PARTITION, SBATCH_TIMELIMIT, ...).
 # RECIP_ARRAY_MAX=N lets at most N array tasks run at once (--array=...%N).
@@ -39,7 +43,15 @@ esac
 [ $# -ge 1 ] && [ $# -le 3 ] || usage
 deck=$1
 out=${2:-output/$(basename "$deck" .deck)}
-RECIP=${3:-${RECIP:-bin/recip}}
+here=$(dirname "$0")
+if [ -n "${3:-}" ]; then
+    RECIP=$3
+elif [ -z "${RECIP:-}" ]; then
+    RECIP=recip
+    for b in "$here/../bin/recip" "$here/../../bin/recip" bin/recip; do
+        [ -f "$b" ] && [ -x "$b" ] && { RECIP=$b; break; }
+    done
+fi
 
 case $mode in
 task)
