@@ -10,6 +10,8 @@ LIBS     := $(LAPACK) -lm
 SANITIZE ?= 0
 PREFIX   ?= /usr/local
 VERSION  := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
+# the release date for the man page: the commit's date
+DATE     := $(shell git log -1 --format=%cd --date=short 2>/dev/null || echo unknown)
 
 # SANITIZE=1: AddressSanitizer and UBSan (a UB report ends the run: no
 # recovery), objects in build/san, the binary bin/recip-san (bin/recip stays
@@ -42,7 +44,7 @@ OBJ      := $(SRC:src/%.c=$(BUILD)/%.o)
 TESTSRC  := $(wildcard tests/test_*.c)
 TESTBIN  := $(TESTSRC:tests/%.c=$(BUILD)/%)
 
-.PHONY: all deps run test test-kernels unit regress bench figures clean install sweep slurm fuzz FORCE
+.PHONY: all deps run test test-kernels unit regress bench figures clean install sweep slurm plot fuzz FORCE
 .DEFAULT_GOAL := all
 
 all: deps $(BIN)
@@ -126,12 +128,32 @@ slurm: all
 	@test -n "$(DECK)" || { echo "usage: make slurm DECK=file.deck [OUT=dir]" >&2; exit 2; }
 	@sh tools/recip.sbatch --submit "$(DECK)" $(OUT)
 
+# A run folder drawn into DIR/<kind>.png with gnuplot (doc/tutorial.md):
+# the kind (static, approach, sliding, a collected sweep) is told from the
+# files in DIR (tools/plot/recip-plot; installed as recip-plot).
+plot: deps
+	@test -n "$(DIR)" || { echo "usage: make plot DIR=output/run" >&2; exit 2; }
+	@sh tools/plot/recip-plot $(DIR)
+
 clean:
 	rm -rf build bin
 
+# The program, its helpers (recip-sweep, recip-slurm, recip-plot and what
+# they run, in share/recip/), the example decks, the docs (share/doc/recip)
+# and the man page with the version and date filled in: an installed recip
+# needs no source tree (tests/check_install.sh).
+DOCDIR   := $(PREFIX)/share/doc/recip
+DOCS     := README.md doc/tutorial.md doc/deck.md doc/output.md doc/interface.md doc/theory.md doc/batch.md
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/recip/input \
-	  $(DESTDIR)$(PREFIX)/share/man/man1
+	  $(DESTDIR)$(PREFIX)/share/recip/plot $(DESTDIR)$(DOCDIR)/fig $(DESTDIR)$(PREFIX)/share/man/man1
 	install -m 755 $(BIN) $(DESTDIR)$(PREFIX)/bin/recip
+	install -m 755 tools/recip-sweep tools/recip-slurm tools/plot/recip-plot $(DESTDIR)$(PREFIX)/bin/
 	install -m 644 input/*.deck $(DESTDIR)$(PREFIX)/share/recip/input/
-	install -m 644 doc/recip.1 $(DESTDIR)$(PREFIX)/share/man/man1/recip.1
+	install -m 644 tools/sweep.mk tools/recip.sbatch $(DESTDIR)$(PREFIX)/share/recip/
+	install -m 644 tools/plot/*.gp tools/plot/*.awk $(DESTDIR)$(PREFIX)/share/recip/plot/
+	install -m 644 $(DOCS) $(DESTDIR)$(DOCDIR)/
+	install -m 644 doc/fig/tutorial-*.png $(DESTDIR)$(DOCDIR)/fig/
+	sed -e 's|@VERSION@|$(VERSION)|g' -e 's|@DATE@|$(DATE)|g' -e 's|@PREFIX@|$(PREFIX)|g' \
+	  doc/recip.1 >$(DESTDIR)$(PREFIX)/share/man/man1/recip.1
+	chmod 644 $(DESTDIR)$(PREFIX)/share/man/man1/recip.1
