@@ -1,15 +1,174 @@
 #!/bin/sh
-# check_install.sh BIN -- `make install PREFIX=...` installs the program,
-# the example decks and the man page, and the installed program runs.
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-bad=0
-make -s install PREFIX="$tmp/p" >/dev/null || { echo "FAIL make install"; exit 1; }
-for f in bin/recip share/man/man1/recip.1 share/recip/input/default.deck; do
-    [ -f "$tmp/p/$f" ] && echo "ok   installed $f" || { echo "FAIL missing $f"; bad=1; }
+# check_install.sh BIN -- `make install PREFIX=...` gives a recip that
+# stands alone: everything below runs from a folder outside the source
+# tree, with a bare environment (env -i) whose PATH starts at PREFIX/bin.
+#  1. the installed files: bin/recip and its helpers recip-sweep,
+#     recip-slurm, recip-plot; share/recip/ (sweep.mk, recip.sbatch, the
+#     plot scripts, the example decks); share/doc/recip/ (README, tutorial,
+#     deck, output, interface, theory, batch, and the tutorial's figures);
+#     the man page, with no @PLACEHOLDER@ left, the version of `git
+#     describe` and the commit's date on its .TH line, the installed docs'
+#     folder named; `man -l` (or groff) renders it with its DECK FORMAT and
+#     CARDS sections.  No installed script names the source tree.
+#  2. the installed recip: --version, --help, --list of fig6a.deck (44),
+#     and a run of the installed default.deck (W_hat > 0, periodic 1).
+#  3. a tiny sweep (3 static tasks) through recip-sweep -j 2, through
+#     make -f PREFIX/share/recip/sweep.mk -j 2, and through recip-slurm
+#     under a stand-in sbatch (it runs each job at once): the three
+#     sweep.dat give the rows of a serial run byte for byte, and the jobs
+#     ran the installed recip.sbatch with the installed recip.  Without
+#     sbatch recip-slurm says so, exit 2.
+#  4. recip-plot draws the sliding run's and the sweep's folders into
+#     non-empty PNGs (without gnuplot: exit 77 at the end, when the rest
+#     passed).
+#  5. DESTDIR staging: make install DESTDIR=D PREFIX=/opt/recip puts the
+#     tree under D/opt/recip, its man page naming /opt/recip.
+# The binary installed is BIN (make install BIN=BIN -o BIN: not rebuilt).
+# About 2 s of CPU.
+. tests/lib.sh
+src=$(pwd)
+p=$tmp/p
+v0=$(git describe --always --dirty 2>/dev/null || echo unknown)
+make -s --no-print-directory install PREFIX="$p" BIN="$bin" -o "$bin" >"$tmp/install.log" 2>&1 \
+    || { echo "FAIL make install PREFIX=$p:"; tail -n 5 "$tmp/install.log"; exit 1; }
+v1=$(git describe --always --dirty 2>/dev/null || echo unknown)
+date=$(git log -1 --format=%cd --date=short 2>/dev/null || echo unknown)
+
+# 1. the files
+for f in bin/recip bin/recip-sweep bin/recip-slurm bin/recip-plot; do
+    [ -f "$p/$f" ] && [ -x "$p/$f" ] && ok "installed $f" || fail "missing or not executable: $f"
 done
-v=$("$tmp/p/bin/recip" --version) && echo "ok   $v" || { echo "FAIL --version"; bad=1; }
-"$tmp/p/bin/recip" --help | grep -q -- '--restart' && echo "ok   --help lists the options" || { echo "FAIL --help"; bad=1; }
-n=$("$tmp/p/bin/recip" --list "$tmp/p/share/recip/input/fig6a.deck") && [ "$n" = 44 ] \
-    && echo "ok   installed fig6a.deck has 44 tasks" || { echo "FAIL --list fig6a: $n"; bad=1; }
+for f in share/man/man1/recip.1 share/recip/input/default.deck share/recip/input/fig6a.deck \
+         share/recip/sweep.mk share/recip/recip.sbatch share/recip/plot/common.gp \
+         share/recip/plot/static.gp share/recip/plot/approach.gp share/recip/plot/sliding.gp \
+         share/recip/plot/sweep.gp share/recip/plot/lastcycle.awk; do
+    [ -s "$p/$f" ] && ok "installed $f" || fail "missing $f"
+done
+docs=$p/share/doc/recip
+for f in README.md doc/tutorial.md doc/deck.md doc/output.md doc/interface.md doc/theory.md doc/batch.md; do
+    f=${f#doc/}
+    [ -s "$docs/$f" ] && ok "installed share/doc/recip/$f" || fail "missing share/doc/recip/$f"
+done
+figs=$(sed -n 's/.*](\(fig\/[^)]*\.png\)).*/\1/p' "$docs/tutorial.md" 2>/dev/null)
+nf=0; for f in $figs; do nf=$((nf + 1)); [ -s "$docs/$f" ] || fail "the installed tutorial shows $f, not installed"; done
+[ "$nf" -ge 4 ] && ok "the installed tutorial's $nf figures are in share/doc/recip/fig/" \
+    || fail "the installed tutorial shows $nf figures (expected 4)"
+man1=$p/share/man/man1/recip.1
+left=$(grep -o '@[A-Z]*@' "$man1" | sort -u | tr '\n' ' ')
+[ -z "$left" ] && ok "recip.1: no placeholder left" || fail "recip.1: placeholders left: $left"
+th=$(grep '^\.TH' "$man1")
+case $th in
+    *"\"$date\" \"recip $v0\""*|*"\"$date\" \"recip $v1\""*) ok "recip.1 carries the release: $th" ;;
+    *) fail "recip.1's .TH is '$th', expected the date $date and the version $v1" ;;
+esac
+grep -Fq "$p/share/doc/recip" "$man1" && grep -Fq 'share/recip/input' "$man1" \
+    && ok "recip.1 names the installed docs ($p/share/doc/recip) and example decks" \
+    || fail "recip.1 does not name $p/share/doc/recip and share/recip/input"
+if command -v man >/dev/null 2>&1 && MANWIDTH=80 man -l "$man1" >"$tmp/man.txt" 2>"$tmp/man.err"; then how="man -l"
+elif command -v groff >/dev/null 2>&1 && groff -man -Tutf8 "$man1" >"$tmp/man.txt" 2>"$tmp/man.err"; then how="groff -man"
+else how=""; fi
+if [ -n "$how" ]; then
+    grep -q 'DECK FORMAT' "$tmp/man.txt" && grep -q '^CARDS' "$tmp/man.txt" && grep -q 'SWEEP' "$tmp/man.txt" \
+        && grep -Fq "recip $v1" "$tmp/man.txt" \
+        && ok "$how renders recip.1 ($(wc -l <"$tmp/man.txt") lines: DECK FORMAT, CARDS, the version)" \
+        || fail "$how: recip.1 lacks DECK FORMAT, CARDS or the version: $(head -c 300 "$tmp/man.err")"
+else
+    grep -q '^\.SH DECK FORMAT' "$man1" && grep -q '^\.SH CARDS' "$man1" \
+        && ok "recip.1 has DECK FORMAT and CARDS (neither man nor groff to render it)" \
+        || fail "recip.1 lacks DECK FORMAT or CARDS"
+fi
+named=$(grep -lF "$src" "$p"/bin/recip-* "$p"/share/recip/*.mk "$p"/share/recip/*.sbatch "$p"/share/recip/plot/* "$man1" 2>/dev/null)
+[ -z "$named" ] && ok "no installed script or page names the source tree $src" || fail "installed files name $src: $named"
+
+# 2. the installed recip, from a folder outside the source tree
+w=$tmp/work
+mkdir -p "$w" "$tmp/home"
+inst() { (cd "$w" && env -i HOME="$tmp/home" PATH="$p/bin:/usr/bin:/bin" OPENBLAS_NUM_THREADS=1 "$@"); }
+v=$(inst recip --version) && ok "recip --version: $v" || fail "--version"
+inst recip --help | grep -q -- '--restart' && ok "recip --help lists the options" || fail "--help"
+n=$(inst recip --list "$p/share/recip/input/fig6a.deck") && [ "$n" = 44 ] \
+    && ok "installed fig6a.deck has 44 tasks" || fail "--list fig6a: $n"
+if inst recip -q "$p/share/recip/input/default.deck" 2>"$tmp/default.err"; then
+    W=$(key "$w/output/default" W_hat); per=$(key "$w/output/default" periodic)
+    awk -v x="$W" -v q="$per" 'BEGIN { exit !(x > 0 && q == 1) }' \
+        && ok "installed default.deck runs from $w: W_hat $W, periodic $per" \
+        || fail "installed default.deck: W_hat $W, periodic $per"
+else fail "installed default.deck: $(head -c 300 "$tmp/default.err")"; fi
+
+# 3. a tiny sweep, three ways
+{ card TITLE "check_install: a tiny sweep"; card MATERIAL 1.0 0.49; card INDENTER 100.0
+  card LOAD 0.004; card MESH 1.0; card SWEEP FN_HAT LIST 0.004 0.008 0.012; echo END; } >"$w/tiny.deck"
+rows() { awk '!/^#/ && NF' "$w/$1/sweep.dat" 2>/dev/null; }
+inst recip -q -o serial tiny.deck 2>"$tmp/serial.err" || fail "serial run of tiny.deck: $(cat "$tmp/serial.err")"
+ref=$(rows serial | cksum); nref=$(rows serial | awk '$NF == 0' | wc -l)
+[ "$nref" -eq 3 ] && ok "tiny.deck serially: 3 tasks finished" || fail "tiny.deck serially: $nref of 3 tasks finished"
+if inst recip-sweep -j 2 -o viasweep tiny.deck >"$tmp/rs.log" 2>&1; then
+    [ "$(rows viasweep | cksum)" = "$ref" ] && ok "recip-sweep -j 2: sweep.dat rows equal the serial run's" \
+        || fail "recip-sweep -j 2: sweep.dat differs from the serial run's"
+else fail "recip-sweep -j 2 -o viasweep tiny.deck: $(tail -n 3 "$tmp/rs.log")"; fi
+if inst make -s -j 2 -f "$p/share/recip/sweep.mk" DECK=tiny.deck OUT=viamake >"$tmp/mk.log" 2>&1; then
+    [ "$(rows viamake | cksum)" = "$ref" ] && ok "make -j 2 -f PREFIX/share/recip/sweep.mk: sweep.dat rows equal the serial run's" \
+        || fail "make -f share/recip/sweep.mk: sweep.dat differs from the serial run's"
+else fail "make -f $p/share/recip/sweep.mk: $(tail -n 3 "$tmp/mk.log")"; fi
+out=$(inst recip-slurm tiny.deck 2>&1); rc=$?
+[ $rc -eq 2 ] && printf '%s' "$out" | grep -q 'sbatch not found' \
+    && ok "recip-slurm without sbatch: exit 2, '$out'" || fail "recip-slurm without sbatch: exit $rc, '$out'"
+# a stand-in sbatch: runs each job at once (the array's tasks in turn)
+mkdir -p "$tmp/fakebin"
+cat >"$tmp/fakebin/sbatch" <<'EOF'
+#!/bin/sh
+n=$(cat "$0.n" 2>/dev/null || echo 700); n=$((n + 1)); echo "$n" >"$0.n"
+array=""; output=/dev/null
+while [ $# -gt 0 ]; do
+    case $1 in --array=*) array=${1#--array=} ;; --output=*) output=${1#--output=} ;; --*) ;; *) break ;; esac
+    shift
+done
+script=$1; shift
+echo "$script $*" >>"$0.log"
+if [ -n "$array" ]; then
+    lo=${array%%-*}; hi=${array#*-}; hi=${hi%%%*}; i=$lo
+    while [ "$i" -le "$hi" ]; do
+        o=$(printf '%s' "$output" | sed "s/%A/$n/g; s/%a/$i/g; s/%j/$n/g")
+        SLURM_ARRAY_TASK_ID=$i sh "$script" "$@" >"$o" 2>&1
+        i=$((i + 1))
+    done
+else
+    o=$(printf '%s' "$output" | sed "s/%A/$n/g; s/%j/$n/g")
+    sh "$script" "$@" >"$o" 2>&1
+fi
+echo "$n"
+EOF
+chmod +x "$tmp/fakebin/sbatch"
+out=$(cd "$w" && env -i HOME="$tmp/home" PATH="$p/bin:$tmp/fakebin:/usr/bin:/bin" OPENBLAS_NUM_THREADS=1 \
+    recip-slurm tiny.deck viaslurm 2>&1); rc=$?
+if [ $rc -eq 0 ] && [ "$(rows viaslurm | cksum)" = "$ref" ]; then
+    ok "recip-slurm (stand-in sbatch): sweep.dat rows equal the serial run's; $out"
+else fail "recip-slurm: exit $rc, '$out', $(rows viaslurm | wc -l) rows"; fi
+subs=$(cat "$tmp/fakebin/sbatch.log" 2>/dev/null)
+printf '%s\n' "$subs" | awk -v s="$p/share/recip/recip.sbatch" -v b="$p/bin/recip" '
+    { n++; if ($1 != s || $NF != b) bad = 1 } END { exit !(n == 2 && !bad) }' \
+    && ok "the jobs ran $p/share/recip/recip.sbatch with $p/bin/recip" \
+    || fail "the jobs submitted were: $subs"
+
+# 4. recip-plot
+noplot=""
+if command -v gnuplot >/dev/null 2>&1; then
+    pl() { (cd "$w" && env -i HOME="$tmp/home" PATH="$p/bin:/usr/bin:/bin" recip-plot "$@"); }
+    if pl output/default viasweep >"$tmp/plot.log" 2>&1 && [ -s "$w/output/default/sliding.png" ] \
+        && [ -s "$w/viasweep/sweep.png" ]; then
+        ok "recip-plot: output/default/sliding.png, viasweep/sweep.png"
+    else fail "recip-plot: $(cat "$tmp/plot.log")"; fi
+else noplot="no gnuplot to try recip-plot with (Debian: gnuplot-nox)"; fi
+
+# 5. DESTDIR staging
+if make -s --no-print-directory install DESTDIR="$tmp/stage" PREFIX=/opt/recip BIN="$bin" -o "$bin" >"$tmp/stage.log" 2>&1 \
+    && [ -x "$tmp/stage/opt/recip/bin/recip-sweep" ] && [ -s "$tmp/stage/opt/recip/share/doc/recip/tutorial.md" ] \
+    && grep -Fq /opt/recip/share/doc/recip "$tmp/stage/opt/recip/share/man/man1/recip.1"; then
+    ok "make install DESTDIR=... PREFIX=/opt/recip stages the tree, the man page naming /opt/recip"
+else fail "DESTDIR staging: $(tail -n 3 "$tmp/stage.log")"; fi
+
+if [ -n "$noplot" ] && [ $bad = 0 ]; then
+    [ "${CI:-}" = true ] && { echo "FAIL CI=true and $noplot"; exit 1; }
+    skip "$noplot (every other part passed)"
+fi
 exit $bad
