@@ -59,6 +59,7 @@ static void model_setup(model_t *m, const deck_t *d)
     m->einf = m->e0 / d->e0_einf;
     m->r = d->r;
     m->adhesion = d->adhesion;
+    m->bbar = d->bbar;
     if (m->adhesion) {
         m->dgamma = pow(d->mu_t, 1.5) / sqrt(d->r);   /* doc/theory.md sec. 1 */
         m->sigma_max = 16 * m->dgamma / (9 * sqrt(3.0));
@@ -196,7 +197,7 @@ model_t *model_alloc(const deck_t *d, FILE *log, FILE *err)
     }
     if (log) mesh_print(m->mesh, log);
     m->k1 = band_alloc(m->mesh->ndof, m->mesh->kd, 0);
-    if (!m->k1 || elem_assemble(m->mesh, m->nu, d->bbar, m->k1)) {
+    if (!m->k1 || elem_assemble(m->mesh, m->nu, m->bbar, m->k1)) {
         fprintf(err, "%s: MESH: cannot assemble the stiffness (out of memory "
                      "or an inverted element)\n", d->path);
         return model_free(m);
@@ -214,23 +215,25 @@ model_t *model_free(model_t *m)
     return NULL;
 }
 
-int model_factor(model_t *m, FILE *err)
+int model_factor(model_t *m, char *msg)
 {
     int info;
     const mesh_t *me = m->mesh;
     if (m->k1f) return 0;
     m->k1f = band_alloc(m->k1->n, m->k1->kd, 0);
-    if (!m->k1f) return -1;
+    if (!m->k1f) {
+        snprintf(msg, MODEL_MSG, "out of memory for the factor of K1 (%d unknowns)", m->k1->n);
+        return -1;
+    }
     memcpy(m->k1f->ab, m->k1->ab, (size_t)m->k1->ldab * (size_t)m->k1->n * sizeof(double));
     info = band_factor(m->k1f);
     if (info > 0) {
         int node = (info - 1) / 2, i, j;
         i = me->ycol ? node / me->nny : node % me->nnx;
         j = me->ycol ? node % me->nny : node / me->nnx;
-        fprintf(err, "%s: dpbtrf: K1 is not positive definite at node %d "
-                     "(x = %g, y = %g), direction %c (INFO = %d)\n",
-                m->deck->path, node, me->x[i], me->y[j], (info - 1) % 2 ? 'y' : 'x',
-                info);
+        snprintf(msg, MODEL_MSG, "dpbtrf: K1 is not positive definite at node %d "
+                 "(x = %g, y = %g), direction %c (INFO = %d)",
+                 node, me->x[i], me->y[j], (info - 1) % 2 ? 'y' : 'x', info);
         m->k1f = band_free(m->k1f);
     }
     return info;

@@ -19,6 +19,7 @@ typedef struct {
     double nu, e0, einf;    /* Young's moduli in E0* units */
     double r;               /* indenter radius / eps */
     int adhesion;
+    int bbar;               /* B-bar element (elem.h): K1, hence G, depends on it */
     double dgamma;          /* surface energy / (E0* eps) */
     double sigma_max;       /* LJ tensile peak / E0* */
     double cutoff;          /* LJ gap cutoff / eps */
@@ -46,9 +47,16 @@ model_t *model_free(model_t *m);
  * err; returns the number of problems. */
 int model_check(const deck_t *d, FILE *err);
 
-/* Factor K1 once (dpbtrf).  Returns 0, or INFO > 0 reported on err as the
- * node and direction of the failing pivot. */
-int model_factor(model_t *m, FILE *err);
+/* Message buffers: the solvers (newton.h, surf.h) and model_factor print
+ * nothing; a routine that fails writes what and where, NUL-terminated,
+ * into its caller's msg of MODEL_MSG chars (newton.h). */
+#define MODEL_MSG 512
+
+/* Factor K1 once (dpbtrf), kept in m->k1f.  Returns 0 (also when already
+ * factored); -1 out of memory; INFO > 0 when K1 is not positive definite,
+ * with the node, its coordinates and the direction of the failing pivot
+ * in msg (MODEL_MSG chars).  m->k1f stays NULL on failure. */
+int model_factor(model_t *m, char *msg);
 
 /* The automatic fine element size of the scene of m (what MESH H/EPS 0
  * gives), whatever the deck set. */

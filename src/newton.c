@@ -291,7 +291,11 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
                      "delta/eps = %g)", s->c, s->delta);
             return NEWTON_NOCONTACT;
         }
-        if (newton_reserve(w, na) || surf_need(sf, w->idx, na)) return NEWTON_NOMEM;
+        if (newton_reserve(w, na)) {
+            snprintf(msg, NEWTON_MSG, "out of memory for G on %d active nodes", na);
+            return NEWTON_NOMEM;
+        }
+        if ((info = surf_need(sf, w->idx, na, msg))) return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
         w->lu_n = 0;
         b1 = b0 + na;
         /* G_AA f = e ubar + h_A, ubar = profile - delta: two right-hand sides */
@@ -582,9 +586,14 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
         }
         nn = n + (force_ctl ? 1 : 0);
         w->i0 = n > 0 ? w->idx[0] : 0;
-        if (newton_reserve_lu(w, nn > 0 ? nn : 1) || surf_need(sf, w->idx, n)) {
+        if (newton_reserve_lu(w, nn > 0 ? nn : 1)) {
             free(uprev);
+            snprintf(msg, NEWTON_MSG, "out of memory for the tangent of %d nodes", n);
             return NEWTON_NOMEM;
+        }
+        if ((info = surf_need(sf, w->idx, n, msg))) {
+            free(uprev);
+            return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
         }
         /* inexact solves (to ETA) apply G in GMRES in single precision:
          * the product is accurate to about 1e-7, far inside ETA, at half

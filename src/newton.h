@@ -22,7 +22,7 @@
 #include "sol.h"
 #include "surf.h"
 
-#define NEWTON_MSG 512
+#define NEWTON_MSG MODEL_MSG     /* one size: a message of surf or model_factor passes through */
 
 enum newton_fail {
     NEWTON_MAXIT = 1,     /* no convergence within MAXIT iterations */

@@ -76,7 +76,7 @@ static int run_ctx_init(run_ctx *r, const deck_t *d, int quiet)
     r->m = model_alloc(d, quiet ? NULL : stderr, stderr);
     if (!r->m) return -1;
     r->e = r->m->e0;
-    if (!r->full && !(r->sf = surf_alloc(r->m, stderr))) return -1;
+    if (!r->full && !(r->sf = surf_alloc(r->m))) return -1;
     r->s = sol_alloc(r->m, r->full);
     r->bak = sol_alloc(r->m, r->full);
     r->dbak = sol_alloc(r->m, r->full);
@@ -232,11 +232,14 @@ static int run_vtk(run_ctx *r, const char *dir, long step, double t)
     size_t nd = (size_t)me->ndof;
     int k, narm = v->narm, rc, i, nv = narm + 2;
     double *buf;
-    char name[64];
+    char name[64], why[MODEL_MSG];
     for (k = 0; k < r->d->nvtk; k++)
         if ((long)r->d->vtk[k] == step) break;
     if (k == r->d->nvtk) return 0;
-    if (model_factor(r->m, stderr)) return -1;
+    if (model_factor(r->m, why)) {
+        fprintf(stderr, "%s: %s\n", r->d->path, why);
+        return -1;
+    }
     if (!(buf = calloc((size_t)nv * nd, sizeof(double)))) {
         fprintf(stderr, "%s: out of memory writing the fields of step %ld\n", r->d->path, step);
         return -1;
@@ -1356,8 +1359,10 @@ static void run_warn(const run_ctx *r)
 
 int run_scene(const deck_t *d, const char *dir, int quiet, int restart)
 {
+    static int gcache_warned = 0;
     run_ctx r;
     int rc;
+    char why[MODEL_MSG];
     if (restart && run_restart_check(d, dir, stderr)) return RUN_BADDECK;
     if (run_ctx_init(&r, d, quiet)) {
         run_ctx_free(&r);
@@ -1369,7 +1374,11 @@ int run_scene(const deck_t *d, const char *dir, int quiet, int restart)
     if (!d->sliding && rc == RUN_OK && run_stop_flag) rc = RUN_INTERRUPTED;
     /* G's columns are good whatever the run's end; a cache that cannot be
      * written is warned of, not the run's failure */
-    if (r.sf) surf_save(r.sf);
+    if (r.sf && surf_save(r.sf, why) && !gcache_warned) {
+        fprintf(stderr, "recip: warning: %s; the run goes on, and the next run on this mesh "
+                        "computes G again\n", why);
+        gcache_warned = 1;          /* once: a sweep's tasks share one process */
+    }
     run_ctx_free(&r);
     return rc;
 }

@@ -25,7 +25,7 @@ static unsigned long long surf_key(const model_t *m)
     MIX(me->x, (size_t)me->nnx * sizeof(double));
     MIX(me->y, (size_t)me->nny * sizeof(double));
     MIX(&m->nu, sizeof m->nu);
-    MIX(&m->deck->bbar, sizeof m->deck->bbar);
+    MIX(&m->bbar, sizeof m->bbar);
     MIX(&me->if0, sizeof me->if0);
     MIX(&me->if1, sizeof me->if1);
     for (i = 0; v[i]; i++) MIX(v + i, 1);
@@ -84,19 +84,17 @@ static void surf_load(surf_t *s)
 /* Every column held (loaded ones included) into the cache, through a
  * temporary file and a rename: readers see an old file or a whole new one,
  * and concurrent writers of one mesh each leave a valid file. */
-int surf_save(const surf_t *s)
+int surf_save(const surf_t *s, char *msg)
 {
-    static int warned = 0;          /* a sweep's tasks share one process */
     const char *dir = surf_dir();
-    FILE *err = s->err ? s->err : stderr;
     out_t o;
-    char name[64], why[4400];
+    char name[64];
     int j, bad = 0;
     if (!dir || s->ncol == 0) return 0;
     snprintf(name, sizeof name, "G-%016llx.bin", s->key);
     if (out_mkdir(dir) || out_open(&o, dir, name)) {
-        snprintf(why, sizeof why, "%s", out_error());
-        goto fail;
+        snprintf(msg, MODEL_MSG, "cannot write the cache of G (RECIP_GCACHE): %s", out_error());
+        return -1;
     }
     errno = 0;
     bad |= fwrite(&s->key, sizeof s->key, 1, o.f) != 1;
@@ -105,19 +103,13 @@ int surf_save(const surf_t *s)
     for (j = 0; j < s->ns && !bad; j++)
         if (s->done[j]) bad |= fwrite(s->col[j], sizeof(double), (size_t)s->ns, o.f) != (size_t)s->ns;
     if (bad) {
-        snprintf(why, sizeof why, "%s: %s", o.dst, strerror(errno ? errno : EIO));
+        snprintf(msg, MODEL_MSG, "cannot write the cache of G (RECIP_GCACHE): %.300s: %s",
+                 o.dst, strerror(errno ? errno : EIO));
         out_abort(&o);              /* the partial file removed */
-        goto fail;
+        return -1;
     }
     if (!out_close(&o)) return 0;
-    snprintf(why, sizeof why, "%s", out_error());
-fail:
-    /* only time is lost: the next run on this mesh computes G again */
-    if (!warned)
-        fprintf(err, "recip: warning: cannot write the cache of G (RECIP_GCACHE): %s; "
-                     "the run goes on, and the next run on this mesh computes G again\n",
-                why);
-    warned = 1;
+    snprintf(msg, MODEL_MSG, "cannot write the cache of G (RECIP_GCACHE): %s", out_error());
     return -1;
 }
 
@@ -132,8 +124,8 @@ fail:
  * vectors e^T T_i ... T_b-1 of the fine-zone nodes i <= b, one dgemm
  * (b+1 x m by m x m+1) a block, its last column G(0..b, b).  About
  * ns^2 m^2 flops at dgemm rate, against 4 n kd per column for banded
- * solves.  0, -1 out of memory, > 0 dpotri's INFO (K1 not SPD). */
-static int surf_prop(surf_t *s)
+ * solves.  0, -1 out of memory, > 0 dpotri's INFO (K1 not SPD), with msg. */
+static int surf_prop(surf_t *s, char *msg)
 {
     const mesh_t *me = s->m->mesh;
     const band_t *u = s->m->k1f;
@@ -148,7 +140,11 @@ static int surf_prop(surf_t *s)
     double *v = malloc((size_t)ns * (size_t)mp * sizeof(double));
     double *w = malloc((size_t)ns * (size_t)mp * sizeof(double));
     int I, b, k, c, info = 0, one_i = 1;
-    if (!uii || !t || !z || !x || !dv || !zc || !v || !w) { info = -1; goto done; }
+    if (!uii || !t || !z || !x || !dv || !zc || !v || !w) {
+        snprintf(msg, MODEL_MSG, "out of memory for the propagation of G (%d dofs a block)", m);
+        info = -1;
+        goto done;
+    }
     /* down: Z_II from the last block to the fine zone's first */
     for (I = nb - 1; I >= i0 && !info; I--) {
         band_ublock(u, I * m, m, I * m, m, uii);
@@ -168,7 +164,11 @@ static int surf_prop(surf_t *s)
         }
         if (I - i0 < ns) memcpy(zc + (size_t)(I - i0) * M, z + (size_t)sl * M, M * sizeof(double));
     }
-    if (info) goto done;
+    if (info) {
+        snprintf(msg, MODEL_MSG, "dpotri: the diagonal block of K1's factor at node "
+                 "column %d is singular (INFO = %d)", I + 1, info);
+        goto done;
+    }
     /* up: V = rows e^T T_i..T_b-1 (ld ns); W = V [T_b z_b] */
     for (b = 0; b < ns; b++) {
         const int rows = b + 1, J = i0 + b;
@@ -220,7 +220,7 @@ static int surf_prop_ok(const surf_t *s)
     return 1;
 }
 
-surf_t *surf_alloc(model_t *m, FILE *err)
+surf_t *surf_alloc(model_t *m)
 {
     surf_t *s;
     int j;
@@ -239,7 +239,6 @@ surf_t *surf_alloc(model_t *m, FILE *err)
     s->work = malloc((size_t)m->mesh->ndof * (size_t)s->nblk * sizeof(double));
     if (!s->col || !s->done || !s->g || !s->gf || !s->work) return surf_free(s);
     for (j = 0; j < s->ns; j++) s->col[j] = s->g + (size_t)j * (size_t)s->ns;
-    s->err = err;
     s->key = surf_key(m);
     s->prop = surf_prop_ok(s);
     surf_load(s);
@@ -258,10 +257,10 @@ surf_t *surf_free(surf_t *s)
     return NULL;
 }
 
-int surf_need(surf_t *s, const int *idx, int n)
+int surf_need(surf_t *s, const int *idx, int n, char *msg)
 {
     const mesh_t *me = s->m->mesh;
-    int nd = me->ndof, k = 0, want[SURF_NBLK], nw, b, i, lo = s->ns, hi = -1, dd;
+    int nd = me->ndof, k = 0, want[SURF_NBLK], nw, b, i, lo = s->ns, hi = -1, dd, info;
     for (k = 0; k < n; k++) {
         lo = idx[k] < lo ? idx[k] : lo;
         hi = idx[k] > hi ? idx[k] : hi;
@@ -269,8 +268,8 @@ int surf_need(surf_t *s, const int *idx, int n)
     if (s->prop) {
         for (k = 0; k < n && s->done[idx[k]]; k++) ;
         if (k == n) return 0;
-        if (model_factor(s->m, s->err)) return -1;
-        return surf_prop(s) ? -1 : 0;
+        if ((info = model_factor(s->m, msg))) return info;
+        return surf_prop(s, msg);
     }
     k = 0;
     while (k < n) {
@@ -288,11 +287,14 @@ int surf_need(surf_t *s, const int *idx, int n)
             if (hi + dd < s->ns && !s->done[hi + dd]) want[nw++] = hi + dd;
             if (nw < s->nblk && lo - dd >= 0 && !s->done[lo - dd]) want[nw++] = lo - dd;
         }
-        if (model_factor(s->m, s->err)) return -1;   /* the factor only when needed */
+        if ((info = model_factor(s->m, msg))) return info;   /* the factor only when needed */
         memset(s->work, 0, (size_t)nd * (size_t)nw * sizeof(double));
         for (b = 0; b < nw; b++)
             s->work[(size_t)b * (size_t)nd + (size_t)mesh_sdof(me, me->if0 + want[b], 1)] = 1.0;
-        if (band_solve(s->m->k1f, s->work, nw)) return -1;
+        if (band_solve(s->m->k1f, s->work, nw)) {
+            snprintf(msg, MODEL_MSG, "out of memory in the banded solves for G's columns");
+            return -1;
+        }
         for (b = 0; b < nw; b++) {
             double *c = s->col[want[b]];
             const double *x = s->work + (size_t)b * (size_t)nd;

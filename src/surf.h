@@ -31,29 +31,35 @@ typedef struct {
     long ncol;         /* columns computed so far */
     long nload;        /* columns read from the cache */
     unsigned long long key; /* cache key of the mesh */
-    FILE *err;
     int prop;          /* 1: all of G at once by block propagation (surf.c),
                           0: column by column by banded solves */
     int nblk;          /* right-hand sides per banded solve, <= SURF_NBLK */
     double *work;      /* [ndof * nblk] */
 } surf_t;
 
-/* Cache for model m (factors K1 if not yet done).  NULL on failure. */
-surf_t *surf_alloc(model_t *m, FILE *err);
+/* Errors as in newton.h: surf prints nothing; a routine that fails writes
+ * what and where into its caller's msg (MODEL_MSG chars). */
+
+/* Cache for model m, with the columns the cache file of its mesh holds
+ * (K1 is factored later, by surf_need, when a column must be computed).
+ * NULL if out of memory. */
+surf_t *surf_alloc(model_t *m);
 
 /* Write the columns held (when some were computed here) into the cache
- * file of the mesh, through a rename.  A cache that cannot be written
- * costs time, not the run: a warning naming the file and the reason (once
- * per process) on the err of surf_alloc, the partial file removed, and -1;
- * else 0. */
-int surf_save(const surf_t *s);
+ * file of the mesh, through a rename.  Returns 0; or -1 when it cannot be
+ * written, the partial file removed and msg saying which file and why.
+ * A cache that cannot be written costs time, not the run: the caller
+ * warns and goes on. */
+int surf_save(const surf_t *s, char *msg);
 
 /* Free s (no I/O: surf_save writes the cache); returns NULL. */
 surf_t *surf_free(surf_t *s);
 
 /* Make sure the columns idx[0..n-1] exist (computed nblk at a time; the
- * last batch is filled with the missing columns next to the set).
- * Returns 0, or -1 if out of memory. */
-int surf_need(surf_t *s, const int *idx, int n);
+ * last batch is filled with the missing columns next to the set),
+ * factoring K1 the first time (model_factor).  Returns 0; -1 out of
+ * memory; > 0 K1 or a block of its factor not positive definite (LAPACK's
+ * INFO); msg says which. */
+int surf_need(surf_t *s, const int *idx, int n, char *msg);
 
 #endif

@@ -147,12 +147,13 @@ static double prop_error(const char *txt)
     surf_t *a, *b;
     int *idx, j, ns;
     double err = 0, big = 0;
+    char msg[MODEL_MSG] = "";
     assert_non_null(d);
     assert_int_equal(deck_read_mem("prop.deck", txt, strlen(txt), d, stderr), 0);
     m = model_alloc(d, NULL, stderr);
     assert_non_null(m);
-    a = surf_alloc(m, stderr);
-    b = surf_alloc(m, stderr);
+    a = surf_alloc(m);
+    b = surf_alloc(m);
     assert_non_null(a);
     assert_non_null(b);
     assert_int_equal(a->prop, 1);     /* the meshes of these scenes allow it */
@@ -161,8 +162,7 @@ static double prop_error(const char *txt)
     idx = malloc((size_t)ns * sizeof(int));
     assert_non_null(idx);
     for (j = 0; j < ns; j++) idx[j] = j;
-    assert_int_equal(surf_need(a, idx, ns), 0);
-    assert_int_equal(surf_need(b, idx, ns), 0);
+    if (surf_need(a, idx, ns, msg) || surf_need(b, idx, ns, msg)) fail_msg("surf_need: %s", msg);
     for (j = 0; j < ns * ns; j++) {
         err = fmax(err, fabs(a->g[j] - b->g[j]));
         big = fmax(big, fabs(b->g[j]));
