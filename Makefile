@@ -126,7 +126,7 @@ figures: all
 
 slurm: all
 	@test -n "$(DECK)" || { echo "usage: make slurm DECK=file.deck [OUT=dir]" >&2; exit 2; }
-	@sh tools/recip.sbatch --submit "$(DECK)" $(OUT)
+	@RECIP=$(BIN) sh tools/recip.sbatch --submit "$(DECK)" $(OUT)
 
 # A run folder drawn into DIR/<kind>.png with gnuplot (doc/tutorial.md):
 # the kind (static, approach, sliding, a collected sweep) is told from the
