@@ -4,6 +4,13 @@
  * is reported ("PATH:LINE: CARD: found, expected") and parsing goes on, so
  * that one run shows the user everything that is wrong; the checks that
  * involve several cards run once the deck is read.  See doc/deck.md.
+ *
+ * What the cards hold is written once, in the schema below: each field's
+ * name, place in deck_t, type, default, range, unit and flags.  Reading,
+ * the defaults, the echo, the range checks and the sweep's access to
+ * fields by name are driven by it; the repeatable cards (OUTPUT, PRONY,
+ * SWEEP) and the rules between fields keep small code of their own, with
+ * their fields' names and ranges still taken from the schema.
  */
 #include "deck.h"
 
@@ -13,6 +20,7 @@
 #include <limits.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -29,32 +37,25 @@
 #define PRINTF_LIKE(f, a)
 #endif
 
+/* The cards, in the order the "unknown card" message lists them. */
 enum card_id {
     C_TITLE, C_MATERIAL, C_INDENTER, C_ADHESION, C_LOAD, C_APPROACH,
     C_SLIDING, C_MESH, C_SOLVER, C_OUTPUT, C_PRONY, C_SWEEP, C_RUNIN, C_END, NCARD
 };
 
-static const char *const card_name[NCARD] = {
-    "TITLE", "MATERIAL", "INDENTER", "ADHESION", "LOAD", "APPROACH",
-    "SLIDING", "MESH", "SOLVER", "OUTPUT", "PRONY", "SWEEP", "RUNIN", "END"
-};
+typedef struct reader reader;
+typedef struct cardline cardline;
+typedef void (*card_fn)(reader *, deck_t *, const cardline *);
+typedef void (*check_fn)(reader *, deck_t *, const cardline *, unsigned ok);
 
-/* OUTPUT, PRONY and SWEEP may be given several times; the others once. */
-static const int card_repeat[NCARD] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 0, 0 };
+static void card_output(reader *r, deck_t *d, const cardline *c);
+static void card_prony(reader *r, deck_t *d, const cardline *c);
+static void card_sweep(reader *r, deck_t *d, const cardline *c);
+static void check_approach(reader *r, deck_t *d, const cardline *c, unsigned ok);
+static void check_mesh(reader *r, deck_t *d, const cardline *c, unsigned ok);
+static void check_solver(reader *r, deck_t *d, const cardline *c, unsigned ok);
 
-/* Value ranges, shared by the cards and the SWEEP values. */
-enum { R_ANY, R_POS, R_NONNEG, R_E0, R_NU, R_GROWTH, R_CUTOFF, R_FRAC };
-
-/* The names SWEEP accepts and the range of their values. */
-static const struct {
-    const char *name;
-    int rng;
-} swname[] = {
-    { "E0/EINF", R_E0 }, { "NU", R_NU }, { "R/EPS", R_POS }, { "MU_T", R_POS },
-    { "FN_HAT", R_ANY }, { "V_HAT", R_POS }, { "STROKE/EPS", R_POS },
-    { "H/EPS", R_NONNEG }
-};
-#define NSWNAME ((int)(sizeof swname / sizeof swname[0]))
+/* ---------------------------------------------------------------- schema */
 
 static const char *const w_path[] = { "SURFACE", "FULL" };  /* enum deck_path */
 static const char *const w_mode[] = { "LIST", "LOG", "LIN" }; /* enum deck_sweepmode */
@@ -63,8 +64,149 @@ static const char *const w_runin[] = { "AUTO", "FULL" };     /* runin_full 0, 1 
 static const char *const w_bbar[] = { "OFF", "ON" };        /* 0, 1 */
 static const char *const w_what[] = { "SNAP", "EVERY", "VTK", "SNAPX" };
 
+#define OFF(m)       ((int)offsetof(deck_t, m))
+#define NOOFF        (-1)
+#define ANY          0, 0, DECK_NONE, DECK_NONE     /* any finite value */
+#define GT(a)        a, 0, DECK_OPEN, DECK_NONE     /* x > a */
+#define GE(a)        a, 0, DECK_CLOSED, DECK_NONE   /* x >= a */
+#define IN_OO(a, b)  a, b, DECK_OPEN, DECK_OPEN     /* a < x < b */
+#define IN_OC(a, b)  a, b, DECK_OPEN, DECK_CLOSED   /* a < x <= b */
+#define IN_CC(a, b)  a, b, DECK_CLOSED, DECK_CLOSED /* a <= x <= b */
+#define WORDS(w)     w, (int)(sizeof w / sizeof w[0])
+#define NOWORDS      NULL, 0
+#define REQ          DECK_F_REQ
+#define AUTO         DECK_F_AUTO
+#define SWEPT        DECK_F_SWEEP
+#define LIST         DECK_F_LIST
+
+/* Every field of every card, in the order of the echo (doc/deck.md). */
+static const deck_field schema[] = {
+/* card        pos name          type       offset           default range           flags
+ *   given               words            what, unit */
+{ "MATERIAL",   1, "E0/EINF",    DECK_REAL, OFF(e0_einf),    1.0,    IN_OC(0, 1),    SWEPT,
+    NOOFF,              NOWORDS,         "relaxed over glassy Young's modulus", "" },
+{ "MATERIAL",   2, "NU",         DECK_REAL, OFF(nu),         0.49,   IN_OO(-1, 0.5), SWEPT,
+    NOOFF,              NOWORDS,         "Poisson's ratio", "" },
+{ "INDENTER",   1, "R/EPS",      DECK_REAL, OFF(r),          100.0,  GT(0),          SWEPT,
+    NOOFF,              NOWORDS,         "cylinder radius", "eps" },
+{ "ADHESION",   1, "MU_T",       DECK_REAL, OFF(mu_t),       1.0,    GT(0),          SWEPT,
+    NOOFF,              NOWORDS,         "Tabor parameter", "" },
+{ "ADHESION",   2, "CUTOFF/EPS", DECK_REAL, OFF(cutoff),     0.0,    GT(1.2),        AUTO,
+    NOOFF,              NOWORDS,         "gap g_c beyond which the LJ traction is dropped", "eps" },
+{ "LOAD",       1, "FN_HAT",     DECK_REAL, OFF(fn_hat),     0.0,    ANY,            REQ | SWEPT,
+    NOOFF,              NOWORDS,         "normal force", "E0* R" },
+{ "APPROACH",   1, "DMAX/EPS",   DECK_REAL, OFF(dmax),       0.0,    ANY,            REQ,
+    NOOFF,              NOWORDS,         "deepest approach", "eps" },
+{ "APPROACH",   2, "DMIN/EPS",   DECK_REAL, OFF(dmin),       -10.0,  ANY,            0,
+    NOOFF,              NOWORDS,         "where the approach starts and the retraction stops", "eps" },
+{ "APPROACH",   3, "V_HAT",      DECK_REAL, OFF(v_app),      1.0,    GT(0),          SWEPT,
+    NOOFF,              NOWORDS,         "approach speed", "eps/tau" },
+{ "APPROACH",   4, "DSTEP/EPS",  DECK_REAL, OFF(dstep),      0.0,    GE(0),          AUTO,
+    NOOFF,              NOWORDS,         "approach increment per step", "eps" },
+{ "SLIDING",    1, "V_HAT",      DECK_REAL, OFF(v_hat),      0.0,    GT(0),          REQ | SWEPT,
+    NOOFF,              NOWORDS,         "sliding speed", "eps/tau" },
+{ "SLIDING",    2, "STROKE/EPS", DECK_REAL, OFF(stroke),     0.0,    GT(0),          REQ | SWEPT,
+    NOOFF,              NOWORDS,         "stroke", "eps" },
+{ "SLIDING",    3, "NCYCLES",    DECK_INT,  OFF(ncycles),    5,      GE(0),          0,
+    NOOFF,              NOWORDS,         "at most this many cycles after the run-in", "" },
+{ "SLIDING",    4, "DSTEP/EPS",  DECK_REAL, OFF(sstep),      0.0,    GE(0),          AUTO,
+    NOOFF,              NOWORDS,         "travel per step", "eps" },
+{ "SLIDING",    5, "WTOL",       DECK_REAL, OFF(wtol),       1e-3,   GT(0),          0,
+    NOOFF,              NOWORDS,         "stop when W changes by less than this (relative) in a cycle", "" },
+{ "SLIDING",    6, "PROFILE",    DECK_WORD, OFF(velprof),    DECK_STEP, ANY,         0,
+    NOOFF,              WORDS(w_prof),   "velocity at a reversal", "" },
+{ "SLIDING",    7, "DELTA/EPS",  DECK_REAL, OFF(delta_fix),  0.0,    ANY,            0,
+    OFF(has_delta_fix), NOWORDS,         "fixed approach (displacement control)", "eps" },
+{ "RUNIN",      1, "TRAVEL/EPS", DECK_REAL, OFF(runin),      0.0,    GE(0),          AUTO,
+    NOOFF,              NOWORDS,         "longest run-in travel", "eps" },
+{ "RUNIN",      2, "MODE",       DECK_WORD, OFF(runin_full), 0,      ANY,            0,
+    NOOFF,              WORDS(w_runin),  "when the run-in stops", "" },
+{ "MESH",       1, "H/EPS",      DECK_REAL, OFF(h),          0.0,    GE(0),          AUTO | SWEPT,
+    NOOFF,              NOWORDS,         "element size in the fine zone", "eps" },
+{ "MESH",       2, "WIDTH/EPS",  DECK_REAL, OFF(width),      0.0,    GE(0),          AUTO,
+    NOOFF,              NOWORDS,         "substrate width", "eps" },
+{ "MESH",       3, "DEPTH/EPS",  DECK_REAL, OFF(depth),      0.0,    GE(0),          AUTO,
+    NOOFF,              NOWORDS,         "substrate depth", "eps" },
+{ "MESH",       4, "GROWTH",     DECK_REAL, OFF(growth),     1.3,    IN_CC(1, 2),    0,
+    NOOFF,              NOWORDS,         "ratio of neighbouring element sizes outside the fine zone", "" },
+{ "MESH",       5, "FINE/EPS",   DECK_REAL, OFF(fine),       0.0,    GE(0),          AUTO,
+    NOOFF,              NOWORDS,         "half-width of the fine zone", "eps" },
+{ "MESH",       6, "BBAR",       DECK_WORD, OFF(bbar),       1,      ANY,            0,
+    NOOFF,              WORDS(w_bbar),   "the element", "" },
+{ "SOLVER",     1, "PATH",       DECK_WORD, OFF(solver),     DECK_SURFACE, ANY,      0,
+    NOOFF,              WORDS(w_path),   "the solver path", "" },
+{ "SOLVER",     2, "EPSABS",     DECK_REAL, OFF(epsabs),     1e-10,  GE(0),          0,
+    NOOFF,              NOWORDS,         "absolute Newton tolerance", "eps" },
+{ "SOLVER",     3, "EPSREL",     DECK_REAL, OFF(epsrel),     1e-8,   GE(0),          0,
+    NOOFF,              NOWORDS,         "relative Newton tolerance", "" },
+{ "SOLVER",     4, "MAXIT",      DECK_INT,  OFF(maxit),      50,     GE(1),          0,
+    NOOFF,              NOWORDS,         "Newton iterations per step", "" },
+{ "SOLVER",     5, "NCUT",       DECK_INT,  OFF(ncut),       8,      GE(0),          0,
+    NOOFF,              NOWORDS,         "step bisections before giving up", "" },
+{ "SOLVER",     6, "ETA",        DECK_REAL, OFF(eta),        1e-4,   IN_OO(0, 1),    0,
+    NOOFF,              NOWORDS,         "inexact Newton forcing term", "" },
+/* OUTPUT WHAT says which of the fields after it the card holds */
+{ "OUTPUT",     1, "WHAT",       DECK_WORD, NOOFF,           0,      ANY,            REQ,
+    NOOFF,              WORDS(w_what),   "what the card gives", "" },
+{ "OUTPUT",     2, "T_HAT",      DECK_REAL, NOOFF,           0,      GE(0),          REQ | LIST,
+    NOOFF,              NOWORDS,         "profile snapshots at these times after a reversal", "tau" },
+{ "OUTPUT",     2, "N",          DECK_INT,  OFF(every),      1,      GE(1),          REQ,
+    NOOFF,              NOWORDS,         "history table every N steps", "" },
+{ "OUTPUT",     2, "TRAVEL/EPS", DECK_REAL, NOOFF,           0,      GE(0),          REQ | LIST,
+    NOOFF,              NOWORDS,         "profile snapshots at these travels after a reversal", "eps" },
+{ "OUTPUT",     2, "STEP",       DECK_INT,  NOOFF,           0,      GE(0),          REQ | LIST,
+    NOOFF,              NOWORDS,         "field output (VTK) at these step numbers", "" },
+{ "PRONY",      1, "WEIGHT",     DECK_REAL, NOOFF,           0,      GT(0),          REQ,
+    NOOFF,              NOWORDS,         "the arm's share of Einf - E0", "" },
+{ "PRONY",      2, "TAU/TAU",    DECK_REAL, NOOFF,           0,      GT(0),          REQ,
+    NOOFF,              NOWORDS,         "the arm's relaxation time", "tau" },
+/* SWEEP MODE says which of the fields after it the card holds */
+{ "SWEEP",      1, "NAME",       DECK_WORD, NOOFF,           0,      ANY,            REQ,
+    NOOFF,              NOWORDS,         "the field swept", "" },
+{ "SWEEP",      2, "MODE",       DECK_WORD, NOOFF,           0,      ANY,            REQ,
+    NOOFF,              WORDS(w_mode),   "how the values are given", "" },
+{ "SWEEP",      3, "VALUE",      DECK_REAL, NOOFF,           0,      ANY,            REQ | LIST | DECK_F_LIKE,
+    NOOFF,              NOWORDS,         "the values", "" },
+{ "SWEEP",      3, "START",      DECK_REAL, NOOFF,           0,      ANY,            REQ | DECK_F_LIKE,
+    NOOFF,              NOWORDS,         "the first value", "" },
+{ "SWEEP",      4, "END",        DECK_REAL, NOOFF,           0,      ANY,            REQ | DECK_F_LIKE,
+    NOOFF,              NOWORDS,         "the last value", "" },
+{ "SWEEP",      5, "COUNT",      DECK_INT,  NOOFF,           0,      GE(1),          REQ,
+    NOOFF,              NOWORDS,         "the number of values", "" },
+};
+#undef REQ
+#undef AUTO
+#undef SWEPT
+#undef LIST
+#define NFLD ((int)(sizeof schema / sizeof schema[0]))
+
+/* How each card is read and echoed. */
+static const struct {
+    const char *name;
+    int repeat;        /* may be given several times */
+    int given;         /* offsetof the int flag its card sets, or NOOFF */
+    int echo_if;       /* the echo writes it when this flag is set; NOOFF: always */
+    card_fn read;      /* its own reader, or NULL: the schema's fields */
+    check_fn check;    /* the rules between its fields, after the schema's read */
+} card_def[NCARD] = {
+    { "TITLE",    0, NOOFF,         NOOFF,         NULL,        NULL },
+    { "MATERIAL", 0, NOOFF,         NOOFF,         NULL,        NULL },
+    { "INDENTER", 0, NOOFF,         NOOFF,         NULL,        NULL },
+    { "ADHESION", 0, OFF(adhesion), OFF(adhesion), NULL,        NULL },
+    { "LOAD",     0, OFF(load),     OFF(load),     NULL,        NULL },
+    { "APPROACH", 0, OFF(approach), OFF(approach), NULL,        check_approach },
+    { "SLIDING",  0, OFF(sliding),  OFF(sliding),  NULL,        NULL },
+    { "MESH",     0, NOOFF,         NOOFF,         NULL,        check_mesh },
+    { "SOLVER",   0, NOOFF,         NOOFF,         NULL,        check_solver },
+    { "OUTPUT",   1, NOOFF,         NOOFF,         card_output, NULL },
+    { "PRONY",    1, NOOFF,         NOOFF,         card_prony,  NULL },
+    { "SWEEP",    1, NOOFF,         NOOFF,         card_sweep,  NULL },
+    { "RUNIN",    0, NOOFF,         OFF(sliding),  NULL,        NULL },
+    { "END",      0, NOOFF,         NOOFF,         NULL,        NULL },
+};
+
 /* State of one reading: where messages go and what has been seen. */
-typedef struct {
+struct reader {
     const char *name;              /* deck name used in messages */
     FILE *err;                     /* NULL: count only */
     int nerr;                      /* errors so far */
@@ -78,14 +220,14 @@ typedef struct {
     int guess[NCARD];              /* line of the first misspelling of each
                                       card (reported there, not as missing) */
     int comma_line;                /* line of the first comma error, 0 = none */
-} reader;
+};
 
 /* One card split into its fields. */
-typedef struct {
+struct cardline {
     int line;
     const char *card;              /* canonical keyword */
     char f[NFIELD][FW + 1];        /* field texts, blanks trimmed */
-} cardline;
+};
 
 /* ---------------------------------------------------------------- errors */
 
@@ -132,16 +274,6 @@ static void upcase(char *dst, const char *src, size_t n)
     for (i = 0; i + 1 < n && src[i]; i++)
         dst[i] = (char)toupper((unsigned char)src[i]);
     dst[i] = '\0';
-}
-
-/* Index of the card named w (upper case), or -1. */
-static int card_lookup(const char *w)
-{
-    int i;
-    for (i = 0; i < NCARD; i++)
-        if (strcmp(w, card_name[i]) == 0)
-            return i;
-    return -1;
 }
 
 /* Optimal-string-alignment distance (edits and swaps) of two short words. */
@@ -266,43 +398,120 @@ static const char *parse_num(const char *s, double *v)
     return NULL;
 }
 
-/* Whether v is in range k. */
-static int rng_ok(int k, double v)
-{
-    switch (k) {
-    case R_POS:    return v > 0;
-    case R_NONNEG: return v >= 0;
-    case R_E0:     return v > 0 && v <= 1;
-    case R_NU:     return v > -1 && v < 0.5;
-    case R_GROWTH: return v >= 1 && v <= 2;
-    case R_CUTOFF: return v == 0 || v > 1.2;
-    case R_FRAC:   return v > 0 && v < 1;
-    default:       return 1;
-    }
-}
-
-/* Range k of the field called name, in words, into buf. */
-static void rng_text(int k, const char *name, char *buf, size_t size)
-{
-    switch (k) {
-    case R_POS:    snprintf(buf, size, "%s > 0", name); break;
-    case R_NONNEG: snprintf(buf, size, "%s >= 0", name); break;
-    case R_E0:     snprintf(buf, size, "0 < %s <= 1", name); break;
-    case R_NU:     snprintf(buf, size, "-1 < %s < 0.5", name); break;
-    case R_GROWTH: snprintf(buf, size, "1 <= %s <= 2", name); break;
-    case R_CUTOFF: snprintf(buf, size, "%s = 0 (auto) or %s > 1.2", name, name); break;
-    case R_FRAC:   snprintf(buf, size, "0 < %s < 1", name); break;
-    default:       snprintf(buf, size, "a finite number"); break;
-    }
-}
-
 /* ----------------------------------------------------------------- fields */
 
-/* Field i of c as a real called label, checked against range k of rname:
- * sets *v (def when blank and optional) and returns 1, or reports and
- * returns 0 leaving *v alone. */
-static int getr2(reader *r, const cardline *c, int i, const char *label,
-                 const char *rname, int req, double def, int k, double *v)
+/* Index of the card named w (upper case), or -1. */
+static int card_lookup(const char *w)
+{
+    int i;
+    for (i = 0; i < NCARD; i++)
+        if (strcmp(w, card_def[i].name) == 0)
+            return i;
+    return -1;
+}
+
+/* The names of the cards into nm[NCARD], for deck_suggest and word_list. */
+static void card_names(const char *nm[NCARD])
+{
+    int i;
+    for (i = 0; i < NCARD; i++)
+        nm[i] = card_def[i].name;
+}
+
+/* The schema's field name of card, or NULL (a name the code misspelled). */
+static const deck_field *fld(const char *card, const char *name)
+{
+    int k;
+    for (k = 0; k < NFLD; k++)
+        if (!strcmp(schema[k].card, card) && !strcmp(schema[k].name, name))
+            return &schema[k];
+    return NULL;
+}
+
+/* The names a SWEEP accepts, each once, in the schema's order, into
+ * nm[NFLD]; their number. */
+static int swept_names(const char *nm[])
+{
+    int k, j, n = 0;
+    for (k = 0; k < NFLD; k++) {
+        if (!(schema[k].flags & DECK_F_SWEEP))
+            continue;
+        for (j = 0; j < n && strcmp(nm[j], schema[k].name) != 0; j++)
+            ;
+        if (j == n)
+            nm[n++] = schema[k].name;
+    }
+    return n;
+}
+
+/* The first field a SWEEP of name may set (its range is the name's), or
+ * NULL. */
+static const deck_field *swept_field(const char *name)
+{
+    int k;
+    for (k = 0; k < NFLD; k++)
+        if ((schema[k].flags & DECK_F_SWEEP) && !strcmp(schema[k].name, name))
+            return &schema[k];
+    return NULL;
+}
+
+/* Whether v lies between f's ends (0 counts for a DECK_F_AUTO field). */
+static int in_range(const deck_field *f, double v)
+{
+    if ((f->flags & DECK_F_AUTO) && v == 0)
+        return 1;
+    if ((f->lo_end == DECK_OPEN && !(v > f->lo)) ||
+        (f->lo_end == DECK_CLOSED && !(v >= f->lo)))
+        return 0;
+    if ((f->hi_end == DECK_OPEN && !(v < f->hi)) ||
+        (f->hi_end == DECK_CLOSED && !(v <= f->hi)))
+        return 0;
+    return 1;
+}
+
+/* The range of f in words, for a field called name, into buf: the text
+ * after "expected" of the reader's messages. */
+static void range_text(const deck_field *f, const char *name, char *buf, size_t n)
+{
+    const char *op_lo = f->lo_end == DECK_OPEN ? "<" : "<=";
+    const char *op_hi = f->hi_end == DECK_OPEN ? "<" : "<=";
+    const char *intg = f->type == DECK_INT ? "an integer " : "";
+    char pre[48] = "";
+    if (f->type == DECK_WORD) {
+        const char *nm[NFLD];
+        if (f->words)
+            word_list(f->words, f->nwords, buf, n);
+        else
+            word_list(nm, swept_names(nm), buf, n);
+        return;
+    }
+    if (f->flags & DECK_F_LIKE) {
+        snprintf(buf, n, "a value allowed for the field swept");
+        return;
+    }
+    if ((f->flags & DECK_F_AUTO) && f->lo_end != DECK_NONE) {
+        deck_field z = *f;
+        z.flags &= ~DECK_F_AUTO;
+        if (!in_range(&z, 0))      /* "0 (auto) or" only where 0 is not in range */
+            snprintf(pre, sizeof pre, "%s = 0 (auto) or ", name);
+    }
+    if (f->lo_end != DECK_NONE && f->hi_end != DECK_NONE)
+        snprintf(buf, n, "%s%s%g %s %s %s %g", pre, intg, f->lo, op_lo, name,
+                 op_hi, f->hi);
+    else if (f->lo_end != DECK_NONE)
+        snprintf(buf, n, "%s%s%s %s %g", pre, intg, name,
+                 f->lo_end == DECK_OPEN ? ">" : ">=", f->lo);
+    else if (f->hi_end != DECK_NONE)
+        snprintf(buf, n, "%s%s%s %s %g", pre, intg, name, op_hi, f->hi);
+    else
+        snprintf(buf, n, "%s", f->type == DECK_INT ? "an integer" : "a finite number");
+}
+
+/* Field i of c as a real called label, in the range of field rf (named
+ * in the message): sets *v (def when blank and optional) and returns 1,
+ * or reports and returns 0 leaving *v alone. */
+static int get_real(reader *r, const cardline *c, int i, const char *label,
+                    const deck_field *rf, int req, double def, double *v)
 {
     const char *why;
     char need[96];
@@ -319,8 +528,8 @@ static int getr2(reader *r, const cardline *c, int i, const char *label,
         fld_err(r, c, i, label, why);
         return 0;
     }
-    if (!rng_ok(k, x)) {
-        rng_text(k, rname, need, sizeof need);
+    if (!in_range(rf, x)) {
+        range_text(rf, rf->name, need, sizeof need);
         fld_err(r, c, i, label, need);
         return 0;
     }
@@ -328,66 +537,75 @@ static int getr2(reader *r, const cardline *c, int i, const char *label,
     return 1;
 }
 
-/* getr2 with the range named after the field. */
-static int getr(reader *r, const cardline *c, int i, const char *name, int req,
-                double def, int k, double *v)
+/* Field i of c as the integer field f: sets *v (def when blank and
+ * optional) and returns 1, or reports and returns 0.  "3." and "3.0" are
+ * integers. */
+static int get_int(reader *r, const cardline *c, int i, const deck_field *f,
+                   int req, int def, int *v)
 {
-    return getr2(r, c, i, name, name, req, def, k, v);
-}
-
-/* Field i of c as an integer >= min: sets *v (def when blank and optional)
- * and returns 1, or reports and returns 0.  "3." and "3.0" are integers. */
-static int geti(reader *r, const cardline *c, int i, const char *name, int req,
-                int def, int min, int *v)
-{
-    const char *why;
     char need[96];
     double x = 0;
     if (!c->f[i][0]) {
         if (req) {
-            fld_err(r, c, i, name, "a value (this field has no default)");
+            fld_err(r, c, i, f->name, "a value (this field has no default)");
             return 0;
         }
         *v = def;
         return 1;
     }
-    snprintf(need, sizeof need, "an integer %s >= %d", name, min);
-    if ((why = parse_num(c->f[i], &x)) != NULL) {
-        fld_err(r, c, i, name, need);
-        return 0;
-    }
-    if (x != floor(x) || x < min) {
-        fld_err(r, c, i, name, need);
+    range_text(f, f->name, need, sizeof need);
+    if (parse_num(c->f[i], &x) != NULL || x != floor(x) || !in_range(f, x)) {
+        fld_err(r, c, i, f->name, need);
         return 0;
     }
     if (x > MAXINT) {
-        fld_err(r, c, i, name, "an integer of at most 9 digits");
+        fld_err(r, c, i, f->name, "an integer of at most 9 digits");
         return 0;
     }
     *v = (int)x;
     return 1;
 }
 
-/* Field i of c as one of the n words w (any case): sets *v to its index
- * (def when blank and optional) and returns 1, or reports and returns 0. */
-static int getw(reader *r, const cardline *c, int i, const char *name, int req,
-                int def, const char *const *w, int n, int *v)
+/* Field i of c as one of the words of field f (any case): sets *v to its
+ * index (def when blank and optional) and returns 1, or reports and
+ * returns 0. */
+static int get_word(reader *r, const cardline *c, int i, const deck_field *f,
+                    int req, int def, int *v)
 {
-    char up[FW + 1], list[96];
+    char up[FW + 1], list[160];
     int j;
     if (!c->f[i][0] && !req) {
         *v = def;
         return 1;
     }
     upcase(up, c->f[i], sizeof up);
-    for (j = 0; j < n; j++)
-        if (strcmp(up, w[j]) == 0) {
+    for (j = 0; j < f->nwords; j++)
+        if (strcmp(up, f->words[j]) == 0) {
             *v = j;
             return 1;
         }
-    word_list(w, n, list, sizeof list);
-    fld_err(r, c, i, name, list);
+    range_text(f, f->name, list, sizeof list);
+    fld_err(r, c, i, f->name, list);
     return 0;
+}
+
+/* Field k of the schema from its card c into d: 1 when read or
+ * defaulted, 0 after an error. */
+static int field_read(reader *r, deck_t *d, const cardline *c, int k)
+{
+    const deck_field *f = &schema[k];
+    int i = f->pos - 1, req = (f->flags & DECK_F_REQ) != 0;
+    char *p = (char *)d + f->off;
+    if (f->given >= 0) {           /* blank = unused; given but wrong still counts */
+        if (!c->f[i][0])
+            return 1;
+        *(int *)((char *)d + f->given) = 1;
+    }
+    switch (f->type) {
+    case DECK_REAL: return get_real(r, c, i, f->name, f, req, f->def, (double *)(void *)p);
+    case DECK_INT:  return get_int(r, c, i, f, req, (int)f->def, (int *)(void *)p);
+    default:        return get_word(r, c, i, f, req, (int)f->def, (int *)(void *)p);
+    }
 }
 
 /* Fields from i0 on must be blank: c's card has i0 fields. */
@@ -401,129 +619,82 @@ static void blank_from(reader *r, const cardline *c, int i0)
                    i + 1, c->f[i], c->card, i0, i0 == 1 ? "" : "s");
 }
 
+/* Card id (of the line c) read through the schema: its flag, each field,
+ * no text past its last field, then the rules between its fields. */
+static void card_fields(reader *r, deck_t *d, const cardline *c, int id)
+{
+    unsigned ok = 0;
+    int k, n = 0;
+    if (card_def[id].given >= 0)
+        *(int *)((char *)d + card_def[id].given) = 1;
+    for (k = 0; k < NFLD; k++)
+        if (!strcmp(schema[k].card, c->card)) {
+            if (field_read(r, d, c, k))
+                ok |= 1u << (schema[k].pos - 1);
+            n = schema[k].pos;
+        }
+    blank_from(r, c, n);
+    if (card_def[id].check)
+        card_def[id].check(r, d, c, ok);
+}
+
 /* ------------------------------------------------------------------ cards */
 
-/* MATERIAL  E0/EINF  NU */
-static void card_material(reader *r, deck_t *d, const cardline *c)
+/* APPROACH: DMIN/EPS < DMAX/EPS (ok: the fields read, bit i for field i+1). */
+static void check_approach(reader *r, deck_t *d, const cardline *c, unsigned ok)
 {
-    getr(r, c, 0, "E0/EINF", 0, 1.0, R_E0, &d->e0_einf);
-    getr(r, c, 1, "NU", 0, 0.49, R_NU, &d->nu);
-    blank_from(r, c, 2);
+    const deck_field *fmin = fld("APPROACH", "DMIN/EPS");
+    char need[80];
+    if ((ok & 3u) != 3u || d->dmin < d->dmax)
+        return;
+    snprintf(need, sizeof need, "DMIN/EPS < DMAX/EPS = %s", c->f[0]);
+    if (!c->f[1][0])
+        snprintf(need + strlen(need), sizeof need - strlen(need),
+                 " (DMIN/EPS defaults to %g)", fmin->def);
+    fld_err(r, c, 1, fmin->name, need);
 }
 
-/* INDENTER  R/EPS */
-static void card_indenter(reader *r, deck_t *d, const cardline *c)
+/* MESH: the fine zone fits in the width when both are given. */
+static void check_mesh(reader *r, deck_t *d, const cardline *c, unsigned ok)
 {
-    getr(r, c, 0, "R/EPS", 0, 100.0, R_POS, &d->r);
-    blank_from(r, c, 1);
+    char need[64];
+    if ((ok & 0x12u) != 0x12u || !(d->width > 0 && d->fine > 0) ||
+        d->width > 2 * d->fine)
+        return;
+    snprintf(need, sizeof need, "WIDTH/EPS > 2 FINE/EPS = 2 * %s", c->f[4]);
+    fld_err(r, c, 1, "WIDTH/EPS", need);
 }
 
-/* ADHESION  MU_T  CUTOFF/EPS */
-static void card_adhesion(reader *r, deck_t *d, const cardline *c)
+/* SOLVER: Newton needs a tolerance. */
+static void check_solver(reader *r, deck_t *d, const cardline *c, unsigned ok)
 {
-    d->adhesion = 1;
-    getr(r, c, 0, "MU_T", 0, 1.0, R_POS, &d->mu_t);
-    getr(r, c, 1, "CUTOFF/EPS", 0, 0.0, R_CUTOFF, &d->cutoff);
-    blank_from(r, c, 2);
-}
-
-/* LOAD  FN_HAT */
-static void card_load(reader *r, deck_t *d, const cardline *c)
-{
-    d->load = 1;
-    getr(r, c, 0, "FN_HAT", 1, 0.0, R_ANY, &d->fn_hat);
-    blank_from(r, c, 1);
-}
-
-/* APPROACH  DMAX/EPS  DMIN/EPS  V_HAT  DSTEP/EPS */
-static void card_approach(reader *r, deck_t *d, const cardline *c)
-{
-    int ok;
-    d->approach = 1;
-    ok = getr(r, c, 0, "DMAX/EPS", 1, 0.0, R_ANY, &d->dmax);
-    ok &= getr(r, c, 1, "DMIN/EPS", 0, -10.0, R_ANY, &d->dmin);
-    getr(r, c, 2, "V_HAT", 0, 1.0, R_POS, &d->v_app);
-    getr(r, c, 3, "DSTEP/EPS", 0, 0.0, R_NONNEG, &d->dstep);
-    blank_from(r, c, 4);
-    if (ok && !(d->dmin < d->dmax)) {
-        char need[64];
-        snprintf(need, sizeof need, "DMIN/EPS < DMAX/EPS = %s%s", c->f[0],
-                 c->f[1][0] ? "" : " (DMIN/EPS defaults to -10)");
-        fld_err(r, c, 1, "DMIN/EPS", need);
-    }
-}
-
-/* SLIDING  V_HAT  STROKE/EPS  NCYCLES  DSTEP/EPS  WTOL  PROFILE  DELTA/EPS */
-static void card_sliding(reader *r, deck_t *d, const cardline *c)
-{
-    d->sliding = 1;
-    getr(r, c, 0, "V_HAT", 1, 0.0, R_POS, &d->v_hat);
-    getr(r, c, 1, "STROKE/EPS", 1, 0.0, R_POS, &d->stroke);
-    geti(r, c, 2, "NCYCLES", 0, 5, 0, &d->ncycles);
-    getr(r, c, 3, "DSTEP/EPS", 0, 0.0, R_NONNEG, &d->sstep);
-    getr(r, c, 4, "WTOL", 0, 1e-3, R_POS, &d->wtol);
-    getw(r, c, 5, "PROFILE", 0, DECK_STEP, w_prof, 2, &d->velprof);
-    if (c->f[6][0]) {              /* blank = unused; given but wrong still counts */
-        d->has_delta_fix = 1;
-        getr(r, c, 6, "DELTA/EPS", 1, 0.0, R_ANY, &d->delta_fix);
-    }
-}
-
-/* MESH  H/EPS  WIDTH/EPS  DEPTH/EPS  GROWTH  FINE/EPS  BBAR */
-static void card_runin(reader *r, deck_t *d, const cardline *c)
-{
-    getr(r, c, 0, "TRAVEL/EPS", 0, 0.0, R_NONNEG, &d->runin);
-    getw(r, c, 1, "MODE", 0, 0, w_runin, 2, &d->runin_full);
-    blank_from(r, c, 2);
-}
-
-static void card_mesh(reader *r, deck_t *d, const cardline *c)
-{
-    int ok;
-    getr(r, c, 0, "H/EPS", 0, 0.0, R_NONNEG, &d->h);
-    ok = getr(r, c, 1, "WIDTH/EPS", 0, 0.0, R_NONNEG, &d->width);
-    getr(r, c, 2, "DEPTH/EPS", 0, 0.0, R_NONNEG, &d->depth);
-    getr(r, c, 3, "GROWTH", 0, 1.3, R_GROWTH, &d->growth);
-    ok &= getr(r, c, 4, "FINE/EPS", 0, 0.0, R_NONNEG, &d->fine);
-    getw(r, c, 5, "BBAR", 0, 1, w_bbar, 2, &d->bbar);
-    blank_from(r, c, 6);
-    if (ok && d->width > 0 && d->fine > 0 && !(d->width > 2 * d->fine)) {
-        char need[64];
-        snprintf(need, sizeof need, "WIDTH/EPS > 2 FINE/EPS = 2 * %s", c->f[4]);
-        fld_err(r, c, 1, "WIDTH/EPS", need);
-    }
-}
-
-/* SOLVER  PATH  EPSABS  EPSREL  MAXIT  NCUT  ETA */
-static void card_solver(reader *r, deck_t *d, const cardline *c)
-{
-    int ok;
-    getw(r, c, 0, "PATH", 0, DECK_SURFACE, w_path, 2, &d->solver);
-    ok = getr(r, c, 1, "EPSABS", 0, 1e-10, R_NONNEG, &d->epsabs);
-    ok &= getr(r, c, 2, "EPSREL", 0, 1e-8, R_NONNEG, &d->epsrel);
-    geti(r, c, 3, "MAXIT", 0, 50, 1, &d->maxit);
-    geti(r, c, 4, "NCUT", 0, 8, 0, &d->ncut);
-    getr(r, c, 5, "ETA", 0, 1e-4, R_FRAC, &d->eta);
-    blank_from(r, c, 6);
-    if (ok && d->epsabs == 0 && d->epsrel == 0)
+    if ((ok & 6u) == 6u && d->epsabs == 0 && d->epsrel == 0)
         fld_err(r, c, 2, "EPSREL", "EPSREL > 0 when EPSABS = 0 "
                 "(Newton needs a tolerance)");
 }
 
-/* OUTPUT  SNAP t1..t6 | EVERY n | VTK s1..s6 */
+/* OUTPUT  SNAP t1..t6 | EVERY n | VTK s1..s6 | SNAPX d1..d6 */
 static void card_output(reader *r, deck_t *d, const cardline *c)
 {
+    /* for each word of WHAT (w_what): the field of its values, where they
+     * go, and what the messages call them */
+    static const char *const vname[] = { "T_HAT", "N", "STEP", "TRAVEL/EPS" };
+    static const char *const noun[] = { "times", "", "steps", "values" };
+    double *list[4] = { d->snap, NULL, d->vtk, d->snapx };
+    int *count[4] = { &d->nsnap, NULL, &d->nvtk, &d->nsnapx };
+    const deck_field *fv;
     int what, i, nv = 0, n;
     double x;
-    if (!getw(r, c, 0, "WHAT", 1, 0, w_what, 4, &what))
+    if (!get_word(r, c, 0, fld("OUTPUT", "WHAT"), 1, 0, &what))
         return;
+    fv = fld("OUTPUT", vname[what]);
     if (what == 1) {               /* EVERY n */
         if (r->every_line)
             rd_err(r, c->line, c->card, "EVERY given again (first on line %d), "
                    "expected one OUTPUT EVERY card", r->every_line);
         else
             r->every_line = c->line;
-        geti(r, c, 1, "N", 1, 1, 1, &d->every);
+        get_int(r, c, 1, fv, 1, (int)fv->def, &d->every);
         blank_from(r, c, 2);
         return;
     }
@@ -531,31 +702,20 @@ static void card_output(reader *r, deck_t *d, const cardline *c)
         if (!c->f[i][0])
             continue;
         nv++;
-        if (what == 0) {           /* SNAP t_hat >= 0 */
-            if (!getr(r, c, i, "T_HAT", 1, 0, R_NONNEG, &x))
+        if (fv->type == DECK_INT) {
+            if (!get_int(r, c, i, fv, 1, 0, &n))
                 continue;
-            if (d->nsnap >= DECK_MAXLIST) {
-                fld_err(r, c, i, "T_HAT", "at most 64 OUTPUT SNAP times in all");
-                continue;
-            }
-            d->snap[d->nsnap++] = x;
-        } else if (what == 3) {    /* SNAPX travel/eps >= 0 */
-            if (!getr(r, c, i, "TRAVEL/EPS", 1, 0, R_NONNEG, &x))
-                continue;
-            if (d->nsnapx >= DECK_MAXLIST) {
-                fld_err(r, c, i, "TRAVEL/EPS", "at most 64 OUTPUT SNAPX values in all");
-                continue;
-            }
-            d->snapx[d->nsnapx++] = x;
-        } else {                   /* VTK step >= 0 */
-            if (!geti(r, c, i, "STEP", 1, 0, 0, &n))
-                continue;
-            if (d->nvtk >= DECK_MAXLIST) {
-                fld_err(r, c, i, "STEP", "at most 64 OUTPUT VTK steps in all");
-                continue;
-            }
-            d->vtk[d->nvtk++] = n;
+            x = n;
+        } else if (!get_real(r, c, i, fv->name, fv, 1, 0, &x))
+            continue;
+        if (*count[what] >= DECK_MAXLIST) {
+            char need[64];
+            snprintf(need, sizeof need, "at most %d OUTPUT %s %s in all",
+                     DECK_MAXLIST, w_what[what], noun[what]);
+            fld_err(r, c, i, fv->name, need);
+            continue;
         }
+        list[what][(*count[what])++] = x;
     }
     if (nv == 0)
         rd_err(r, c->line, c->card, "%s has no values, expected 1 to 6 %s in "
@@ -566,9 +726,10 @@ static void card_output(reader *r, deck_t *d, const cardline *c)
 /* PRONY  WEIGHT  TAU/TAU   (one arm per card) */
 static void card_prony(reader *r, deck_t *d, const cardline *c)
 {
+    const deck_field *fw = fld("PRONY", "WEIGHT"), *ft = fld("PRONY", "TAU/TAU");
     double w = 0, t = 0;
-    int ok = getr(r, c, 0, "WEIGHT", 1, 0, R_POS, &w);
-    ok &= getr(r, c, 1, "TAU/TAU", 1, 0, R_POS, &t);
+    int ok = get_real(r, c, fw->pos - 1, fw->name, fw, 1, 0, &w);
+    ok &= get_real(r, c, ft->pos - 1, ft->name, ft, 1, 0, &t);
     blank_from(r, c, 2);
     if (!ok)
         return;
@@ -582,14 +743,14 @@ static void card_prony(reader *r, deck_t *d, const cardline *c)
     d->nprony++;
 }
 
-/* Index of the swept name nm in d->sweep, or d->nsweep. */
-static int sweep_find(const deck_t *d, const char *nm)
+/* Index of the SWEEP of name in d->sweep, or -1; see deck.h. */
+int deck_sweep_find(const deck_t *d, const char *name)
 {
     int s;
     for (s = 0; s < d->nsweep; s++)
-        if (strcmp(d->sweep[s].name, nm) == 0)
-            break;
-    return s;
+        if (strcmp(d->sweep[s].name, name) == 0)
+            return s;
+    return -1;
 }
 
 /* A new sweep of nm for the card c, or NULL after reporting too many. */
@@ -609,33 +770,90 @@ static deck_sweep *sweep_new(reader *r, deck_t *d, const cardline *c,
     return sw;
 }
 
+/* The field SWEEP NAME (field 1 of c) names, or NULL after reporting. */
+static const deck_field *sweep_name(reader *r, const cardline *c, char nm[FW + 1])
+{
+    const char *names[NFLD], *sug;
+    const deck_field *f;
+    char need[160], all[128];
+    int n = swept_names(names);
+    upcase(nm, c->f[0], FW + 1);
+    if ((f = swept_field(nm)) != NULL)
+        return f;
+    if (nm[0] && (sug = deck_suggest(nm, names, n)) != NULL)
+        snprintf(need, sizeof need, "a field name: did you mean %s?", sug);
+    else {
+        word_list(names, n, all, sizeof all);
+        snprintf(need, sizeof need, "one of %s", all);
+    }
+    fld_err(r, c, 0, fld("SWEEP", "NAME")->name, need);
+    return NULL;
+}
+
+/* SWEEP LIST v1..v5 of the field rf (c's NAME is nm, its sweep s or -1). */
+static void sweep_list(reader *r, deck_t *d, const cardline *c, const char *nm,
+                       const deck_field *rf, int s)
+{
+    const deck_field *fv = fld("SWEEP", "VALUE");
+    double v[NFIELD];
+    int nv = 0, bad = 0, i;
+    deck_sweep *sw;
+    for (i = fv->pos - 1; i < NFIELD; i++)
+        if (c->f[i][0]) {
+            if (get_real(r, c, i, fv->name, rf, 1, 0, &v[nv]))
+                nv++;
+            else
+                bad = 1;
+        }
+    if (nv == 0 && !bad) {
+        rd_err(r, c->line, c->card, "LIST of %s has no values, expected "
+               "1 to 5 values in fields 3-7", nm);
+        return;
+    }
+    sw = s >= 0 ? &d->sweep[s] : sweep_new(r, d, c, nm, DECK_LIST);
+    if (!sw)
+        return;
+    if (sw->n + nv > DECK_MAXLIST) {
+        rd_err(r, c->line, c->card, "LIST of %s has %d values, expected "
+               "at most %d", nm, sw->n + nv, DECK_MAXLIST);
+        return;
+    }
+    for (i = 0; i < nv; i++)
+        sw->v[sw->n++] = v[i];
+}
+
+/* One end of a LOG or LIN sweep (field START or END of c) in the range of
+ * rf, and > 0 for LOG: 1 when *v is set, else 0 after reporting. */
+static int sweep_end(reader *r, const cardline *c, const char *which,
+                     const deck_field *rf, int mode, double *v)
+{
+    const deck_field *f = fld("SWEEP", which);
+    char need[64];
+    if (!get_real(r, c, f->pos - 1, f->name, rf, 1, 0, v))
+        return 0;
+    if (mode == DECK_LOG && !(*v > 0)) {
+        snprintf(need, sizeof need, "%s > 0 for LOG spacing (use LIN or LIST)", which);
+        fld_err(r, c, f->pos - 1, f->name, need);
+        return 0;
+    }
+    return 1;
+}
+
 /* SWEEP  NAME  LIST v1..v5 | NAME LOG|LIN start end count */
 static void card_sweep(reader *r, deck_t *d, const cardline *c)
 {
-    const char *names[NSWNAME], *sug;
+    const deck_field *rf, *fc = fld("SWEEP", "COUNT");
     char nm[FW + 1], need[160];
-    int j, s, mode, rng, i;
+    int s, mode, n = 0, ok;
+    double a = 0, b = 0;
     deck_sweep *sw;
 
-    for (j = 0; j < NSWNAME; j++)
-        names[j] = swname[j].name;
-    upcase(nm, c->f[0], sizeof nm);
-    for (j = 0; j < NSWNAME && strcmp(nm, names[j]) != 0; j++)
-        ;
-    if (j == NSWNAME) {
-        if (nm[0] && (sug = deck_suggest(nm, names, NSWNAME)) != NULL)
-            snprintf(need, sizeof need, "a field name: did you mean %s?", sug);
-        else
-            snprintf(need, sizeof need, "one of E0/EINF, NU, R/EPS, MU_T, "
-                     "FN_HAT, V_HAT, STROKE/EPS or H/EPS");
-        fld_err(r, c, 0, "NAME", need);
+    if ((rf = sweep_name(r, c, nm)) == NULL)
         return;
-    }
-    rng = swname[j].rng;
-    if (!getw(r, c, 1, "MODE", 1, 0, w_mode, 3, &mode))
+    if (!get_word(r, c, 1, fld("SWEEP", "MODE"), 1, 0, &mode))
         return;
-    s = sweep_find(d, nm);
-    if (s < d->nsweep && (mode != DECK_LIST || d->sweep[s].mode != DECK_LIST)) {
+    s = deck_sweep_find(d, nm);
+    if (s >= 0 && (mode != DECK_LIST || d->sweep[s].mode != DECK_LIST)) {
         snprintf(need, sizeof need, "a name not swept yet (%s is swept on line "
                  "%d; only LIST continues over several SWEEP cards)", nm,
                  r->sweep_line[s]);
@@ -643,53 +861,18 @@ static void card_sweep(reader *r, deck_t *d, const cardline *c)
         return;
     }
     if (mode == DECK_LIST) {
-        double v[NFIELD];
-        int nv = 0, bad = 0;
-        for (i = 2; i < NFIELD; i++)
-            if (c->f[i][0]) {
-                if (getr2(r, c, i, "VALUE", nm, 1, 0, rng, &v[nv]))
-                    nv++;
-                else
-                    bad = 1;
-            }
-        if (nv == 0 && !bad) {
-            rd_err(r, c->line, c->card, "LIST of %s has no values, expected "
-                   "1 to 5 values in fields 3-7", nm);
-            return;
-        }
-        sw = s < d->nsweep ? &d->sweep[s] : sweep_new(r, d, c, nm, mode);
-        if (!sw)
-            return;
-        if (sw->n + nv > DECK_MAXLIST) {
-            rd_err(r, c->line, c->card, "LIST of %s has %d values, expected "
-                   "at most %d", nm, sw->n + nv, DECK_MAXLIST);
-            return;
-        }
-        for (i = 0; i < nv; i++)
-            sw->v[sw->n++] = v[i];
-    } else {
-        double a = 0, b = 0;
-        int n = 0, ok;
-        ok = getr2(r, c, 2, "START", nm, 1, 0, rng, &a);
-        if (ok && mode == DECK_LOG && !(a > 0)) {
-            fld_err(r, c, 2, "START", "START > 0 for LOG spacing (use LIN or LIST)");
-            ok = 0;
-        }
-        if (getr2(r, c, 3, "END", nm, 1, 0, rng, &b)) {
-            if (mode == DECK_LOG && !(b > 0)) {
-                fld_err(r, c, 3, "END", "END > 0 for LOG spacing (use LIN or LIST)");
-                ok = 0;
-            }
-        } else
-            ok = 0;
-        ok &= geti(r, c, 4, "COUNT", 1, 0, 1, &n);
-        blank_from(r, c, 5);
-        if (!ok || (sw = sweep_new(r, d, c, nm, mode)) == NULL)
-            return;
-        sw->v[0] = a;
-        sw->v[1] = b;
-        sw->n = n;
+        sweep_list(r, d, c, nm, rf, s);
+        return;
     }
+    ok = sweep_end(r, c, "START", rf, mode, &a);
+    ok &= sweep_end(r, c, "END", rf, mode, &b);
+    ok &= get_int(r, c, fc->pos - 1, fc, 1, 0, &n);
+    blank_from(r, c, fc->pos);
+    if (!ok || (sw = sweep_new(r, d, c, nm, mode)) == NULL)
+        return;
+    sw->v[0] = a;
+    sw->v[1] = b;
+    sw->n = n;
 }
 
 /* ------------------------------------------------------------------ lines */
@@ -749,7 +932,10 @@ static void comma_err(reader *r, int line, const char *lab, const char *s,
     char ex[NCOL + 1], why[96] = "";
     size_t pos = 0, len, b;
     int id = card_lookup(lab), nf = -1, fit = id >= 0 && id != C_TITLE;
-    const char *sug = id < 0 ? deck_suggest(lab, card_name, NCARD) : NULL;
+    const char *names[NCARD], *sug;
+
+    card_names(names);
+    sug = id < 0 ? deck_suggest(lab, names, NCARD) : NULL;
 
     /* laid out only when the comma follows the keyword ("LOAD      0,012"
      * is a decimal comma, not free format) */
@@ -811,14 +997,6 @@ static void comma_err(reader *r, int line, const char *lab, const char *s,
            (unsigned long)col + 1, fit && nf > 0 ? ", as in \"" : "",
            fit && nf > 0 ? ex : "", fit && nf > 0 ? "\"" : "", why);
 }
-
-typedef void (*card_fn)(reader *, deck_t *, const cardline *);
-
-static const card_fn card_read[NCARD] = {
-    NULL, card_material, card_indenter, card_adhesion, card_load,
-    card_approach, card_sliding, card_mesh, card_solver, card_output,
-    card_prony, card_sweep, card_runin, NULL
-};
 
 /* Read the line s[0..n) (line end removed) into d. */
 static void do_line(reader *r, deck_t *d, const char *s, size_t n)
@@ -911,7 +1089,7 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
         ;
     if (wl > FW) {
         for (id = 0; id < NCARD; id++)
-            if (!strncmp(lab, card_name[id], strlen(card_name[id])))
+            if (!strncmp(lab, card_def[id].name, strlen(card_def[id].name)))
                 note_card(r, id, line);
         rd_err(r, line, lab, "keyword \"%.*s\" runs past column 10, expected "
                "the keyword in columns 1-10 and the fields from column 11",
@@ -932,10 +1110,12 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
         return;
     }
     if (id < 0) {
-        const char *sug = deck_suggest(lab, card_name, NCARD);
+        const char *names[NCARD], *sug;
         char all[160];
+        card_names(names);
+        sug = deck_suggest(lab, names, NCARD);
         guess_card(r, sug ? card_lookup(sug) : -1, line);
-        word_list(card_name, NCARD, all, sizeof all);
+        word_list(names, NCARD, all, sizeof all);
         if (sug)
             rd_err(r, line, lab, "unknown card \"%s\", did you mean %s?", lab, sug);
         else
@@ -951,7 +1131,7 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
         r->ended = line;
         return;
     }
-    if (!card_repeat[id] && r->first[id]) {
+    if (!card_def[id].repeat && r->first[id]) {
         rd_err(r, line, lab, "card given again (first on line %d), expected "
                "one %s card", r->first[id], lab);
         return;
@@ -985,7 +1165,7 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
         return;
 
     c.line = line;
-    c.card = card_name[id];
+    c.card = card_def[id].name;
     for (k = 0; k < NFIELD; k++) {
         const char *f = code + FW * (k + 1);
         size_t a = 0, b = FW;
@@ -996,7 +1176,49 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
         memcpy(c.f[k], f + a, b - a);
         c.f[k][b - a] = '\0';
     }
-    card_read[id](r, d, &c);
+    if (card_def[id].read)
+        card_def[id].read(r, d, &c);
+    else
+        card_fields(r, d, &c, id);
+}
+
+/* "E0/EINF NU": the names of card id's fields, into buf; their number. */
+static int field_names(int id, char *buf, size_t n)
+{
+    size_t len = 0;
+    int k, m = 0;
+    buf[0] = '\0';
+    for (k = 0; k < NFLD; k++)
+        if (!strcmp(schema[k].card, card_def[id].name) && len < n) {
+            int a = snprintf(buf + len, n - len, "%s%s", m ? " " : "", schema[k].name);
+            if (a < 0)
+                break;
+            len += (size_t)a;
+            m++;
+        }
+    return m;
+}
+
+/* A SWEEP of a field whose card is not in the deck: "FN_HAT needs the
+ * LOAD card" (V_HAT: "the SLIDING or APPROACH card"). */
+static void finish_sweep_card(reader *r, const deck_sweep *sw, int line)
+{
+    char need[64] = "";
+    size_t len = 0;
+    int k;
+    for (k = NFLD - 1; k >= 0; k--) {
+        int id;
+        if (!(schema[k].flags & DECK_F_SWEEP) || strcmp(schema[k].name, sw->name))
+            continue;
+        id = card_lookup(schema[k].card);
+        if (card_def[id].given < 0 || seen(r, id))
+            return;                /* the card is there (or always is) */
+        snprintf(need + len, sizeof need - len, "%s%s", len ? " or " : "",
+                 card_def[id].name);
+        len = strlen(need);
+    }
+    rd_err(r, line, "SWEEP", "field 1 (NAME) is \"%s\", expected a field of a "
+           "card in the deck (%s needs the %s card)", sw->name, sw->name, need);
 }
 
 /* The checks that involve several cards, once the deck is read. */
@@ -1004,6 +1226,7 @@ static void finish(reader *r, deck_t *d)
 {
     int line = r->nline > 0 ? r->nline : 1, s, i;
     double ntask = 1;              /* in double: the counts may be huge */
+    char names[64];
 
     if (r->ncard == 0) {
         rd_err(r, line, "DECK", "empty deck (no cards), expected at least "
@@ -1015,10 +1238,12 @@ static void finish(reader *r, deck_t *d)
         rd_err(r, line, "END", "missing END card, expected END after the last card");
     if (!seen(r, C_MATERIAL))
         rd_err(r, line, "MATERIAL", "missing card, expected a MATERIAL card "
-               "(fields E0/EINF NU)");
+               "(field%s %s)", field_names(C_MATERIAL, names, sizeof names) > 1
+               ? "s" : "", names);
     if (!seen(r, C_INDENTER))
         rd_err(r, line, "INDENTER", "missing card, expected an INDENTER card "
-               "(field R/EPS)");
+               "(field%s %s)", field_names(C_INDENTER, names, sizeof names) > 1
+               ? "s" : "", names);
     if (!seen(r, C_LOAD) && !seen(r, C_APPROACH) && !r->guess[C_SLIDING] &&
         !(d->sliding && d->has_delta_fix))
         rd_err(r, line, "DECK", "neither LOAD nor APPROACH given, expected one "
@@ -1048,7 +1273,7 @@ static void finish(reader *r, deck_t *d)
 
     if (d->nprony > 0) {
         double sum = 0;
-        int e0swept = sweep_find(d, "E0/EINF") < d->nsweep;
+        int e0swept = deck_sweep_find(d, "E0/EINF") >= 0;
         for (i = 0; i < d->nprony; i++)
             sum += d->prony_w[i];
         if (fabs(sum - 1) > 1e-6)
@@ -1061,20 +1286,7 @@ static void finish(reader *r, deck_t *d)
 
     for (s = 0; s < d->nsweep; s++) {
         const deck_sweep *sw = &d->sweep[s];
-        const char *need = NULL;
-        if (!strcmp(sw->name, "FN_HAT") && !seen(r, C_LOAD))
-            need = "LOAD";
-        else if (!strcmp(sw->name, "MU_T") && !seen(r, C_ADHESION))
-            need = "ADHESION";
-        else if (!strcmp(sw->name, "STROKE/EPS") && !seen(r, C_SLIDING))
-            need = "SLIDING";
-        else if (!strcmp(sw->name, "V_HAT") && !seen(r, C_SLIDING)
-                 && !seen(r, C_APPROACH))
-            need = "SLIDING or APPROACH";
-        if (need)
-            rd_err(r, r->sweep_line[s], "SWEEP", "field 1 (NAME) is \"%s\", "
-                   "expected a field of a card in the deck (%s needs the %s card)",
-                   sw->name, sw->name, need);
+        finish_sweep_card(r, sw, r->sweep_line[s]);
         if (d->nprony > 0 && !strcmp(sw->name, "E0/EINF")) {
             int n = sw->mode == DECK_LIST ? sw->n : 2;
             for (i = 0; i < n && sw->v[i] < 1; i++)
@@ -1103,29 +1315,17 @@ static void set_path(deck_t *d, const char *name)
     d->path[n] = '\0';
 }
 
-/* Fill d with every default (no card given). */
+
+/* Fill d with every default (no card given): the schema's. */
 void deck_defaults(deck_t *d)
 {
+    int k;
     memset(d, 0, sizeof *d);       /* unused list entries are 0: decks compare */
-    d->e0_einf = 1.0;
-    d->nu = 0.49;
-    d->r = 100.0;
-    d->mu_t = 1.0;
-    d->dmin = -10.0;
-    d->v_app = 1.0;
-    d->ncycles = 5;
-    d->wtol = 1e-3;
-    d->velprof = DECK_STEP;
-    d->growth = 1.3;
-    d->bbar = 1;
-    d->solver = DECK_SURFACE;
-    d->epsabs = 1e-10;
-    d->epsrel = 1e-8;
-    d->maxit = 50;
-    d->ncut = 8;
-    d->eta = 1e-4;
-    d->every = 1;
+    for (k = 0; k < NFLD; k++)
+        if (schema[k].off >= 0)
+            deck_field_set(d, &schema[k], schema[k].def);
 }
+
 
 /* Read a deck held in memory (len bytes) into d; see deck.h. */
 int deck_read_mem(const char *name, const char *buf, size_t len, deck_t *d,
@@ -1405,152 +1605,155 @@ static void put_card(FILE *out, const char *kw, int n, const char *const *names,
     fputc('\n', out);
 }
 
-/* Write d as a deck with every default filled in; it reads back to d. */
-void deck_echo(const deck_t *d, FILE *out)
+/* Field k of the schema in d as its echo text (blank: unused) into out
+ * (16 bytes). */
+static void fmt_field(const deck_t *d, int k, char *out)
 {
-    char v[NFIELD][16];
-    int i, s;
+    const deck_field *f = &schema[k];
+    const char *p = (const char *)d + f->off;
+    int w;
+    out[0] = '\0';
+    if (f->given >= 0 && !*(const int *)(const void *)((const char *)d + f->given))
+        return;
+    switch (f->type) {
+    case DECK_REAL:
+        fmt_real(*(const double *)(const void *)p, out);
+        break;
+    case DECK_INT:
+        snprintf(out, 16, "%d", *(const int *)(const void *)p);
+        break;
+    default:
+        w = *(const int *)(const void *)p;
+        strcpy(out, f->words[w >= 0 && w < f->nwords ? w : w != 0]);
+        break;
+    }
+}
 
-    fprintf(out, "$ recip deck, every default filled in\n");
-    if (d->title[0])
-        fprintf(out, "TITLE     %s\n", d->title);
-    {
-        static const char *const nm[] = { "E0/EINF", "NU" };
-        fmt_real(d->e0_einf, v[0]);
-        fmt_real(d->nu, v[1]);
-        put_card(out, "MATERIAL", 2, nm, v);
-    }
-    {
-        static const char *const nm[] = { "R/EPS" };
-        fmt_real(d->r, v[0]);
-        put_card(out, "INDENTER", 1, nm, v);
-    }
-    if (d->adhesion) {
-        static const char *const nm[] = { "MU_T", "CUTOFF/EPS" };
-        fmt_real(d->mu_t, v[0]);
-        fmt_real(d->cutoff, v[1]);
-        put_card(out, "ADHESION", 2, nm, v);
-    }
-    if (d->load) {
-        static const char *const nm[] = { "FN_HAT" };
-        fmt_real(d->fn_hat, v[0]);
-        put_card(out, "LOAD", 1, nm, v);
-    }
-    if (d->approach) {
-        static const char *const nm[] = { "DMAX/EPS", "DMIN/EPS", "V_HAT",
-                                          "DSTEP/EPS" };
-        fmt_real(d->dmax, v[0]);
-        fmt_real(d->dmin, v[1]);
-        fmt_real(d->v_app, v[2]);
-        fmt_real(d->dstep, v[3]);
-        put_card(out, "APPROACH", 4, nm, v);
-    }
-    if (d->sliding) {
-        static const char *const nm[] = { "V_HAT", "STROKE/EPS", "NCYCLES",
-                                          "DSTEP/EPS", "WTOL", "PROFILE",
-                                          "DELTA/EPS" };
-        fmt_real(d->v_hat, v[0]);
-        fmt_real(d->stroke, v[1]);
-        snprintf(v[2], sizeof v[2], "%d", d->ncycles);
-        fmt_real(d->sstep, v[3]);
-        fmt_real(d->wtol, v[4]);
-        strcpy(v[5], w_prof[d->velprof == DECK_SINE]);
-        v[6][0] = '\0';
-        if (d->has_delta_fix)
-            fmt_real(d->delta_fix, v[6]);
-        put_card(out, "SLIDING", 7, nm, v);
-    }
-    if (d->sliding) {
-        static const char *const nm[] = { "TRAVEL/EPS", "MODE" };
-        fmt_real(d->runin, v[0]);
-        strcpy(v[1], w_runin[d->runin_full != 0]);
-        put_card(out, "RUNIN", 2, nm, v);
-    }
-    {
-        static const char *const nm[] = { "H/EPS", "WIDTH/EPS", "DEPTH/EPS",
-                                          "GROWTH", "FINE/EPS", "BBAR" };
-        fmt_real(d->h, v[0]);
-        fmt_real(d->width, v[1]);
-        fmt_real(d->depth, v[2]);
-        fmt_real(d->growth, v[3]);
-        fmt_real(d->fine, v[4]);
-        strcpy(v[5], w_bbar[d->bbar != 0]);
-        put_card(out, "MESH", 6, nm, v);
-    }
-    {
-        static const char *const nm[] = { "PATH", "EPSABS", "EPSREL", "MAXIT",
-                                          "NCUT", "ETA" };
-        strcpy(v[0], w_path[d->solver == DECK_FULL]);
-        fmt_real(d->epsabs, v[1]);
-        fmt_real(d->epsrel, v[2]);
-        snprintf(v[3], sizeof v[3], "%d", d->maxit);
-        snprintf(v[4], sizeof v[4], "%d", d->ncut);
-        fmt_real(d->eta, v[5]);
-        put_card(out, "SOLVER", 6, nm, v);
-    }
-    {
-        static const char *const snap[] = { "WHAT", "T_HAT", "T_HAT", "T_HAT",
-                                            "T_HAT", "T_HAT", "T_HAT" };
-        static const char *const vtk[] = { "WHAT", "STEP", "STEP", "STEP",
-                                           "STEP", "STEP", "STEP" };
-        static const char *const every[] = { "WHAT", "N" };
-        for (i = 0; i < d->nsnap; i += 6) {
-            int j, n = d->nsnap - i < 6 ? d->nsnap - i : 6;
-            strcpy(v[0], "SNAP");
-            for (j = 0; j < n; j++)
-                fmt_real(d->snap[i + j], v[j + 1]);
-            put_card(out, "OUTPUT", n + 1, snap, v);
+/* Whether the echo writes card id for d. */
+static int card_echoed(const deck_t *d, int id)
+{
+    int on = card_def[id].echo_if;
+    return on < 0 || *(const int *)(const void *)((const char *)d + on);
+}
+
+/* The cards read through the schema, in its order. */
+static void echo_fields(const deck_t *d, FILE *out)
+{
+    const char *nm[NFIELD];
+    char v[NFIELD][16];
+    int k = 0, n, j, id;
+    while (k < NFLD) {
+        id = card_lookup(schema[k].card);
+        for (n = 1; k + n < NFLD && !strcmp(schema[k + n].card, schema[k].card); n++)
+            ;
+        if (!card_def[id].read && card_echoed(d, id)) {
+            for (j = 0; j < n; j++) {
+                nm[j] = schema[k + j].name;
+                fmt_field(d, k + j, v[j]);
+            }
+            put_card(out, card_def[id].name, n, nm, v);
         }
-        for (i = 0; i < d->nsnapx; i += 6) {
-            static const char *const snapx[] = { "WHAT", "TRAVEL/EPS", "TRAVEL/EPS",
-                                                 "TRAVEL/EPS", "TRAVEL/EPS",
-                                                 "TRAVEL/EPS", "TRAVEL/EPS" };
-            int j, n = d->nsnapx - i < 6 ? d->nsnapx - i : 6;
-            strcpy(v[0], "SNAPX");
-            for (j = 0; j < n; j++)
-                fmt_real(d->snapx[i + j], v[j + 1]);
-            put_card(out, "OUTPUT", n + 1, snapx, v);
-        }
-        strcpy(v[0], "EVERY");
-        snprintf(v[1], sizeof v[1], "%d", d->every);
-        put_card(out, "OUTPUT", 2, every, v);
-        for (i = 0; i < d->nvtk; i += 6) {
-            int j, n = d->nvtk - i < 6 ? d->nvtk - i : 6;
-            strcpy(v[0], "VTK");
-            for (j = 0; j < n; j++)
-                snprintf(v[j + 1], sizeof v[j + 1], "%d", (int)d->vtk[i + j]);
-            put_card(out, "OUTPUT", n + 1, vtk, v);
-        }
+        k += n;
     }
+}
+
+/* OUTPUT WORD cards of the n values x of field f (a list), 6 a card. */
+static void echo_list(FILE *out, const char *word, const deck_field *f,
+                      const double *x, int n)
+{
+    const char *nm[NFIELD];
+    char v[NFIELD][16];
+    int i, j, m;
+    nm[0] = fld("OUTPUT", "WHAT")->name;
+    for (j = 1; j < NFIELD; j++)
+        nm[j] = f->name;
+    strcpy(v[0], word);
+    for (i = 0; i < n; i += NFIELD - 1) {
+        m = n - i < NFIELD - 1 ? n - i : NFIELD - 1;
+        for (j = 0; j < m; j++)
+            if (f->type == DECK_INT)
+                snprintf(v[j + 1], sizeof v[j + 1], "%d", (int)x[i + j]);
+            else
+                fmt_real(x[i + j], v[j + 1]);
+        put_card(out, "OUTPUT", m + 1, nm, v);
+    }
+}
+
+/* The OUTPUT cards: SNAP, SNAPX, EVERY, VTK. */
+static void echo_output(const deck_t *d, FILE *out)
+{
+    const deck_field *fn = fld("OUTPUT", "N");
+    const char *nm[2];
+    char v[NFIELD][16];
+    echo_list(out, "SNAP", fld("OUTPUT", "T_HAT"), d->snap, d->nsnap);
+    echo_list(out, "SNAPX", fld("OUTPUT", "TRAVEL/EPS"), d->snapx, d->nsnapx);
+    nm[0] = fld("OUTPUT", "WHAT")->name;
+    nm[1] = fn->name;
+    strcpy(v[0], "EVERY");
+    snprintf(v[1], sizeof v[1], "%d", d->every);
+    put_card(out, "OUTPUT", 2, nm, v);
+    echo_list(out, "VTK", fld("OUTPUT", "STEP"), d->vtk, d->nvtk);
+}
+
+/* The PRONY cards, one an arm. */
+static void echo_prony(const deck_t *d, FILE *out)
+{
+    const char *nm[2];
+    char v[NFIELD][16];
+    int i;
+    nm[0] = fld("PRONY", "WEIGHT")->name;
+    nm[1] = fld("PRONY", "TAU/TAU")->name;
     for (i = 0; i < d->nprony; i++) {
-        static const char *const nm[] = { "WEIGHT", "TAU/TAU" };
         fmt_real(d->prony_w[i], v[0]);
         fmt_real(d->prony_tau[i], v[1]);
         put_card(out, "PRONY", 2, nm, v);
     }
+}
+
+/* The SWEEP cards: a LIST 5 values a card, LOG and LIN on one. */
+static void echo_sweep(const deck_t *d, FILE *out)
+{
+    const char *nm[NFIELD];
+    char v[NFIELD][16];
+    int s, i, j, m;
+    nm[0] = fld("SWEEP", "NAME")->name;
+    nm[1] = fld("SWEEP", "MODE")->name;
     for (s = 0; s < d->nsweep; s++) {
-        static const char *const list[] = { "NAME", "MODE", "VALUE", "VALUE",
-                                            "VALUE", "VALUE", "VALUE" };
-        static const char *const range[] = { "NAME", "MODE", "START", "END",
-                                             "COUNT" };
         const deck_sweep *sw = &d->sweep[s];
         strcpy(v[0], sw->name);
         if (sw->mode == DECK_LIST) {
-            strcpy(v[1], "LIST");
-            for (i = 0; i < sw->n; i += 5) {
-                int j, n = sw->n - i < 5 ? sw->n - i : 5;
-                for (j = 0; j < n; j++)
+            strcpy(v[1], w_mode[DECK_LIST]);
+            for (j = 2; j < NFIELD; j++)
+                nm[j] = fld("SWEEP", "VALUE")->name;
+            for (i = 0; i < sw->n; i += NFIELD - 2) {
+                m = sw->n - i < NFIELD - 2 ? sw->n - i : NFIELD - 2;
+                for (j = 0; j < m; j++)
                     fmt_real(sw->v[i + j], v[j + 2]);
-                put_card(out, "SWEEP", n + 2, list, v);
+                put_card(out, "SWEEP", m + 2, nm, v);
             }
         } else {
-            strcpy(v[1], w_mode[sw->mode == DECK_LIN ? 2 : 1]);
+            strcpy(v[1], w_mode[sw->mode == DECK_LIN ? DECK_LIN : DECK_LOG]);
+            nm[2] = fld("SWEEP", "START")->name;
+            nm[3] = fld("SWEEP", "END")->name;
+            nm[4] = fld("SWEEP", "COUNT")->name;
             fmt_real(sw->v[0], v[2]);
             fmt_real(sw->v[1], v[3]);
             snprintf(v[4], sizeof v[4], "%d", sw->n);
-            put_card(out, "SWEEP", 5, range, v);
+            put_card(out, "SWEEP", 5, nm, v);
         }
     }
+}
+
+/* Write d as a deck with every default filled in; it reads back to d. */
+void deck_echo(const deck_t *d, FILE *out)
+{
+    fprintf(out, "$ recip deck, every default filled in\n");
+    if (d->title[0])
+        fprintf(out, "TITLE     %s\n", d->title);
+    echo_fields(d, out);
+    echo_output(d, out);
+    echo_prony(d, out);
+    echo_sweep(d, out);
     fprintf(out, "END\n");
 }
 
@@ -1593,22 +1796,74 @@ int deck_task(deck_t *d, long k)
         return -1;
     for (s = d->nsweep - 1; s >= 0; s--) {  /* the last name varies fastest */
         const deck_sweep *sw = &d->sweep[s];
+        const deck_field *f = deck_field_find(d, sw->name);
         double x = sweep_value(sw, k % sw->n);
-        const char *nm = sw->name;
         k /= sw->n;
-        if (!strcmp(nm, "E0/EINF"))         d->e0_einf = x;
-        else if (!strcmp(nm, "NU"))         d->nu = x;
-        else if (!strcmp(nm, "R/EPS"))      d->r = x;
-        else if (!strcmp(nm, "MU_T"))       d->mu_t = x;
-        else if (!strcmp(nm, "FN_HAT"))     d->fn_hat = x;
-        else if (!strcmp(nm, "STROKE/EPS")) d->stroke = x;
-        else if (!strcmp(nm, "H/EPS"))      d->h = x;
-        else if (!strcmp(nm, "V_HAT")) {
-            if (d->sliding)
-                d->v_hat = x;
-            else
-                d->v_app = x;
-        }
+        if (f)
+            deck_field_set(d, f, x);
     }
     return 0;
+}
+
+/* ----------------------------------------------------------------- schema */
+
+/* The schema; see deck.h. */
+const deck_field *deck_fields(int *n)
+{
+    *n = NFLD;
+    return schema;
+}
+
+/* The field a SWEEP of name sets in d: the last one of that name in the
+ * schema whose card d has (V_HAT: SLIDING's before APPROACH's). */
+const deck_field *deck_field_find(const deck_t *d, const char *name)
+{
+    int k;
+    for (k = NFLD - 1; k >= 0; k--) {
+        const deck_field *f = &schema[k];
+        int on;
+        if (!(f->flags & DECK_F_SWEEP) || strcmp(f->name, name) != 0)
+            continue;
+        on = card_def[card_lookup(f->card)].given;
+        if (on < 0 || *(const int *)(const void *)((const char *)d + on))
+            return f;
+    }
+    return NULL;
+}
+
+/* The value of field f in d; see deck.h. */
+double deck_field_get(const deck_t *d, const deck_field *f)
+{
+    const char *p;
+    if (!f || f->off < 0)
+        return NAN;
+    p = (const char *)d + f->off;
+    if (f->type == DECK_REAL)
+        return *(const double *)(const void *)p;
+    return *(const int *)(const void *)p;
+}
+
+/* Set field f of d to v; see deck.h. */
+void deck_field_set(deck_t *d, const deck_field *f, double v)
+{
+    char *p;
+    if (!f || f->off < 0)
+        return;
+    p = (char *)d + f->off;
+    if (f->type == DECK_REAL)
+        *(double *)(void *)p = v;
+    else
+        *(int *)(void *)p = (int)v;
+}
+
+/* "V_HAT sliding speed, eps/tau"; see deck.h. */
+void deck_field_label(const deck_field *f, char *buf, size_t n)
+{
+    snprintf(buf, n, "%s %s%s%s", f->name, f->what, f->unit[0] ? ", " : "", f->unit);
+}
+
+/* The range of f in the reader's words; see deck.h. */
+void deck_field_range(const deck_field *f, char *buf, size_t n)
+{
+    range_text(f, f->name, buf, n);
 }

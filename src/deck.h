@@ -24,42 +24,44 @@ typedef struct {
     double v[DECK_MAXLIST];    /* LIST values; LOG/LIN: v[0]=start, v[1]=end */
 } deck_sweep;
 
+/* A deck as read.  Defaults, ranges and units are the schema's (below;
+ * doc/deck.md), not repeated here. */
 typedef struct {
     char path[1024];           /* deck file as given on the command line */
     char title[71];            /* TITLE, columns 11-80, trailing blanks cut */
 
     /* MATERIAL  E0/EINF  NU */
-    double e0_einf;            /* 0 < . <= 1; 1 = elastic; default 1 */
-    double nu;                 /* -1 < . < 0.5; default 0.49 */
+    double e0_einf;            /* relaxed over glassy modulus; 1 = elastic */
+    double nu;
 
     /* INDENTER  R/EPS */
-    double r;                  /* > 0; default 100 */
+    double r;
 
     /* ADHESION  MU_T  CUTOFF/EPS */
     int adhesion;              /* card present */
-    double mu_t;               /* > 0; default 1 */
+    double mu_t;
     double cutoff;             /* gap beyond which LJ is dropped; 0 = auto */
 
     /* LOAD  FN_HAT */
     int load;                  /* card present */
-    double fn_hat;             /* required */
+    double fn_hat;
 
     /* APPROACH  DMAX/EPS  DMIN/EPS  V_HAT  DSTEP/EPS */
     int approach;              /* card present */
-    double dmax, dmin;         /* dmax required; dmin default -10; dmin < dmax */
-    double v_app;              /* > 0; default 1 */
-    double dstep;              /* > 0 approach increment; 0 = auto */
+    double dmax, dmin;         /* dmin < dmax */
+    double v_app;              /* the approach's V_HAT */
+    double dstep;              /* approach increment; 0 = auto */
 
     /* SLIDING  V_HAT  STROKE/EPS  NCYCLES  DSTEP/EPS  WTOL  PROFILE  DELTA/EPS */
     int sliding;               /* card present */
-    double v_hat;              /* > 0, required */
-    double stroke;             /* > 0, required */
-    int ncycles;               /* >= 0; default 5; 0 = steady sliding only */
+    double v_hat;              /* the sliding speed */
+    double stroke;
+    int ncycles;               /* 0 = steady sliding only */
     double sstep;              /* travel per step; 0 = auto (one element) */
-    double wtol;               /* relative change of W per cycle to stop; default 1e-3 */
-    int velprof;               /* STEP (default) or SINE */
+    double wtol;               /* relative change of W per cycle to stop */
+    int velprof;               /* enum deck_velprof */
     double delta_fix;          /* fixed approach (displacement control), used without LOAD */
-    int has_delta_fix;
+    int has_delta_fix;         /* DELTA/EPS given */
 
     /* RUNIN  TRAVEL/EPS  MODE */
     double runin;              /* longest run-in travel; 0 = auto */
@@ -68,24 +70,24 @@ typedef struct {
     /* MESH  H/EPS  WIDTH/EPS  DEPTH/EPS  GROWTH  FINE/EPS  BBAR */
     double h;                  /* fine element size; 0 = auto */
     double width, depth;       /* 0 = auto */
-    double growth;             /* geometric ratio outside the fine zone; default 1.3 */
+    double growth;             /* geometric ratio outside the fine zone */
     double fine;               /* half-width of the fine zone; 0 = auto */
-    int bbar;                  /* 1 (default) B-bar, 0 plain 2x2 Gauss */
+    int bbar;                  /* 1 B-bar, 0 plain 2x2 Gauss */
 
-    /* SOLVER  PATH  EPSABS  EPSREL  MAXIT  NCUT */
-    int solver;                /* SOLVER PATH: enum deck_path; default SURFACE */
-    double epsabs, epsrel;     /* Newton test |du| <= epsabs + epsrel |u|; 1e-10, 1e-8 */
-    int maxit;                 /* Newton iterations per step; default 50 */
-    int ncut;                  /* step bisections before giving up; default 8 */
+    /* SOLVER  PATH  EPSABS  EPSREL  MAXIT  NCUT  ETA */
+    int solver;                /* enum deck_path */
+    double epsabs, epsrel;     /* Newton test |du| <= epsabs + epsrel |u| */
+    int maxit;                 /* Newton iterations per step */
+    int ncut;                  /* step bisections before giving up */
     double eta;                /* surface path: each linear solve to ETA times the
-                                  Newton residual (inexact Newton); default 1e-4 */
+                                  Newton residual (inexact Newton) */
 
     /* OUTPUT  what  values...   (repeatable) */
     int nsnap;                 /* OUTPUT SNAP t1 ...: t_hat after a reversal */
     double snap[DECK_MAXLIST];
     int nsnapx;                /* OUTPUT SNAPX d1 ...: travel/eps after a reversal */
     double snapx[DECK_MAXLIST];
-    int every;                 /* OUTPUT EVERY n: history every n steps; default 1 */
+    int every;                 /* OUTPUT EVERY n: history every n steps */
     int nvtk;                  /* OUTPUT VTK s1 ...: steps for field output */
     double vtk[DECK_MAXLIST];
 
@@ -98,6 +100,68 @@ typedef struct {
     int nsweep;
     deck_sweep sweep[DECK_MAXSWEEP];
 } deck_t;
+
+/* ------------------------------------------------------------ the schema
+ *
+ * One table describes every field of every card (doc/deck.md's tables are
+ * held to it by tests/test_schema.c): reading, the defaults, the echo, the
+ * range checks and the sweep's access to fields by name all go through it.
+ * The fields of a card are consecutive, in field order, and the cards in
+ * the order of the echo.
+ */
+
+enum deck_type { DECK_REAL, DECK_INT, DECK_WORD };
+enum deck_bound { DECK_NONE, DECK_OPEN, DECK_CLOSED };  /* lo < x, lo <= x */
+
+/* deck_field.flags */
+#define DECK_F_REQ    1   /* no default: blank is an error */
+#define DECK_F_AUTO   2   /* 0 = auto: the code sizes the value from the scene */
+#define DECK_F_SWEEP  4   /* a SWEEP may set it */
+#define DECK_F_LIST   8   /* fields pos to 7 each hold one value */
+#define DECK_F_LIKE   16  /* SWEEP values: in the range of the field swept */
+
+typedef struct {
+    const char *card;          /* "SLIDING" */
+    int pos;                   /* field number, 1-7 (the first one of a DECK_F_LIST) */
+    const char *name;          /* "V_HAT", as in doc/deck.md */
+    int type;                  /* enum deck_type */
+    int off;                   /* offsetof the double (REAL) or int in deck_t;
+                                  -1: kept by its card's own code (lists) */
+    double def;                /* default (DECK_WORD: the word's index) */
+    double lo, hi;             /* the range: lo < x or lo <= x, and x < hi ... */
+    int lo_end, hi_end;        /* enum deck_bound */
+    int flags;                 /* DECK_F_REQ, ... */
+    int given;                 /* offsetof an int set to 1 when the field is
+                                  given, blank meaning unused; -1: none */
+    const char *const *words;  /* DECK_WORD: the words (NULL: the swept names) */
+    int nwords;
+    const char *what;          /* short meaning: "sliding speed" */
+    const char *unit;          /* "eps/tau"; "" for pure numbers, counts, words */
+} deck_field;
+
+/* The schema: *n fields. */
+const deck_field *deck_fields(int *n);
+
+/* The field that a SWEEP of name sets in d (V_HAT: SLIDING's when d has
+ * a SLIDING card, else APPROACH's), or NULL. */
+const deck_field *deck_field_find(const deck_t *d, const char *name);
+
+/* The value of field f in d (an int or a word's index as a double), or
+ * NAN for f NULL or a field kept by its card's own code. */
+double deck_field_get(const deck_t *d, const deck_field *f);
+
+/* Set field f of d to v (an int field to (int)v); nothing for f NULL. */
+void deck_field_set(deck_t *d, const deck_field *f, double v);
+
+/* "V_HAT sliding speed, eps/tau": name, meaning and unit, into buf. */
+void deck_field_label(const deck_field *f, char *buf, size_t n);
+
+/* What f may hold, as the reader's messages say it: "0 < E0/EINF <= 1",
+ * "an integer NCYCLES >= 0", "STEP or SINE", "a finite number". */
+void deck_field_range(const deck_field *f, char *buf, size_t n);
+
+/* Index of the SWEEP of name in d->sweep, or -1. */
+int deck_sweep_find(const deck_t *d, const char *name);
 
 /* Fill d with every default (no card given). */
 void deck_defaults(deck_t *d);

@@ -44,34 +44,22 @@ typedef struct {
 /* ------------------------------------------------------------------ */
 /* Swept names */
 
-/* The value of the deck field that SWEEP name nm sets (see deck_task). */
+/* The value of the field that SWEEP name nm sets in d (see deck_task). */
 static double sweep_get(const deck_t *d, const char *nm)
 {
-    if (!strcmp(nm, "E0/EINF"))    return d->e0_einf;
-    if (!strcmp(nm, "NU"))         return d->nu;
-    if (!strcmp(nm, "R/EPS"))      return d->r;
-    if (!strcmp(nm, "MU_T"))       return d->mu_t;
-    if (!strcmp(nm, "FN_HAT"))     return d->fn_hat;
-    if (!strcmp(nm, "STROKE/EPS")) return d->stroke;
-    if (!strcmp(nm, "H/EPS"))      return d->h;
-    if (!strcmp(nm, "V_HAT"))      return d->sliding ? d->v_hat : d->v_app;
-    return NAN;
+    return deck_field_get(d, deck_field_find(d, nm));
 }
 
-/* A column label for swept name nm: "NAME meaning, unit". */
+/* A column label for swept name nm: "NAME meaning, unit (swept)". */
 static void sweep_label(const deck_t *d, const char *nm, char *buf, size_t n)
 {
-    const char *what = "swept value";
-    if (!strcmp(nm, "E0/EINF"))         what = "relaxed over glassy Young's modulus";
-    else if (!strcmp(nm, "NU"))         what = "Poisson's ratio";
-    else if (!strcmp(nm, "R/EPS"))      what = "indenter radius, R/eps";
-    else if (!strcmp(nm, "MU_T"))       what = "Tabor parameter";
-    else if (!strcmp(nm, "FN_HAT"))     what = "imposed normal force, F_n/(E0* R)";
-    else if (!strcmp(nm, "STROKE/EPS")) what = "stroke, l0/eps";
-    else if (!strcmp(nm, "H/EPS"))      what = "fine element size, h/eps";
-    else if (!strcmp(nm, "V_HAT"))
-        what = d->sliding ? "sliding speed, V tau/eps" : "approach speed, V tau/eps";
-    snprintf(buf, n, "%s %s (swept)", nm, what);
+    const deck_field *f = deck_field_find(d, nm);
+    char lab[112];
+    if (f)
+        deck_field_label(f, lab, sizeof lab);
+    else
+        snprintf(lab, sizeof lab, "%s swept value", nm);
+    snprintf(buf, n, "%s (swept)", lab);
 }
 
 /* The deck of task k: d with the swept values set and no SWEEP cards. */
@@ -80,15 +68,6 @@ static void sweep_apply(const deck_t *d, long k, deck_t *t)
     *t = *d;
     deck_task(t, k);
     t->nsweep = 0;
-}
-
-/* Index of the sweep named nm, or -1. */
-static int sweep_find(const deck_t *d, const char *nm)
-{
-    int s;
-    for (s = 0; s < d->nsweep; s++)
-        if (!strcmp(d->sweep[s].name, nm)) return s;
-    return -1;
 }
 
 int sweep_taskdir(const char *dir, long k, char *buf, size_t n)
@@ -627,7 +606,7 @@ int sweep_collect(const deck_t *d, const char *dir, int quiet)
 
     /* the figure tables the swept names make meaningful */
     if (d->sliding) {
-        int sv = sweep_find(d, "V_HAT"), sm = sweep_find(d, "MU_T");
+        int sv = deck_sweep_find(d, "V_HAT"), sm = deck_sweep_find(d, "MU_T");
         if (sv >= 0 && sweep_figure(d, dir, sv, "sweep-W_vs_V.dat",
                 "dissipated energy per cycle against the sliding speed, "
                 "one block per value of the other swept names", r))

@@ -938,6 +938,120 @@ static void test_read_file(void **state)
     free(msg);
 }
 
+/* Whether v lies in f's range (0 counts for a 0 = auto field). */
+static int in_range(const deck_field *f, double v)
+{
+    if ((f->flags & DECK_F_AUTO) && v == 0)
+        return 1;
+    if ((f->lo_end == DECK_OPEN && !(v > f->lo)) ||
+        (f->lo_end == DECK_CLOSED && !(v >= f->lo)))
+        return 0;
+    return !((f->hi_end == DECK_OPEN && !(v < f->hi)) ||
+             (f->hi_end == DECK_CLOSED && !(v <= f->hi)));
+}
+
+/* The schema is well formed: a card's fields together and in order, each
+ * (card, name) once, a default inside its range, words for a word field,
+ * the fields a SWEEP name may set sharing one range, deck_defaults
+ * giving every default. */
+static void test_schema_table(void **state)
+{
+    const deck_field *f = NULL;
+    deck_t d;
+    int n = 0, k, j;
+    (void)state;
+    f = deck_fields(&n);
+    assert_true(n > 30 && n <= 64);
+    deck_defaults(&d);
+    for (k = 0; k < n; k++) {
+        assert_true(f[k].pos >= 1 && f[k].pos <= 7);
+        assert_true(f[k].name[0] && f[k].what[0]);
+        for (j = 0; j < k; j++) {
+            if (!strcmp(f[j].card, f[k].card)) {
+                /* together: nothing of another card since */
+                assert_string_equal(f[k - 1].card, f[k].card);
+                assert_true(f[k].pos >= f[k - 1].pos);
+                if (!strcmp(f[j].name, f[k].name))
+                    fail_msg("%s %s twice in the schema", f[k].card, f[k].name);
+            }
+            if ((f[j].flags & f[k].flags & DECK_F_SWEEP) && !strcmp(f[j].name, f[k].name))
+                assert_true(f[j].lo == f[k].lo && f[j].hi == f[k].hi &&
+                            f[j].lo_end == f[k].lo_end && f[j].hi_end == f[k].hi_end);
+        }
+        if (f[k].type == DECK_WORD && strcmp(f[k].name, "NAME") != 0) {
+            assert_non_null(f[k].words);
+            assert_true(f[k].def >= 0 && f[k].def < f[k].nwords);
+        }
+        if (f[k].type != DECK_WORD && f[k].off >= 0 && !(f[k].flags & DECK_F_REQ) &&
+            !in_range(&f[k], f[k].def))
+            fail_msg("%s %s: default %g outside its range", f[k].card, f[k].name, f[k].def);
+        if (f[k].off >= 0)
+            EQ(deck_field_get(&d, &f[k]), f[k].def);
+        else
+            assert_true(isnan(deck_field_get(&d, &f[k])));
+    }
+}
+
+/* The sweep's access to fields by name, their labels and ranges. */
+static void test_schema_access(void **state)
+{
+    static const struct { const char *card, *name, *range; } rng[] = {
+        { "MATERIAL", "E0/EINF", "0 < E0/EINF <= 1" },
+        { "MATERIAL", "NU", "-1 < NU < 0.5" },
+        { "INDENTER", "R/EPS", "R/EPS > 0" },
+        { "ADHESION", "CUTOFF/EPS", "CUTOFF/EPS = 0 (auto) or CUTOFF/EPS > 1.2" },
+        { "LOAD", "FN_HAT", "a finite number" },
+        { "MESH", "H/EPS", "H/EPS >= 0" },
+        { "MESH", "GROWTH", "1 <= GROWTH <= 2" },
+        { "SLIDING", "NCYCLES", "an integer NCYCLES >= 0" },
+        { "SLIDING", "PROFILE", "STEP or SINE" },
+        { "SOLVER", "ETA", "0 < ETA < 1" },
+        { "SWEEP", "NAME", "E0/EINF, NU, R/EPS, MU_T, FN_HAT, V_HAT, STROKE/EPS or H/EPS" },
+    };
+    const deck_field *all, *f;
+    char buf[160];
+    deck_t d;
+    int n, k, i;
+    (void)state;
+    all = deck_fields(&n);
+    for (i = 0; i < (int)(sizeof rng / sizeof rng[0]); i++) {
+        for (k = 0; k < n && (strcmp(all[k].card, rng[i].card) || strcmp(all[k].name, rng[i].name)); k++)
+            ;
+        assert_true(k < n);
+        deck_field_range(&all[k], buf, sizeof buf);
+        assert_string_equal(buf, rng[i].range);
+    }
+
+    /* V_HAT is the sliding speed with SLIDING, else the approach speed */
+    assert_int_equal(rd(MAT IND "APPROACH           1\n"
+                        "SWEEP     V_HAT     LIST         2         3\nEND\n", &d), 0);
+    f = deck_field_find(&d, "V_HAT");
+    assert_non_null(f);
+    assert_string_equal(f->card, "APPROACH");
+    deck_field_label(f, buf, sizeof buf);
+    assert_string_equal(buf, "V_HAT approach speed, eps/tau");
+    EQ(deck_field_get(&d, f), 1);
+    deck_field_set(&d, f, 2.5);
+    EQ(d.v_app, 2.5);
+    assert_null(deck_field_find(&d, "FN_HAT"));   /* no LOAD */
+    assert_null(deck_field_find(&d, "DMAX/EPS")); /* not sweepable */
+    assert_null(deck_field_find(&d, "v_hat"));
+    assert_int_equal(deck_sweep_find(&d, "V_HAT"), 0);
+    assert_int_equal(deck_sweep_find(&d, "NU"), -1);
+    d.sliding = 1;
+    f = deck_field_find(&d, "V_HAT");
+    assert_string_equal(f->card, "SLIDING");
+    deck_field_label(f, buf, sizeof buf);
+    assert_string_equal(buf, "V_HAT sliding speed, eps/tau");
+    f = deck_field_find(&d, "NU");
+    deck_field_label(f, buf, sizeof buf);
+    assert_string_equal(buf, "NU Poisson's ratio");
+    deck_field_set(&d, f, 0.3);
+    EQ(d.nu, 0.3);
+    EQ(deck_field_get(&d, f), 0.3);
+    assert_true(isnan(deck_field_get(&d, NULL)));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -963,6 +1077,8 @@ int main(void)
         cmocka_unit_test(test_too_many_errors),
         cmocka_unit_test(test_random_input),
         cmocka_unit_test(test_read_file),
+        cmocka_unit_test(test_schema_table),
+        cmocka_unit_test(test_schema_access),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
