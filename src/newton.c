@@ -11,6 +11,7 @@
 struct newton_work {
     model_t *m;
     surf_t *sf;
+    newton_opts opt;
     int ns, ndof;
     band_t *kw;       /* FULL unilateral: copy of e K1 with Dirichlet rows */
     band_t *kg;       /* FULL adhesive: general band e K1 - diag(df/du) */
@@ -44,13 +45,14 @@ struct newton_work {
                          factor costs about 20 iterations at n = 1000, and
                          a stale one costs many: doc/performance.md) */
 
-newton_work *newton_alloc(model_t *m, surf_t *sf)
+newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
 {
     newton_work *w = calloc(1, sizeof *w);
     int n = m->mesh->ndof, ns = m->mesh->if1 - m->mesh->if0 + 1;
     if (!w) return NULL;
     w->m = m;
     w->sf = sf;
+    w->opt = *opt;
     w->ns = ns;
     w->ndof = n;
     w->u2 = malloc(2 * (size_t)n * sizeof(double));
@@ -172,7 +174,7 @@ int newton_unilateral_full(newton_work *w, double e, const double *h,
 {
     model_t *m = w->m;
     const mesh_t *me = m->mesh;
-    const deck_t *d = m->deck;
+    const newton_opts *o = &w->opt;
     int n = me->ndof, ns = s->ns, it, i, info;
     double *u0 = w->u2, *u1 = w->u2 + n, *r0 = w->r2, *r1 = w->r2 + n;
     size_t q, nab = (size_t)m->k1->ldab * (size_t)n;
@@ -182,7 +184,7 @@ int newton_unilateral_full(newton_work *w, double e, const double *h,
     if (!w->kw && !(w->kw = band_alloc(n, me->kd, 0))) return NEWTON_NOMEM;
     for (i = 0; i < ns; i++) w->act[i] = s->p[i] > 0;
 
-    for (it = 1; it <= d->maxit; it++) {
+    for (it = 1; it <= o->maxit; it++) {
         double f0 = 0, f1 = 0, delta, tol;
         int nact = 0, same = 1;
         for (q = 0; q < nab; q++) w->kw->ab[q] = e * m->k1->ab[q];
@@ -237,7 +239,7 @@ int newton_unilateral_full(newton_work *w, double e, const double *h,
             snprintf(msg, NEWTON_MSG, "approach not finite (c/eps = %g)", s->c);
             return NEWTON_NAN;
         }
-        tol = d->epsabs + d->epsrel * fabs(delta);
+        tol = o->epsabs + o->epsrel * fabs(delta);
         for (i = 0; i < n; i++) s->u[i] = u0[i] + delta * u1[i];
         s->fn = 0;
         for (i = 0; i < ns; i++) {
@@ -257,7 +259,7 @@ int newton_unilateral_full(newton_work *w, double e, const double *h,
         memcpy(w->act, w->act2, (size_t)ns);
     }
     snprintf(msg, NEWTON_MSG, "active set not settled after %d iterations "
-             "(c/eps = %g, delta/eps = %g)", d->maxit, s->c, s->delta);
+             "(c/eps = %g, delta/eps = %g)", o->maxit, s->c, s->delta);
     return NEWTON_MAXIT;
 }
 
@@ -273,7 +275,7 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
 {
     model_t *m = w->m;
     surf_t *sf = w->sf;
-    const deck_t *d = m->deck;
+    const newton_opts *o = &w->opt;
     int ns = s->ns, it, i, k, na, info, one = 1, two = 2;
     double *b0 = w->vec, *b1;
     char up = 'U';
@@ -281,7 +283,7 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
     if (!(e > 0)) return -2;
     if (!sf) return -1;
     for (i = 0; i < ns; i++) w->act[i] = s->p[i] > 0;
-    for (it = 1; it <= d->maxit; it++) {
+    for (it = 1; it <= o->maxit; it++) {
         double f0 = 0, f1 = 0, delta, tol;
         int same = 1;
         for (na = 0, i = 0; i < ns; i++)
@@ -318,7 +320,7 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
             snprintf(msg, NEWTON_MSG, "approach not finite (c/eps = %g)", s->c);
             return NEWTON_NAN;
         }
-        tol = d->epsabs + d->epsrel * fabs(delta);
+        tol = o->epsabs + o->epsrel * fabs(delta);
         /* uy everywhere from the active forces */
         for (i = 0; i < ns; i++) {
             double gf = 0;
@@ -345,7 +347,7 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
     }
     (void)one;
     snprintf(msg, NEWTON_MSG, "active set not settled after %d iterations "
-             "(c/eps = %g, delta/eps = %g)", d->maxit, s->c, s->delta);
+             "(c/eps = %g, delta/eps = %g)", o->maxit, s->c, s->delta);
     return NEWTON_MAXIT;
 }
 
@@ -550,7 +552,7 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
 {
     model_t *m = w->m;
     surf_t *sf = w->sf;
-    const deck_t *d = m->deck;
+    const newton_opts *o = &w->opt;
     int ns = s->ns, n, nn, it, i, k, info, one = 1, pass;
     double *uprev, *f, *fp, *gk, *rhs, *dgap, *gfv, *gfpv, eta, etat, delta0;
     char tr = 'N';
@@ -562,8 +564,8 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
      * folds) and in the proximal steps of a jump to the Newton tolerance:
      * the state a jump lands in must not depend on the solver's path
      * (check_paths.sh) */
-    etat = d->epsrel > 0 ? fmin(d->eta, d->epsrel) : d->eta;
-    eta = prox > 0 || !force_ctl ? etat : d->eta;
+    etat = o->epsrel > 0 ? fmin(o->eta, o->epsrel) : o->eta;
+    eta = prox > 0 || !force_ctl ? etat : o->eta;
     delta0 = s->delta;
     if (!(uprev = malloc((size_t)ns * sizeof(double)))) return NEWTON_NOMEM;
     memcpy(uprev, s->uy, (size_t)ns * sizeof(double));
@@ -599,7 +601,7 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
          * the product is accurate to about 1e-7, far inside ETA, at half
          * the bytes; the residual, hence the answer, stays double */
         w->fmv = eta > etat;
-        for (it = 1; it <= d->maxit && n > 0; it++) {
+        for (it = 1; it <= o->maxit && n > 0; it++) {
             double fsum = 0, fpsum = 0, a, du = 0, umax = 0;
             for (k = 0; k < n; k++) {
                 int ik = w->idx[k];
@@ -686,7 +688,7 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
             }
             s->iters = it;
             ldu = du;
-            ltol = d->epsabs + d->epsrel * umax;
+            ltol = o->epsabs + o->epsrel * umax;
             if (a == 1.0 && du <= ltol) { conv = 1; break; }
         }
         if (n > 0 && !conv && eta > etat) {
@@ -703,7 +705,7 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
             free(uprev);
             snprintf(msg, NEWTON_MSG, "Newton did not converge in %d iterations "
                      "(last |du|/eps = %.3g against %.3g, residual max|r| = %.3g; "
-                     "c/eps = %g, delta/eps = %g)", d->maxit, ldu, ltol, lres, s->c, s->delta);
+                     "c/eps = %g, delta/eps = %g)", o->maxit, ldu, ltol, lres, s->c, s->delta);
             return NEWTON_MAXIT;
         }
         /* uy on every node from the forces, then is the set still right? */
@@ -733,7 +735,7 @@ int newton_lj_full(newton_work *w, double e, const double *h, int force_ctl,
 {
     model_t *m = w->m;
     const mesh_t *me = m->mesh;
-    const deck_t *d = m->deck;
+    const newton_opts *o = &w->opt;
     int nd = me->ndof, it, i, k, n, info, pass;
     double *x1 = w->u2, *x2 = w->u2 + nd, *uprev = w->r2 + nd;
 
@@ -750,7 +752,7 @@ int newton_lj_full(newton_work *w, double e, const double *h, int force_ctl,
                      "(c/eps = %g, delta/eps = %g)", s->c, s->delta);
             return NEWTON_NOCONTACT;
         }
-        for (it = 1; it <= d->maxit; it++) {
+        for (it = 1; it <= o->maxit; it++) {
             double fsum = 0, fpsum = 0, a = 1.0, du = 0, umax = 0, ddelta = 0;
             double sx1 = 0, sx2 = 0;
             /* residual r = K1 ((e+prox) u + h - prox uprev) - f */
@@ -816,13 +818,13 @@ int newton_lj_full(newton_work *w, double e, const double *h, int force_ctl,
             umax = fmax(umax, fabs(s->delta));
             s->iters = it;
             ldu = du;
-            ltol = d->epsabs + d->epsrel * umax;
+            ltol = o->epsabs + o->epsrel * umax;
             if (a == 1.0 && du <= ltol) { conv = 1; break; }
         }
         if (!conv) {
             snprintf(msg, NEWTON_MSG, "Newton did not converge in %d iterations "
                      "(last |du|/eps = %.3g against %.3g, residual max|r| = %.3g; "
-                     "c/eps = %g, delta/eps = %g)", d->maxit, ldu, ltol, lres, s->c, s->delta);
+                     "c/eps = %g, delta/eps = %g)", o->maxit, ldu, ltol, lres, s->c, s->delta);
             return NEWTON_MAXIT;
         }
         for (i = 0; i < s->ns; i++) s->uy[i] = s->u[mesh_sdof(me, me->if0 + i, 1)];

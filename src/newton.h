@@ -32,12 +32,23 @@ enum newton_fail {
     NEWTON_NAN = 5        /* a NaN or Inf arose */
 };
 
+/* How the solvers iterate: filled once by the caller (path.h reads them
+ * from the SOLVER card) and copied into the workspace; the solvers never
+ * see the deck. */
+typedef struct {
+    int maxit;          /* Newton (active-set) iterations per solve, >= 1 */
+    double epsabs;      /* converged: a full step with max |du| <= */
+    double epsrel;      /*   epsabs + epsrel max |u| (eps) */
+    double eta;         /* SURFACE LJ: each linear solve to eta times the
+                           Newton residual (inexact Newton), 0 < eta < 1 */
+} newton_opts;
+
 typedef struct newton_work newton_work;
 
-/* Workspace for model m (allocated once, outside the stepping loop); sf is
- * the surface cache for the SURFACE solvers (may be NULL for FULL).
- * Returns NULL if out of memory. */
-newton_work *newton_alloc(model_t *m, surf_t *sf);
+/* Workspace for model m (allocated once, outside the stepping loop) with
+ * the options *opt (copied); sf is the surface cache for the SURFACE
+ * solvers (may be NULL for FULL).  Returns NULL if out of memory. */
+newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt);
 
 /* Free w; returns NULL. */
 newton_work *newton_free(newton_work *w);

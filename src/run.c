@@ -4,6 +4,7 @@
 #include "model.h"
 #include "newton.h"
 #include "out.h"
+#include "path.h"
 #include "sol.h"
 #include "surf.h"
 #include "visco.h"
@@ -24,7 +25,7 @@ typedef struct {
     newton_work *w;
     sol_t *s, *bak;    /* the state and a copy to go back to */
     sol_t *dbak;       /* run_disp_step's own copy (bak is its caller's) */
-    int full;          /* FULL path */
+    const path_ops *path; /* SURFACE or FULL, chosen once (path.h) */
     int quiet;
     double e;          /* modulus of the current solve */
     visco_t *vis;      /* history (narm = 0: elastic) */
@@ -69,28 +70,30 @@ static void run_ctx_free(run_ctx *r)
 
 static int run_ctx_init(run_ctx *r, const deck_t *d, int quiet)
 {
+    newton_opts opt;
     memset(r, 0, sizeof *r);
     r->d = d;
     r->quiet = quiet;
-    r->full = d->solver == DECK_FULL;
+    r->path = path_from_deck(d);
+    path_opts_from_deck(d, &opt);
     r->m = model_alloc(d, quiet ? NULL : stderr, stderr);
     if (!r->m) return -1;
     r->e = r->m->e0;
-    if (!r->full && !(r->sf = surf_alloc(r->m))) return -1;
-    r->s = sol_alloc(r->m, r->full);
-    r->bak = sol_alloc(r->m, r->full);
-    r->dbak = sol_alloc(r->m, r->full);
-    r->w = newton_alloc(r->m, r->sf);
+    if (r->path->surface) r->sf = surf_alloc(r->m);
+    r->s = sol_alloc(r->m, !r->path->surface);
+    r->bak = sol_alloc(r->m, !r->path->surface);
+    r->dbak = sol_alloc(r->m, !r->path->surface);
+    r->w = newton_alloc(r->m, r->sf, &opt);
     {
-        int nh = r->full ? r->m->mesh->ndof : r->s ? r->s->ns : 0;
-        r->vis = visco_alloc(d, r->m->e0, r->m->einf, nh, !r->full);
+        int nh = r->path->nunknowns(r->m);
+        r->vis = visco_alloc(d, r->m->e0, r->m->einf, nh, r->path->surface);
         if (r->vis && r->vis->narm > 0) r->h = calloc((size_t)nh, sizeof(double));
         r->fs = calloc((size_t)(r->s ? r->s->ns : 1), sizeof(double));
         r->work = calloc((size_t)r->m->mesh->ndof, sizeof(double));
         r->up = calloc((size_t)(nh > 0 ? nh : 1), sizeof(double));
     }
-    if (!r->s || !r->bak || !r->dbak || !r->w || !r->vis || (r->vis->narm > 0 && !r->h) ||
-        !r->fs || !r->work || !r->up) {
+    if ((r->path->surface && !r->sf) || !r->s || !r->bak || !r->dbak || !r->w || !r->vis ||
+        (r->vis->narm > 0 && !r->h) || !r->fs || !r->work || !r->up) {
         fprintf(stderr, "%s: out of memory\n", d->path);
         return -1;
     }
@@ -102,10 +105,8 @@ static int run_solve(run_ctx *r, int force_ctl, double target, double prox,
                      char *msg)
 {
     if (!r->m->adhesion)
-        return r->full ? newton_unilateral_full(r->w, r->e, r->h, force_ctl, target, r->s, msg)
-                       : newton_unilateral_surface(r->w, r->e, r->h, force_ctl, target, r->s, msg);
-    return r->full ? newton_lj_full(r->w, r->e, r->h, force_ctl, target, prox, r->s, msg)
-                   : newton_lj_surface(r->w, r->e, r->h, force_ctl, target, prox, r->s, msg);
+        return r->path->unilateral(r->w, r->e, r->h, force_ctl, target, r->s, msg);
+    return r->path->lj(r->w, r->e, r->h, force_ctl, target, prox, r->s, msg);
 }
 
 static double run_maxdiff(const double *a, const double *b, int n)
@@ -246,7 +247,7 @@ static int run_vtk(run_ctx *r, const char *dir, long step, double t)
     }
     run_forces(r);
     /* buf: [0] u, [1] v, [2..] w_k */
-    if (r->full) {
+    if (!r->path->surface) {
         memcpy(buf, r->s->u, nd * sizeof(double));
         for (i = 0; i < (int)nd; i++) buf[nd + (size_t)i] = m->e0 * r->s->u[i];
         for (k = 0; k < narm; k++) {
@@ -549,7 +550,7 @@ static void run_forces(run_ctx *r)
 static void run_history_start(run_ctx *r)
 {
     run_forces(r);
-    visco_start(r->vis, r->full ? r->s->u : r->s->uy, r->fs);
+    visco_start(r->vis, r->path->unknowns(r->s), r->fs);
     r->ftp = run_ftp(r->m, r->s);
     r->diss = 0;
 }
@@ -589,7 +590,7 @@ static int run_step(run_ctx *r, double c1, double d1, double dt, int force_ctl,
      * of the last two states in the indenter's frame, u(x) = 2 u_n(x - dc)
      * - u_n-1(x - 2 dc) (exact for steady sliding but for the interpolation
      * between nodes; at a fixed node it would miss by dc^2 u'') */
-    if (r->havep && fabs(c1 - c0 - r->dcp) <= 1e-12 * fabs(r->dcp) && !r->full) {
+    if (r->havep && fabs(c1 - c0 - r->dcp) <= 1e-12 * fabs(r->dcp)) {
         int i;
         for (i = 0; i < s->ns; i++) {
             double a, b;
@@ -619,16 +620,16 @@ static int run_step(run_ctx *r, double c1, double d1, double dt, int force_ctl,
         if (!rc) rc = run_step(r, c1, d1, 0.5 * dt, force_ctl, target, depth + 1, msg);
         return rc;
     }
-    if (!r->full) {
+    if (r->path->surface) {         /* the predictor's unknowns are uy */
         memcpy(r->up, r->bak->uy, (size_t)s->ns * sizeof(double));
         r->dp = r->bak->delta;
         r->dcp = c1 - c0;
         r->havep = 1;
     }
     run_forces(r);
-    visco_commit(r->vis, r->full ? s->u : s->uy, r->fs);
+    visco_commit(r->vis, r->path->unknowns(s), r->fs);
     ftp = run_ftp(r->m, s);
-    diss = r->vis->narm > 0 ? visco_dissipation(r->vis, r->full ? r->m->k1 : NULL, r->work) : 0;
+    diss = r->vis->narm > 0 ? visco_dissipation(r->vis, r->vis->surface ? NULL : r->m->k1, r->work) : 0;
     r->wind -= 0.5 * (r->ftp + ftp) * (c1 - c0);
     r->wbulk += 0.5 * (r->diss + diss) * dt;
     r->ftp = ftp;

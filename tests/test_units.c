@@ -65,6 +65,7 @@
 #include "mesh.h"
 #include "model.h"
 #include "newton.h"
+#include "path.h"
 #include "sol.h"
 #include "surf.h"
 #include "visco.h"
@@ -377,6 +378,7 @@ enum { NMAX = 7 };
  * cache that holds every column (surf_need has nothing to compute). */
 typedef struct {
     deck_t d;
+    newton_opts opt;   /* the SOLVER card's defaults */
     mesh_t me;
     model_t m;
     surf_t sf;
@@ -392,12 +394,12 @@ static void scene_init(scene *z, int ns, int adhesion)
     int i, j;
     memset(z, 0, sizeof *z);
     deck_defaults(&z->d);
+    path_opts_from_deck(&z->d, &z->opt);
     z->me.nnx = ns;
     z->me.nny = 1;
     z->me.ndof = 2 * ns;
     z->me.if0 = 0;
     z->me.if1 = ns - 1;
-    z->m.deck = &z->d;
     z->m.mesh = &z->me;
     z->m.r = 100.0;
     z->m.adhesion = adhesion;
@@ -462,13 +464,13 @@ static void newton_lj_case(int force_ctl)
     scene_gx(&z, f, gfs);
     for (i = 0; i < 5; i++) h[i] = gfs[i] - e * ustar[i];    /* e u* + h = G f(u*) */
     z.s.delta = force_ctl ? 0.05 : dstar;
-    w = newton_alloc(&z.m, &z.sf);
+    w = newton_alloc(&z.m, &z.sf, &z.opt);
     assert_non_null(w);
     rc = newton_lj_surface(w, e, h, force_ctl, target, 0.0, &z.s, msg);
     if (rc) fail_msg("newton_lj_surface returned %d: %s", rc, msg);
     /* the Newton test's tolerance: the last step was below it, and the
      * error after a quadratically converging step is far smaller */
-    tol = z.d.epsabs + z.d.epsrel * umax;
+    tol = z.opt.epsabs + z.opt.epsrel * umax;
     for (i = 0; i < 5; i++) err = fmax(err, fabs(z.uy[i] - ustar[i]));
     err = fmax(err, fabs(z.s.delta - dstar));
     assert_less(err, tol);              /* measured 1.4e-17 (disp.), 1.1e-14 (force); tol 1.6e-9 */
@@ -483,7 +485,10 @@ static void newton_lj_case(int force_ctl)
     /* one iteration from uy = 0 cannot converge */
     memset(z.uy, 0, sizeof z.uy);
     z.s.delta = force_ctl ? 0.05 : dstar;
-    z.d.maxit = 1;
+    z.opt.maxit = 1;
+    newton_free(w);
+    w = newton_alloc(&z.m, &z.sf, &z.opt);
+    assert_non_null(w);
     rc = newton_lj_surface(w, e, h, force_ctl, target, 0.0, &z.s, msg);
     assert_int_equal(rc, NEWTON_MAXIT);
     assert_true(strlen(msg) > 0);
@@ -516,7 +521,7 @@ static void newton_unilateral_case(int force_ctl)
     for (i = 0; i < 7; i++) h[i] = gfs[i] - e * ustar[i];
     for (i = 0; i < 7; i++) z.p[i] = 1.0;          /* all active at the start */
     z.s.delta = force_ctl ? 0.0 : dstar;
-    w = newton_alloc(&z.m, &z.sf);
+    w = newton_alloc(&z.m, &z.sf, &z.opt);
     assert_non_null(w);
     rc = newton_unilateral_surface(w, e, h, force_ctl, target, &z.s, msg);
     if (rc) fail_msg("newton_unilateral_surface returned %d: %s", rc, msg);
