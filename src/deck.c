@@ -180,6 +180,9 @@ static const deck_field schema[] = {
 #undef LIST
 #define NFLD ((int)(sizeof schema / sizeof schema[0]))
 
+/* deck_t.swept_blank has a bit per field */
+typedef char schema_fits_swept_blank[NFLD <= 64 ? 1 : -1];
+
 /* How each card is read and echoed. */
 static const struct {
     const char *name;
@@ -220,6 +223,10 @@ struct reader {
     int guess[NCARD];              /* line of the first misspelling of each
                                       card (reported there, not as missing) */
     int comma_line;                /* line of the first comma error, 0 = none */
+    int blank_line[NFLD];          /* line of a required field left blank
+                                      that a SWEEP may set (finish decides) */
+    unsigned char named[NFLD];     /* a SWEEP card named this field (its first
+                                      entry), whether or not it read well */
 };
 
 /* One card split into its fields. */
@@ -590,7 +597,8 @@ static int get_word(reader *r, const cardline *c, int i, const deck_field *f,
 }
 
 /* Field k of the schema from its card c into d: 1 when read or
- * defaulted, 0 after an error. */
+ * defaulted, 0 after an error, or when left blank for a SWEEP to set
+ * (finish reports it if none does). */
 static int field_read(reader *r, deck_t *d, const cardline *c, int k)
 {
     const deck_field *f = &schema[k];
@@ -600,6 +608,10 @@ static int field_read(reader *r, deck_t *d, const cardline *c, int k)
         if (!c->f[i][0])
             return 1;
         *(int *)((char *)d + f->given) = 1;
+    }
+    if (!c->f[i][0] && req && (f->flags & DECK_F_SWEEP)) {
+        r->blank_line[k] = c->line;
+        return 0;
     }
     switch (f->type) {
     case DECK_REAL: return get_real(r, c, i, f->name, f, req, f->def, (double *)(void *)p);
@@ -778,8 +790,10 @@ static const deck_field *sweep_name(reader *r, const cardline *c, char nm[FW + 1
     char need[160], all[128];
     int n = swept_names(names);
     upcase(nm, c->f[0], FW + 1);
-    if ((f = swept_field(nm)) != NULL)
+    if ((f = swept_field(nm)) != NULL) {
+        r->named[f - schema] = 1;
         return f;
+    }
     if (nm[0] && (sug = deck_suggest(nm, names, n)) != NULL)
         snprintf(need, sizeof need, "a field name: did you mean %s?", sug);
     else {
@@ -1199,6 +1213,25 @@ static int field_names(int id, char *buf, size_t n)
     return m;
 }
 
+/* Required fields left blank: set by a SWEEP of the deck (marked for the
+ * echo), named by a SWEEP card that was itself wrong (reported there), or
+ * reported now. */
+static void finish_blanks(reader *r, deck_t *d)
+{
+    int k;
+    for (k = 0; k < NFLD; k++) {
+        const deck_field *f = &schema[k];
+        if (!r->blank_line[k])
+            continue;
+        if (deck_sweep_find(d, f->name) >= 0 && deck_field_find(d, f->name) == f)
+            d->swept_blank |= 1ULL << k;
+        else if (!r->named[swept_field(f->name) - schema])
+            rd_err(r, r->blank_line[k], f->card, "field %d (%s) is blank, expected "
+                   "a value (this field has no default), or a SWEEP %s card "
+                   "setting it", f->pos, f->name, f->name);
+    }
+}
+
 /* A SWEEP of a field whose card is not in the deck: "FN_HAT needs the
  * LOAD card" (V_HAT: "the SLIDING or APPROACH card"). */
 static void finish_sweep_card(reader *r, const deck_sweep *sw, int line)
@@ -1233,6 +1266,7 @@ static void finish(reader *r, deck_t *d)
                "MATERIAL, INDENTER, LOAD or APPROACH, and END");
         return;
     }
+    finish_blanks(r, d);
     /* a card whose keyword was misspelled is not missing as well */
     if (!r->ended && !r->guess[C_END])
         rd_err(r, line, "END", "missing END card, expected END after the last card");
@@ -1599,20 +1633,22 @@ static void put_card(FILE *out, const char *kw, int n, const char *const *names,
             break;
         fmt_real9(strtod(val[bad], NULL), val[bad]);
     }
-    fprintf(out, "%-10s", kw);
+    fprintf(out, last > 0 ? "%-10s" : "%s", kw);   /* no trailing blanks */
     for (i = 0; i < last; i++)
         fprintf(out, "%*s%s%*s", off[i], "", val[i], FW - off[i] - (int)len[i], "");
     fputc('\n', out);
 }
 
-/* Field k of the schema in d as its echo text (blank: unused) into out
- * (16 bytes). */
+/* Field k of the schema in d as its echo text (blank: unused, or left for
+ * the sweep to set) into out (16 bytes). */
 static void fmt_field(const deck_t *d, int k, char *out)
 {
     const deck_field *f = &schema[k];
     const char *p = (const char *)d + f->off;
     int w;
     out[0] = '\0';
+    if ((d->swept_blank >> k) & 1)
+        return;
     if (f->given >= 0 && !*(const int *)(const void *)((const char *)d + f->given))
         return;
     switch (f->type) {
@@ -1854,6 +1890,7 @@ void deck_field_set(deck_t *d, const deck_field *f, double v)
         *(double *)(void *)p = v;
     else
         *(int *)(void *)p = (int)v;
+    d->swept_blank &= ~(1ULL << (f - schema));
 }
 
 /* "V_HAT sliding speed, eps/tau"; see deck.h. */

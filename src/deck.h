@@ -99,6 +99,10 @@ typedef struct {
     /* SWEEP  NAME  MODE  values... (repeatable) */
     int nsweep;
     deck_sweep sweep[DECK_MAXSWEEP];
+
+    /* bit k: field k of the schema (deck_fields) was left blank on its card
+       for a SWEEP to set; the echo leaves it blank, deck_field_set clears it */
+    unsigned long long swept_blank;
 } deck_t;
 
 /* ------------------------------------------------------------ the schema
@@ -114,7 +118,7 @@ enum deck_type { DECK_REAL, DECK_INT, DECK_WORD };
 enum deck_bound { DECK_NONE, DECK_OPEN, DECK_CLOSED };  /* lo < x, lo <= x */
 
 /* deck_field.flags */
-#define DECK_F_REQ    1   /* no default: blank is an error */
+#define DECK_F_REQ    1   /* no default: blank is an error (unless swept) */
 #define DECK_F_AUTO   2   /* 0 = auto: the code sizes the value from the scene */
 #define DECK_F_SWEEP  4   /* a SWEEP may set it */
 #define DECK_F_LIST   8   /* fields pos to 7 each hold one value */
@@ -150,7 +154,8 @@ const deck_field *deck_field_find(const deck_t *d, const char *name);
  * NAN for f NULL or a field kept by its card's own code. */
 double deck_field_get(const deck_t *d, const deck_field *f);
 
-/* Set field f of d to v (an int field to (int)v); nothing for f NULL. */
+/* Set field f of d to v (an int field to (int)v); one left blank for the
+ * sweep is then echoed with its value.  Nothing for f NULL. */
 void deck_field_set(deck_t *d, const deck_field *f, double v);
 
 /* "V_HAT sliding speed, eps/tau": name, meaning and unit, into buf. */

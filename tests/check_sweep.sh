@@ -6,7 +6,9 @@
 # order as parallel background jobs, (c) through SLURM_ARRAY_TASK_ID,
 # (d) by make's jobserver (tools/sweep.mk); the swept values reach the runs
 # (Fn_hat = FN_HAT, and the Hertz half-width grows as sqrt(R)); --list says
-# 6; --collect names a missing, a failed and a stale task and exits 3;
+# 6; the deck with LOAD's FN_HAT left blank (it is swept) gives the same
+# sweep.dat, its deck.echo keeping the field blank; --collect names a
+# missing, a failed and a stale task and exits 3;
 # --task 6 and a bad SLURM_ARRAY_TASK_ID exit 2 and write nothing; a small
 # sliding sweep over V_HAT writes sweep-W_vs_V.dat, one block per FN_HAT,
 # and its sweep.dat gives cycles_run (a count) as an integer;
@@ -85,6 +87,15 @@ if [ "$("$bin" --list "$e")" = 1 ] && grep -q '^INDENTER  *200$' "$e" && grep -q
 else
     fail "(a) task-0003/deck.echo is not task 3's deck"
 fi
+# a swept field may be left blank on its card: no placeholder FN_HAT
+sed 's/^LOAD .*/LOAD/' "$deck" >"$tmp/blank.deck"
+if "$bin" -q -o "$tmp/a0" "$tmp/blank.deck" && grep -q '^LOAD$' "$tmp/a0/deck.echo" &&
+   grep -q '^LOAD  *0.008$' "$tmp/a0/task-0003/deck.echo"; then
+    ok "(a0) LOAD left blank, FN_HAT swept: deck.echo keeps it blank, task 3's says 0.008"
+else
+    fail "(a0) LOAD left blank, FN_HAT swept"
+fi
+same "$tmp/a/sweep.dat" "$tmp/a0/sweep.dat" "(a0) LOAD left blank"
 
 # (b) --task in a shuffled order, as parallel background jobs
 pids=""

@@ -132,6 +132,7 @@ static void assert_same(const deck_t *a, const deck_t *b)
         EQ(a->prony_w[i], b->prony_w[i]);
         EQ(a->prony_tau[i], b->prony_tau[i]);
     }
+    assert_true(a->swept_blank == b->swept_blank);
     assert_int_equal(a->nsweep, b->nsweep);
     for (s = 0; s < a->nsweep; s++) {
         const deck_sweep *x = &a->sweep[s], *y = &b->sweep[s];
@@ -938,6 +939,113 @@ static void test_read_file(void **state)
     free(msg);
 }
 
+/* The echo of d into a malloc'd string. */
+static char *echo_text(const deck_t *d)
+{
+    char *e = NULL;
+    size_t n = 0;
+    FILE *f = open_memstream(&e, &n);
+    assert_non_null(f);
+    deck_echo(d, f);
+    fclose(f);
+    return e;
+}
+
+/* A field a SWEEP sets may be left blank on its card (issue 13): the echo
+ * leaves it blank and reads back the same, a task sets it; a required
+ * field left blank that no SWEEP sets is still an error, once. */
+static void test_swept_blank(void **state)
+{
+    static const struct {
+        const char *text;
+        int nerr;
+        const char *msg;
+    } bad[] = {
+        /* swept, but another field */
+        { MAT IND "LOAD\nSLIDING          1.0        20\n"
+          "SWEEP     V_HAT     LIST         1         2\nEND\n", 1,
+          "t.deck:3: LOAD: field 1 (FN_HAT) is blank, expected a value (this "
+          "field has no default), or a SWEEP FN_HAT card setting it" },
+        { MAT IND LOAD "SLIDING                     20\n"
+          "SWEEP     STROKE/EPS LIST           10        20\nEND\n", 1,
+          "t.deck:4: SLIDING: field 1 (V_HAT) is blank" },
+        /* the SWEEP that would set it is wrong: reported there only */
+        { MAT IND "LOAD\nSWEEP     FN_HAT    LIST       abc\nEND\n", 1,
+          "t.deck:4: SWEEP: field 3 (VALUE) is \"abc\"" },
+        { MAT IND "LOAD\nSWEEP     FN_HAT    LOG            -0.01      0.01         3\nEND\n",
+          1, "START > 0 for LOG spacing" },
+        /* not sweepable: reported on its line */
+        { MAT IND "APPROACH\nSWEEP     V_HAT     LIST         1\nEND\n", 1,
+          "t.deck:3: APPROACH: field 1 (DMAX/EPS) is blank, expected a value "
+          "(this field has no default)\n" },
+        /* a misspelled name is no SWEEP of the field */
+        { MAT IND "LOAD\nSWEEP     FN_HT     LIST         1\nEND\n", 2,
+          "did you mean FN_HAT?" },
+    };
+    const deck_field *f;
+    char t[1024], *e, *e2;
+    deck_t d, b2;
+    size_t i;
+    (void)state;
+
+    /* LOAD blank, FN_HAT swept (the SWEEP before or after the LOAD card) */
+    assert_int_equal(rd(MAT IND "LOAD\nSWEEP     FN_HAT    LIST           0.004     0.008\nEND\n",
+                        &d), 0);
+    assert_int_equal(rd(MAT IND "SWEEP     FN_HAT    LIST           0.004     0.008\nLOAD\nEND\n",
+                        &b2), 0);
+    assert_same(&d, &b2);
+    f = deck_field_find(&d, "FN_HAT");
+    assert_non_null(f);
+    assert_true(d.swept_blank != 0);
+    e = echo_text(&d);
+    assert_non_null(strstr(e, "$             FN_HAT\nLOAD\n"));
+    assert_int_equal(rd(e, &b2), 0);      /* the echo reads back the same */
+    assert_same(&d, &b2);
+    free(e);
+    assert_int_equal(deck_task(&d, 1), 0);
+    EQ(d.fn_hat, 0.008);
+    assert_true(d.swept_blank == 0);      /* set: echoed with its value */
+    d.nsweep = 0;
+    e = echo_text(&d);
+    assert_non_null(strstr(e, "\nLOAD           0.008\n"));
+    free(e);
+
+    /* SLIDING's V_HAT and STROKE/EPS both blank, both swept; with an
+     * APPROACH too, V_HAT is still the sliding speed */
+    strcpy(t, MAT IND "APPROACH           1\n");
+    card(t, sizeof t, "SLIDING", "", "", "", "", "", "", "-1", NULL);
+    card(t, sizeof t, "SWEEP", "V_HAT", "LOG", "0.1", "10", "3", NULL);
+    card(t, sizeof t, "SWEEP", "STROKE/EPS", "LIST", "10", "20", NULL);
+    card(t, sizeof t, "END", NULL);
+    assert_int_equal(rd(t, &d), 0);
+    e = echo_text(&d);
+    assert_non_null(strstr(e, "\nSLIDING   " B10 B10 "         5         0     0.001"
+                              "      STEP        -1\n"));
+    assert_int_equal(rd(e, &b2), 0);
+    assert_same(&d, &b2);
+    free(e);
+    b2 = d;
+    assert_int_equal(deck_task(&b2, 5), 0);
+    EQ(b2.v_hat, 10);
+    EQ(b2.stroke, 20);
+    EQ(b2.v_app, 1);
+    b2.nsweep = 0;
+    e = echo_text(&b2);
+    e2 = strstr(e, "\nSLIDING");
+    assert_non_null(e2);
+    assert_memory_equal(e2, "\nSLIDING           10        20", 31);
+    free(e);
+
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char *msg = NULL;
+        int n = rd_msg(bad[i].text, &d, &msg);
+        if (n != bad[i].nerr || nlines(msg) != n || !strstr(msg, bad[i].msg))
+            fail_msg("case %d: %d errors, expected %d with \"%s\":\n%s", (int)i, n,
+                     bad[i].nerr, bad[i].msg, msg);
+        free(msg);
+    }
+}
+
 /* Whether v lies in f's range (0 counts for a 0 = auto field). */
 static int in_range(const deck_field *f, double v)
 {
@@ -1079,6 +1187,7 @@ int main(void)
         cmocka_unit_test(test_read_file),
         cmocka_unit_test(test_schema_table),
         cmocka_unit_test(test_schema_access),
+        cmocka_unit_test(test_swept_blank),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
