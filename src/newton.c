@@ -1,4 +1,11 @@
-/* newton.c -- contact solvers (see newton.h). */
+/* newton.c -- contact solvers (see newton.h).
+ *
+ * The unilateral solvers, one per path; then the LJ Newton, one skeleton
+ * (newton_lj_solve: passes of node selection, the damped Newton, the step
+ * limit and the convergence test) over two implementations of its
+ * path-specific parts (lj_path: the tangent assembled, factored and
+ * solved; the step applied to the path's unknowns).
+ */
 #include "newton.h"
 #include "lapack.h"
 #include "lj.h"
@@ -10,40 +17,54 @@
 
 struct newton_work {
     model_t *m;
-    surf_t *sf;
+    surf_t *sf;           /* SURFACE: the compliance G; NULL for FULL */
     newton_opts opt;
     int ns, ndof;
-    band_t *kw;       /* FULL unilateral: copy of e K1 with Dirichlet rows */
-    band_t *kg;       /* FULL adhesive: general band e K1 - diag(df/du) */
-    double *u2, *r2;  /* [2*ndof] two solutions / residuals */
-    double *hx;       /* [ndof] history plus proximal term */
-    double *dg;       /* [ndof] tangent diagonal */
-    char *act, *act2; /* [ns] active sets */
-    int *idx;         /* [ns] interacting nodes */
-    int *ipiv;        /* [ns+1] */
-    double *jac;      /* [(ns+1)^2] dense tangent */
-    double *vec;      /* [8*(ns+1)] dense work vectors */
-    int cap;          /* order jac can hold */
-    int i0;           /* idx is i0, i0+1, ... (newton_select): G's block is a submatrix */
-    int win;          /* half-width of the interacting window, in nodes */
-    float *luf;       /* [lucap^2] single-precision LU of an LJ tangent */
-    float *zf;        /* [lucap] */
-    int lucap;
-    int lu_n;         /* order of the LU factor held in luf (0: none) */
-    int lu_force;     /* it was bordered by the force equation */
-    double *gm;       /* GMRES work, (NGM+1)*(cap+1) + (NGM+1)*(NGM+4) */
-    int gmcap;
-    long nlu, ngm;    /* factorizations and GMRES solves done */
-    long ngmit;       /* GMRES iterations, all solves */
-    int lastit;       /* iterations of the last GMRES solve */
-    int fmv;          /* GMRES applies G in single precision (sf->gf) */
-    float *tf;        /* [2*(ns+1)] */
+    double g0;            /* gap offset: eps (1) with adhesion, 0 without */
+    /* FULL path */
+    band_t *kw;           /* unilateral: e K1, the active dofs Dirichlet rows */
+    band_t *kg;           /* LJ: the general band e K1 - diag(df/du) */
+    double *rhs2;         /* [2*ndof] two right-hand sides, solved in place */
+    double *res2;         /* [2*ndof] unilateral: two residuals, then reactions */
+    double *eu_h;         /* [ndof] e u + h (- prox u_entry): what K1 maps to forces */
+    double *tdiag;        /* [ndof] -df/du on the surface y-dofs, else 0 */
+    /* both paths */
+    double *u_entry;      /* [ndof] the unknowns at the LJ solve's entry (prox) */
+    char *active;         /* [ns] unilateral: the active set */
+    char *mark;           /* [ns] unilateral: the next active set; LJ: window members */
+    int *idx;             /* [ns] the active (unilateral) or interacting (LJ) nodes */
+    double *vec;          /* [8*(ns+1)] the LJ Newton's dense vectors */
+    int win;              /* half-width of the interacting window, in nodes */
+    /* SURFACE path */
+    double *gaa;          /* [gaa_cap^2] G on the active set, then its Cholesky factor */
+    int gaa_cap;
+    int i0;               /* idx is i0, i0+1, ... (newton_select): G's block is a submatrix */
+    float *lu;            /* [lu_cap^2] single-precision LU of an LJ tangent */
+    int *ipiv;            /* [ns+1] its pivots */
+    float *lu_rhs;        /* [lu_cap] a preconditioner solve's vector */
+    int lu_cap;
+    int lu_n;             /* order of the LU factor held in lu (0: none) */
+    int lu_force;         /* it was bordered by the force equation */
+    double *gmres;        /* [newton_gmres_size(ns + 1)] GMRES work */
+    int g_single;         /* GMRES applies G in single precision (sf->gf) */
+    float *gv_single;     /* [2*(ns+1)] a vector and its product with gf */
+    long nlu, ngm;        /* factorizations and GMRES solves done */
+    long ngmit;           /* GMRES iterations, all solves */
+    int lastit;           /* iterations of the last GMRES solve */
 };
 
 #define NGM 30        /* GMRES iterations before a fresh factorization */
 #define NREF 6        /* a solve that took more: factor the next tangent (a
-                         factor costs about 20 iterations at n = 1000, and
-                         a stale one costs many: doc/performance.md) */
+                         stale factor costs more iterations than a fresh
+                         one costs to make: doc/theory.md sec. 8) */
+#define NPASS 3       /* LJ: node selections (passes) per solve */
+
+/* Doubles of GMRES work for a system of order nn. */
+static size_t newton_gmres_size(int nn)
+{
+    return (size_t)(NGM + 1) * (size_t)(nn + 1) + (size_t)(NGM + 1) * (size_t)(NGM + 4)
+           + 3 * (size_t)(nn + 1);
+}
 
 newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
 {
@@ -55,18 +76,21 @@ newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
     w->opt = *opt;
     w->ns = ns;
     w->ndof = n;
-    w->u2 = malloc(2 * (size_t)n * sizeof(double));
-    w->r2 = malloc(2 * (size_t)n * sizeof(double));
-    w->hx = malloc((size_t)n * sizeof(double));
-    w->dg = malloc((size_t)n * sizeof(double));
-    w->act = calloc((size_t)ns, 1);
-    w->act2 = calloc((size_t)ns, 1);
+    w->g0 = m->adhesion ? 1.0 : 0.0;
+    w->rhs2 = malloc(2 * (size_t)n * sizeof(double));
+    w->res2 = malloc(2 * (size_t)n * sizeof(double));
+    w->eu_h = malloc((size_t)n * sizeof(double));
+    w->tdiag = malloc((size_t)n * sizeof(double));
+    w->u_entry = malloc((size_t)n * sizeof(double));
+    w->active = calloc((size_t)ns, 1);
+    w->mark = calloc((size_t)ns, 1);
     w->idx = malloc((size_t)ns * sizeof(int));
     w->ipiv = malloc((size_t)(ns + 1) * sizeof(int));
     w->vec = malloc(8 * (size_t)(ns + 1) * sizeof(double));
-    w->tf = malloc(2 * (size_t)(ns + 1) * sizeof(float));
-    if (!w->u2 || !w->r2 || !w->hx || !w->dg || !w->act || !w->act2 || !w->idx ||
-        !w->ipiv || !w->vec || !w->tf)
+    w->gv_single = malloc(2 * (size_t)(ns + 1) * sizeof(float));
+    if (sf) w->gmres = malloc(newton_gmres_size(ns + 1) * sizeof(double));
+    if (!w->rhs2 || !w->res2 || !w->eu_h || !w->tdiag || !w->u_entry || !w->active ||
+        !w->mark || !w->idx || !w->ipiv || !w->vec || !w->gv_single || (sf && !w->gmres))
         return newton_free(w);
     return w;
 }
@@ -83,48 +107,49 @@ newton_work *newton_free(newton_work *w)
     if (!w) return NULL;
     band_free(w->kw);
     band_free(w->kg);
-    free(w->u2);
-    free(w->r2);
-    free(w->hx);
-    free(w->dg);
-    free(w->act);
-    free(w->act2);
+    free(w->rhs2);
+    free(w->res2);
+    free(w->eu_h);
+    free(w->tdiag);
+    free(w->u_entry);
+    free(w->active);
+    free(w->mark);
     free(w->idx);
     free(w->ipiv);
-    free(w->jac);
-    free(w->luf);
-    free(w->zf);
+    free(w->gaa);
+    free(w->lu);
+    free(w->lu_rhs);
     free(w->vec);
-    free(w->gm);
-    free(w->tf);
+    free(w->gmres);
+    free(w->gv_single);
     free(w);
     return NULL;
 }
 
-/* Room for a dense n-by-n tangent. */
-static int newton_reserve(newton_work *w, int n)
+/* Room for G on n active nodes.  0, or -1 out of memory. */
+static int newton_reserve_gaa(newton_work *w, int n)
 {
-    double *j;
-    if (n <= w->cap) return 0;
-    j = realloc(w->jac, (size_t)n * (size_t)n * sizeof(double));
-    if (!j) return -1;
-    w->jac = j;
-    w->cap = n;
+    double *a;
+    if (n <= w->gaa_cap) return 0;
+    a = realloc(w->gaa, (size_t)n * (size_t)n * sizeof(double));
+    if (!a) return -1;
+    w->gaa = a;
+    w->gaa_cap = n;
     return 0;
 }
 
-/* Room for an n-by-n single-precision LU factor. */
+/* Room for an n-by-n single-precision LU factor.  0, or -1 out of memory. */
 static int newton_reserve_lu(newton_work *w, int n)
 {
     float *a, *z;
-    if (n <= w->lucap) return 0;
-    a = realloc(w->luf, (size_t)n * (size_t)n * sizeof(float));
+    if (n <= w->lu_cap) return 0;
+    a = realloc(w->lu, (size_t)n * (size_t)n * sizeof(float));
     if (!a) return -1;
-    w->luf = a;
-    z = realloc(w->zf, (size_t)n * sizeof(float));
+    w->lu = a;
+    z = realloc(w->lu_rhs, (size_t)n * sizeof(float));
     if (!z) return -1;
-    w->zf = z;
-    w->lucap = n;
+    w->lu_rhs = z;
+    w->lu_cap = n;
     return 0;
 }
 
@@ -135,9 +160,9 @@ static void newton_precond(newton_work *w, int n, double *z)
     const int one = 1;
     int i, info;
     char tr = 'N';
-    for (i = 0; i < n; i++) w->zf[i] = (float)z[i];
-    sgetrs_(&tr, &n, &one, w->luf, &n, w->ipiv, w->zf, &n, &info);
-    for (i = 0; i < n; i++) z[i] = (double)w->zf[i];
+    for (i = 0; i < n; i++) w->lu_rhs[i] = (float)z[i];
+    sgetrs_(&tr, &n, &one, w->lu, &n, w->ipiv, w->lu_rhs, &n, &info);
+    for (i = 0; i < n; i++) z[i] = (double)w->lu_rhs[i];
 }
 
 int newton_state_io(newton_work *w, FILE *f, int save)
@@ -154,16 +179,37 @@ int newton_state_io(newton_work *w, FILE *f, int save)
         if (bad || n < 0 || n > w->ns + 1 || newton_reserve_lu(w, n > 0 ? n : 1)) return 1;
         w->lu_n = n;
     }
-    NW_IO(w->luf, (size_t)n * (size_t)n * sizeof(float));
+    NW_IO(w->lu, (size_t)n * (size_t)n * sizeof(float));
     NW_IO(w->ipiv, (size_t)n * sizeof(int));
 #undef NW_IO
     return bad;
 }
 
+/* The indenter's profile (x - c)^2 / (2R) at surface node i. */
 static double newton_profile(const model_t *m, const sol_t *s, int i)
 {
     double dx = s->xs[i] - s->c;
     return dx * dx / (2 * m->r);
+}
+
+/* The gap g0 + (x - c)^2 / (2R) - delta - uy at surface node i (newton.h). */
+static inline double newton_gap(const newton_work *w, const sol_t *s, int i, double delta,
+                                double uy)
+{
+    return w->g0 + newton_profile(w->m, s, i) - delta - uy;
+}
+
+/* 1 if the caller asked the solver to stop (newton_opts.stop). */
+static int newton_stopped(const newton_work *w)
+{
+    return w->opt.stop && w->opt.stop(w->opt.stop_arg);
+}
+
+/* NEWTON_INTERRUPTED, saying where. */
+static int newton_interrupted(const sol_t *s, char *msg)
+{
+    snprintf(msg, NEWTON_MSG, "interrupted (c/eps = %g, delta/eps = %g)", s->c, s->delta);
+    return NEWTON_INTERRUPTED;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -176,26 +222,32 @@ int newton_unilateral_full(newton_work *w, double e, const double *h,
     const mesh_t *me = m->mesh;
     const newton_opts *o = &w->opt;
     int n = me->ndof, ns = s->ns, it, i, info;
-    double *u0 = w->u2, *u1 = w->u2 + n, *r0 = w->r2, *r1 = w->r2 + n;
+    /* the profile's solution (history included) and a unit approach's:
+     * u = u_prof + delta u_unit, and so the reactions */
+    double *u_prof = w->rhs2, *u_unit = w->rhs2 + n;
+    double *f_prof = w->res2, *f_unit = w->res2 + n;
     size_t q, nab = (size_t)m->k1->ldab * (size_t)n;
 
     if (!(e > 0)) return -2;
     if (!s->u) return -6;
-    if (!w->kw && !(w->kw = band_alloc(n, me->kd, 0))) return NEWTON_NOMEM;
-    for (i = 0; i < ns; i++) w->act[i] = s->p[i] > 0;
+    if (!w->kw && !(w->kw = band_alloc(n, me->kd, 0))) {
+        snprintf(msg, NEWTON_MSG, "out of memory for the contact matrix (%d unknowns)", n);
+        return NEWTON_NOMEM;
+    }
+    for (i = 0; i < ns; i++) w->active[i] = s->p[i] > 0;
 
     for (it = 1; it <= o->maxit; it++) {
-        double f0 = 0, f1 = 0, delta, tol;
+        double fsum_prof = 0, fsum_unit = 0, delta, tol;
         int nact = 0, same = 1;
+        if (newton_stopped(w)) return newton_interrupted(s, msg);
         for (q = 0; q < nab; q++) w->kw->ab[q] = e * m->k1->ab[q];
         w->kw->factored = 0;
-        /* u0: the profile (plus history), u1: a unit approach */
-        memset(w->u2, 0, 2 * (size_t)n * sizeof(double));
+        memset(w->rhs2, 0, 2 * (size_t)n * sizeof(double));
         for (i = 0; i < ns; i++) {
             int dof = mesh_sdof(me, me->if0 + i, 1);
-            if (!w->act[i]) continue;
-            u0[dof] = newton_profile(m, s, i);
-            u1[dof] = -1.0;
+            if (!w->active[i]) continue;
+            u_prof[dof] = newton_profile(m, s, i);
+            u_unit[dof] = -1.0;
             nact++;
         }
         if (force_ctl && nact == 0) {
@@ -204,59 +256,59 @@ int newton_unilateral_full(newton_work *w, double e, const double *h,
             return NEWTON_NOCONTACT;
         }
         /* right-hand sides -K1 (e ubar + h) on the free rows */
-        for (i = 0; i < n; i++) w->hx[i] = e * u0[i] + (h ? h[i] : 0.0);
-        band_mv(m->k1, -1.0, w->hx, 0.0, r0);
-        band_mv(m->k1, -e, u1, 0.0, r1);
+        for (i = 0; i < n; i++) w->eu_h[i] = e * u_prof[i] + (h ? h[i] : 0.0);
+        band_mv(m->k1, -1.0, w->eu_h, 0.0, f_prof);
+        band_mv(m->k1, -e, u_unit, 0.0, f_unit);
         for (i = 0; i < ns; i++) {
             int dof = mesh_sdof(me, me->if0 + i, 1);
             double diag;
-            if (!w->act[i]) continue;
+            if (!w->active[i]) continue;
             band_dirichlet(w->kw, dof);
             diag = band_get(w->kw, dof, dof);
-            r0[dof] = diag * u0[dof];
-            r1[dof] = diag * u1[dof];
+            f_prof[dof] = diag * u_prof[dof];
+            f_unit[dof] = diag * u_unit[dof];
         }
-        memcpy(w->u2, w->r2, 2 * (size_t)n * sizeof(double));
+        memcpy(w->rhs2, w->res2, 2 * (size_t)n * sizeof(double));
         info = band_factor(w->kw);
         if (info) {
             snprintf(msg, NEWTON_MSG, "dpbtrf: contact matrix not positive "
                      "definite at dof %d (c/eps = %g)", info - 1, s->c);
             return NEWTON_SINGULAR;
         }
-        band_solve(w->kw, w->u2, 2);
+        band_solve(w->kw, w->rhs2, 2);
         /* reactions f = K1 (e u + h) at the active dofs */
-        for (i = 0; i < n; i++) w->hx[i] = e * u0[i] + (h ? h[i] : 0.0);
-        band_mv(m->k1, 1.0, w->hx, 0.0, r0);
-        band_mv(m->k1, e, u1, 0.0, r1);
+        for (i = 0; i < n; i++) w->eu_h[i] = e * u_prof[i] + (h ? h[i] : 0.0);
+        band_mv(m->k1, 1.0, w->eu_h, 0.0, f_prof);
+        band_mv(m->k1, e, u_unit, 0.0, f_unit);
         for (i = 0; i < ns; i++) {
             int dof = mesh_sdof(me, me->if0 + i, 1);
-            if (!w->act[i]) continue;
-            f0 -= r0[dof];
-            f1 -= r1[dof];
+            if (!w->active[i]) continue;
+            fsum_prof -= f_prof[dof];
+            fsum_unit -= f_unit[dof];
         }
-        delta = force_ctl ? (target - f0) / f1 : s->delta;
+        delta = force_ctl ? (target - fsum_prof) / fsum_unit : s->delta;
         if (!isfinite(delta)) {
             snprintf(msg, NEWTON_MSG, "approach not finite (c/eps = %g)", s->c);
             return NEWTON_NAN;
         }
         tol = o->epsabs + o->epsrel * fabs(delta);
-        for (i = 0; i < n; i++) s->u[i] = u0[i] + delta * u1[i];
+        for (i = 0; i < n; i++) s->u[i] = u_prof[i] + delta * u_unit[i];
         s->fn = 0;
         for (i = 0; i < ns; i++) {
             int dof = mesh_sdof(me, me->if0 + i, 1);
-            double lam;
+            double reaction;
             s->uy[i] = s->u[dof];
-            s->g[i] = w->act[i] ? 0.0 : newton_profile(m, s, i) - delta - s->uy[i];
-            lam = w->act[i] ? -(r0[dof] + delta * r1[dof]) : 0.0;
-            s->p[i] = lam / s->trib[i];
-            s->fn += lam;
-            w->act2[i] = w->act[i] ? lam > 0 : s->g[i] < -tol;
-            if (w->act2[i] != w->act[i]) same = 0;
+            s->g[i] = w->active[i] ? 0.0 : newton_gap(w, s, i, delta, s->uy[i]);
+            reaction = w->active[i] ? -(f_prof[dof] + delta * f_unit[dof]) : 0.0;
+            s->p[i] = reaction / s->trib[i];
+            s->fn += reaction;
+            w->mark[i] = w->active[i] ? reaction > 0 : s->g[i] < -tol;
+            if (w->mark[i] != w->active[i]) same = 0;
         }
         s->delta = delta;
         s->iters = it;
         if (same) return 0;
-        memcpy(w->act, w->act2, (size_t)ns);
+        memcpy(w->active, w->mark, (size_t)ns);
     }
     snprintf(msg, NEWTON_MSG, "active set not settled after %d iterations "
              "(c/eps = %g, delta/eps = %g)", o->maxit, s->c, s->delta);
@@ -267,7 +319,10 @@ int newton_unilateral_full(newton_work *w, double e, const double *h,
 /* Unilateral contact, SURFACE path                                        */
 
 /* G(i,k) for surface nodes i, k (column k must exist). */
-#define GIK(sf, i, k) ((sf)->col[k][i])
+static double newton_g(const surf_t *sf, int i, int k)
+{
+    return sf->col[k][i];
+}
 
 int newton_unilateral_surface(newton_work *w, double e, const double *h,
                               int force_ctl, double target, sol_t *s,
@@ -276,46 +331,50 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
     model_t *m = w->m;
     surf_t *sf = w->sf;
     const newton_opts *o = &w->opt;
-    int ns = s->ns, it, i, k, na, info, one = 1, two = 2;
-    double *b0 = w->vec, *b1;
+    int ns = s->ns, it, i, k, nact, info, two = 2;
+    /* the active forces of the profile (history included) and of a unit
+     * approach: f = f_prof + delta f_unit */
+    double *f_prof = w->vec, *f_unit;
     char up = 'U';
 
     if (!(e > 0)) return -2;
     if (!sf) return -1;
-    for (i = 0; i < ns; i++) w->act[i] = s->p[i] > 0;
+    for (i = 0; i < ns; i++) w->active[i] = s->p[i] > 0;
     for (it = 1; it <= o->maxit; it++) {
-        double f0 = 0, f1 = 0, delta, tol;
+        double fsum_prof = 0, fsum_unit = 0, delta, tol;
         int same = 1;
-        for (na = 0, i = 0; i < ns; i++)
-            if (w->act[i]) w->idx[na++] = i;
-        if (na == 0) {
+        if (newton_stopped(w)) return newton_interrupted(s, msg);
+        for (nact = 0, i = 0; i < ns; i++)
+            if (w->active[i]) w->idx[nact++] = i;
+        if (nact == 0) {
             snprintf(msg, NEWTON_MSG, "no contact node left (c/eps = %g, "
                      "delta/eps = %g)", s->c, s->delta);
             return NEWTON_NOCONTACT;
         }
-        if (newton_reserve(w, na)) {
-            snprintf(msg, NEWTON_MSG, "out of memory for G on %d active nodes", na);
+        if (newton_reserve_gaa(w, nact)) {
+            snprintf(msg, NEWTON_MSG, "out of memory for G on %d active nodes", nact);
             return NEWTON_NOMEM;
         }
-        if ((info = surf_need(sf, w->idx, na, msg))) return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
+        if ((info = surf_need(sf, w->idx, nact, msg)))
+            return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
         w->lu_n = 0;
-        b1 = b0 + na;
+        f_unit = f_prof + nact;
         /* G_AA f = e ubar + h_A, ubar = profile - delta: two right-hand sides */
-        for (k = 0; k < na; k++) {
+        for (k = 0; k < nact; k++) {
             int ik = w->idx[k];
-            for (i = 0; i < na; i++) w->jac[i + (long)k * na] = GIK(sf, w->idx[i], ik);
-            b0[k] = e * newton_profile(m, s, ik) + (h ? h[ik] : 0.0);
-            b1[k] = -e;
+            for (i = 0; i < nact; i++) w->gaa[i + (long)k * nact] = newton_g(sf, w->idx[i], ik);
+            f_prof[k] = e * newton_profile(m, s, ik) + (h ? h[ik] : 0.0);
+            f_unit[k] = -e;
         }
-        dpotrf_(&up, &na, w->jac, &na, &info);
+        dpotrf_(&up, &nact, w->gaa, &nact, &info);
         if (info) {
             snprintf(msg, NEWTON_MSG, "dpotrf: G not positive definite at "
                      "node %d (c/eps = %g)", info, s->c);
             return NEWTON_SINGULAR;
         }
-        dpotrs_(&up, &na, &two, w->jac, &na, b0, &na, &info);
-        for (k = 0; k < na; k++) { f0 -= b0[k]; f1 -= b1[k]; }
-        delta = force_ctl ? (target - f0) / f1 : s->delta;
+        dpotrs_(&up, &nact, &two, w->gaa, &nact, f_prof, &nact, &info);
+        for (k = 0; k < nact; k++) { fsum_prof -= f_prof[k]; fsum_unit -= f_unit[k]; }
+        delta = force_ctl ? (target - fsum_prof) / fsum_unit : s->delta;
         if (!isfinite(delta)) {
             snprintf(msg, NEWTON_MSG, "approach not finite (c/eps = %g)", s->c);
             return NEWTON_NAN;
@@ -324,57 +383,55 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
         /* uy everywhere from the active forces */
         for (i = 0; i < ns; i++) {
             double gf = 0;
-            for (k = 0; k < na; k++) gf += GIK(sf, i, w->idx[k]) * (b0[k] + delta * b1[k]);
+            for (k = 0; k < nact; k++)
+                gf += newton_g(sf, i, w->idx[k]) * (f_prof[k] + delta * f_unit[k]);
             s->uy[i] = (gf - (h ? h[i] : 0.0)) / e;
             s->p[i] = 0;
         }
         s->fn = 0;
-        for (k = 0; k < na; k++) {
+        for (k = 0; k < nact; k++) {
             int ik = w->idx[k];
-            double lam = -(b0[k] + delta * b1[k]);
-            s->p[ik] = lam / s->trib[ik];
-            s->fn += lam;
+            double reaction = -(f_prof[k] + delta * f_unit[k]);
+            s->p[ik] = reaction / s->trib[ik];
+            s->fn += reaction;
         }
         for (i = 0; i < ns; i++) {
-            s->g[i] = w->act[i] ? 0.0 : newton_profile(m, s, i) - delta - s->uy[i];
-            w->act2[i] = w->act[i] ? s->p[i] > 0 : s->g[i] < -tol;
-            if (w->act2[i] != w->act[i]) same = 0;
+            s->g[i] = w->active[i] ? 0.0 : newton_gap(w, s, i, delta, s->uy[i]);
+            w->mark[i] = w->active[i] ? s->p[i] > 0 : s->g[i] < -tol;
+            if (w->mark[i] != w->active[i]) same = 0;
         }
         s->delta = delta;
         s->iters = it;
         if (same) return 0;
-        memcpy(w->act, w->act2, (size_t)ns);
+        memcpy(w->active, w->mark, (size_t)ns);
     }
-    (void)one;
     snprintf(msg, NEWTON_MSG, "active set not settled after %d iterations "
              "(c/eps = %g, delta/eps = %g)", o->maxit, s->c, s->delta);
     return NEWTON_MAXIT;
 }
 
 /* ---------------------------------------------------------------------- */
-/* Lennard-Jones contact                                                   */
+/* Lennard-Jones contact: the nodes, the state, the step limit             */
 
 /* Interacting nodes: a window of surface nodes around the middle of the
  * nodes whose gap is below the cutoff, holding them all.  Its half-width
  * only grows (with a margin), so the set keeps its size while the
  * indenter slides and an earlier factor of the tangent stays usable;
- * nodes of the window beyond the cutoff carry nothing (lj.h).  Returns the count, 0 if no
- * node is within the cutoff. */
+ * nodes of the window beyond the cutoff carry nothing (lj.h).  Returns
+ * the count, 0 if no node is within the cutoff. */
 static int newton_select(newton_work *w, const sol_t *s)
 {
     const model_t *m = w->m;
     int i, n = 0, lo = -1, hi = -1, ic, i0, i1, need;
-    for (i = 0; i < s->ns; i++) {
-        double g = 1.0 + newton_profile(m, s, i) - s->delta - s->uy[i];
-        if (g < m->cutoff) {
+    for (i = 0; i < s->ns; i++)
+        if (newton_gap(w, s, i, s->delta, s->uy[i]) < m->cutoff) {
             if (lo < 0) lo = i;
             hi = i;
         }
-    }
     if (lo < 0) return 0;
     /* centred on the set, not on the axis: a sliding contact sits off the
-     * axis, on either side after a reversal (a window about the axis was
-     * 1.25 times as wide on the Fig. 3 scene, its LU twice the cost) */
+     * axis, on either side after a reversal, and a window about the axis
+     * must be much wider (doc/theory.md sec. 8) */
     ic = lo + (hi - lo) / 2;
     need = (hi - lo) / 2 + 1;
     if (need > w->win) w->win = need + 4;
@@ -393,20 +450,21 @@ static int newton_grown(newton_work *w, const sol_t *s, int n)
 {
     const model_t *m = w->m;
     int i, k, grown = 0;
-    memset(w->act2, 0, (size_t)s->ns);
-    for (k = 0; k < n; k++) w->act2[w->idx[k]] = 1;
+    memset(w->mark, 0, (size_t)s->ns);
+    for (k = 0; k < n; k++) w->mark[w->idx[k]] = 1;
     for (i = 0; i < s->ns && !grown; i++)
-        grown = !w->act2[i] && 1.0 + newton_profile(m, s, i) - s->delta - s->uy[i] < m->cutoff;
+        grown = !w->mark[i] && newton_gap(w, s, i, s->delta, s->uy[i]) < m->cutoff;
     return grown;
 }
 
-/* Largest step fraction that keeps every gap above half its value. */
-static double newton_limit(const double *g, const double *dg, int n)
+/* Largest step fraction that keeps every gap g[k] above keep times its
+ * value along the change dg[k]. */
+static double newton_limit(const double *g, const double *dg, int n, double keep)
 {
     double a = 1.0;
     int k;
     for (k = 0; k < n; k++)
-        if (dg[k] < 0 && g[k] + dg[k] < 0.5 * g[k]) a = fmin(a, 0.5 * g[k] / -dg[k]);
+        if (dg[k] < 0 && g[k] + dg[k] < keep * g[k]) a = fmin(a, keep * g[k] / -dg[k]);
     return a;
 }
 
@@ -417,7 +475,7 @@ static void newton_lj_state(newton_work *w, sol_t *s, int n)
     const model_t *m = w->m;
     int i, k;
     for (i = 0; i < s->ns; i++) {
-        s->g[i] = 1.0 + newton_profile(m, s, i) - s->delta - s->uy[i];
+        s->g[i] = newton_gap(w, s, i, s->delta, s->uy[i]);
         s->p[i] = 0;
     }
     s->fn = 0;
@@ -428,61 +486,182 @@ static void newton_lj_state(newton_work *w, sol_t *s, int n)
     }
 }
 
+/* One LJ solve: its data, and the Newton direction at the iterate. */
+typedef struct {
+    double e, prox;       /* modulus; proximal weight (0: a plain solve) */
+    const double *h;      /* history, or NULL */
+    int force_ctl;
+    double target;        /* force control: the sum of trib p */
+    double delta_entry;   /* delta at entry */
+    double eta;           /* SURFACE: each linear solve to eta of the residual */
+    double eta_tight;     /* the tight value, min(ETA, EPSREL) */
+    int n;                /* interacting nodes idx[0..n-1] */
+    int order;            /* SURFACE: n + force_ctl, the tangent's order */
+    double *gap;          /* [n] the gaps at the iterate */
+    double *dir;          /* [n] the direction's change of uy on the window
+                             (SURFACE: [n+1], then of delta) */
+    double ddelta;        /* its change of delta (0 under displacement control) */
+    double *dgap;         /* [ns] the gaps' change; SURFACE: G f on every node */
+    double res;           /* max |residual| at the iterate, for the message */
+    /* SURFACE */
+    double *force;        /* [n] f = -trib p on the window */
+    double *dforce;       /* [n] df/du = df/ddelta */
+    double dforce_sum;    /* their sum: -dF/ddelta */
+    double *gforce;       /* [n] G f on the window */
+    double *gdforce;      /* [n] G df/du on the window (force control) */
+} newton_lj;
+
+/* The parts of the LJ Newton that differ between the paths. */
+typedef struct {
+    /* ready a pass on the window lj->n (may be NULL) */
+    int (*begin)(newton_work *w, newton_lj *lj, char *msg);
+    /* the direction at the iterate s: lj->gap, dir, ddelta, res */
+    int (*direction)(newton_work *w, newton_lj *lj, const sol_t *s, int it, char *msg);
+    /* s += a times the direction; *du: the largest change, *umax: the
+     * largest unknown after it */
+    void (*step)(newton_work *w, const newton_lj *lj, sol_t *s, double a, double *du,
+                 double *umax);
+    /* uy on every surface node once the window's equations hold */
+    void (*finish)(newton_work *w, newton_lj *lj, sol_t *s);
+    /* a pass that did not converge: 1 to take it again from the entry
+     * state (its settings changed), 0 to fail (may be NULL) */
+    int (*retry)(newton_work *w, newton_lj *lj, sol_t *s);
+    int empty_solved;     /* no interacting node: finish solves the (linear) equations */
+} lj_path;
+
+/* The damped Newton of one pass on the window: 0 converged, > 0 with msg. */
+static int newton_lj_iterate(newton_work *w, const lj_path *path, newton_lj *lj, sol_t *s,
+                             char *msg)
+{
+    const newton_opts *o = &w->opt;
+    double du = 0, tol = 0;
+    int it, k, rc;
+    lj->res = 0;
+    for (it = 1; it <= o->maxit; it++) {
+        double a, umax = 0;
+        if (newton_stopped(w)) return newton_interrupted(s, msg);
+        if ((rc = path->direction(w, lj, s, it, msg))) return rc;
+        for (k = 0; k < lj->n; k++) lj->dgap[k] = -lj->dir[k] - lj->ddelta;
+        a = newton_limit(lj->gap, lj->dgap, lj->n, o->step_gap);
+        du = 0;
+        path->step(w, lj, s, a, &du, &umax);
+        s->iters = it;
+        tol = o->epsabs + o->epsrel * umax;
+        if (a == 1.0 && du <= tol) return 0;
+    }
+    snprintf(msg, NEWTON_MSG, "Newton did not converge in %d iterations "
+             "(last |du|/eps = %.3g against %.3g, residual max|r| = %.3g; "
+             "c/eps = %g, delta/eps = %g)", o->maxit, du, tol, lj->res, s->c, s->delta);
+    return NEWTON_MAXIT;
+}
+
+/* The LJ Newton of either path: passes of node selection, each a damped
+ * Newton on the window, until no node outside it comes within the cutoff. */
+static int newton_lj_solve(newton_work *w, const lj_path *path, newton_lj *lj, sol_t *s,
+                           char *msg)
+{
+    int pass, rc;
+    for (pass = 0; pass < NPASS; pass++) {
+        lj->n = newton_select(w, s);
+        if (lj->n == 0 && lj->force_ctl) {
+            snprintf(msg, NEWTON_MSG, "no surface node within the cutoff "
+                     "(c/eps = %g, delta/eps = %g)", s->c, s->delta);
+            return NEWTON_NOCONTACT;
+        }
+        if (path->begin && (rc = path->begin(w, lj, msg))) return rc;
+        rc = lj->n == 0 && path->empty_solved ? 0 : newton_lj_iterate(w, path, lj, s, msg);
+        if (rc == NEWTON_MAXIT && path->retry && path->retry(w, lj, s)) {
+            msg[0] = '\0';
+            pass--;
+            continue;
+        }
+        if (rc) return rc;
+        path->finish(w, lj, s);
+        /* the forces stay those of the solved set: the history needs them */
+        newton_lj_state(w, s, lj->n);
+        if (!newton_grown(w, s, lj->n)) break;
+    }
+    return 0;
+}
+
+/* The solve's data; the dense vectors in w->vec. */
+static void newton_lj_init(newton_work *w, newton_lj *lj, double e, const double *h,
+                           int force_ctl, double target, double prox, const sol_t *s)
+{
+    const newton_opts *o = &w->opt;
+    const size_t v = (size_t)w->ns + 1;
+    memset(lj, 0, sizeof *lj);
+    lj->e = e;
+    lj->h = h;
+    lj->force_ctl = force_ctl;
+    lj->target = target;
+    lj->prox = prox;
+    lj->delta_entry = s->delta;
+    /* inexact Newton (linear solves to ETA of the residual) under force
+     * control; under displacement control (approach runs, the crossing of
+     * folds) and in the proximal steps of a jump to the Newton tolerance:
+     * the state a jump lands in must not depend on the solver's path
+     * (check_paths.sh) */
+    lj->eta_tight = o->epsrel > 0 ? fmin(o->eta, o->epsrel) : o->eta;
+    lj->eta = prox > 0 || !force_ctl ? lj->eta_tight : o->eta;
+    lj->force = w->vec;
+    lj->dforce = lj->force + v;
+    lj->gap = lj->dforce + v;
+    lj->dir = lj->gap + v;
+    lj->dgap = lj->dir + v;
+    lj->gforce = lj->dgap + v;
+    lj->gdforce = lj->gforce + v;
+}
+
+/* ---------------------------------------------------------------------- */
+/* LJ, SURFACE path: dense tangent e I - G diag(df/du) on the window      */
+
 /* out = J v for the surface LJ tangent J = ep I - G diag(fp) on the set
  * idx[0..n-1], bordered (force control) by the column -G fp and the row
  * (-fp, -sum fp).  t has n doubles. */
-static void newton_jv(const newton_work *w, int n, int force, double ep,
-                      const double *fp, const double *gfp, double fpsum,
-                      const double *v, double *out, double *t)
+static void newton_jv(const newton_work *w, const newton_lj *lj, const double *v, double *out,
+                      double *t)
 {
     const surf_t *sf = w->sf;
+    const int n = lj->n, force = lj->force_ctl;
+    const double ep = lj->e + lj->prox;
     int i, k;
     double vb = force ? v[n] : 0.0, row = 0;
     const double *a = sf->g + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
     const double mone = -1.0, pone = 1.0;
     const int inc = 1;
     char tr = 'N';
-    for (i = 0; i < n; i++) out[i] = ep * v[i] - gfp[i] * vb;
+    for (i = 0; i < n; i++) out[i] = ep * v[i] - lj->gdforce[i] * vb;
     for (k = 0; k < n; k++) {              /* out -= G_SS (fp .* v) */
-        t[k] = fp[k] * v[k];
+        t[k] = lj->dforce[k] * v[k];
         row -= t[k];
     }
-    if (w->fmv) {                 /* half the bytes (see newton_lj_surface) */
+    if (w->g_single) {            /* half the bytes (see newton_surface_begin) */
         const float fone = 1.0f, fzero = 0.0f;
         const float *af = sf->gf + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
-        float *tf = w->tf, *of = w->tf + n;
+        float *tf = w->gv_single, *of = w->gv_single + n;
         for (k = 0; k < n; k++) tf[k] = (float)t[k];
         sgemv_(&tr, &n, &n, &fone, af, &sf->ns, tf, &inc, &fzero, of, &inc);
         for (i = 0; i < n; i++) out[i] -= (double)of[i];
     } else
         dgemv_(&tr, &n, &n, &mone, a, &sf->ns, t, &inc, &pone, out, &inc);
-    if (force) out[n] = row - fpsum * vb;
+    if (force) out[n] = row - lj->dforce_sum * vb;
 }
 
 /* Solve J x = b (b overwritten by x) by GMRES, right-preconditioned by
- * the single-precision LU factor of an earlier tangent held in luf.
+ * the single-precision LU factor of an earlier tangent held in lu.
  * Returns 0, or 1 if NGM iterations did not reduce the residual by the
- * factor eta. */
-static int newton_gmres(newton_work *w, int n, int nn, int force, double ep,
-                        const double *fp, const double *gfp, double fpsum,
-                        double eta, double *b)
+ * factor lj->eta (b left as it was). */
+static int newton_gmres(newton_work *w, const newton_lj *lj, double *b)
 {
-    const int m = NGM;
-    double *v, *hh, *cs, *sn, *g, *y, *z, *t, beta, tol;
+    const int m = NGM, nn = lj->order;
+    double *v, *hess, *cs, *sn, *g, *y, *z, *t, beta, tol;
     int j, i, k, conv = 0;
-    size_t need = (size_t)(m + 1) * (size_t)(nn + 1) + (size_t)(m + 1) * (size_t)(m + 4)
-                  + 3 * (size_t)(nn + 1);
-    if ((int)need > w->gmcap) {
-        double *q = realloc(w->gm, need * sizeof(double));
-        if (!q) return 1;
-        w->gm = q;
-        w->gmcap = (int)need;
-    }
-    v = w->gm;
-    hh = v + (size_t)(m + 1) * (size_t)nn;
-    cs = hh + (size_t)(m + 1) * (size_t)m;
+    v = w->gmres;                           /* the Krylov basis, m+1 columns */
+    hess = v + (size_t)(m + 1) * (size_t)nn; /* the Hessenberg matrix, ld m+1 */
+    cs = hess + (size_t)(m + 1) * (size_t)m; /* its Givens rotations */
     sn = cs + m;
-    g = sn + m;
+    g = sn + m;                             /* the rotated residual */
     y = g + m + 1;
     z = y + m + 1;
     t = z + nn;
@@ -490,7 +669,7 @@ static int newton_gmres(newton_work *w, int n, int nn, int force, double ep,
     for (i = 0; i < nn; i++) beta += b[i] * b[i];
     beta = sqrt(beta);
     if (beta == 0) return 0;
-    tol = eta * beta;
+    tol = lj->eta * beta;
     for (i = 0; i < nn; i++) v[i] = b[i] / beta;
     memset(g, 0, (size_t)(m + 1) * sizeof(double));
     g[0] = beta;
@@ -498,28 +677,28 @@ static int newton_gmres(newton_work *w, int n, int nn, int force, double ep,
         double *vj = v + (size_t)j * (size_t)nn, *vn = v + (size_t)(j + 1) * (size_t)nn, hn;
         memcpy(z, vj, (size_t)nn * sizeof(double));
         newton_precond(w, nn, z);
-        newton_jv(w, n, force, ep, fp, gfp, fpsum, z, vn, t);
+        newton_jv(w, lj, z, vn, t);
         w->ngmit++;
         for (k = 0; k <= j; k++) {          /* modified Gram-Schmidt */
             const double *vk = v + (size_t)k * (size_t)nn;
             double hk = 0;
             for (i = 0; i < nn; i++) hk += vk[i] * vn[i];
             for (i = 0; i < nn; i++) vn[i] -= hk * vk[i];
-            hh[k + (long)j * (m + 1)] = hk;
+            hess[k + (long)j * (m + 1)] = hk;
         }
         hn = 0;
         for (i = 0; i < nn; i++) hn += vn[i] * vn[i];
         hn = sqrt(hn);
-        hh[j + 1 + (long)j * (m + 1)] = hn;
+        hess[j + 1 + (long)j * (m + 1)] = hn;
         if (hn > 0)
             for (i = 0; i < nn; i++) vn[i] /= hn;
         for (k = 0; k < j; k++) {           /* earlier Givens rotations */
-            double *a0 = hh + k + (long)j * (m + 1), *a1 = a0 + 1, t0 = *a0;
+            double *a0 = hess + k + (long)j * (m + 1), *a1 = a0 + 1, t0 = *a0;
             *a0 = cs[k] * t0 + sn[k] * *a1;
             *a1 = -sn[k] * t0 + cs[k] * *a1;
         }
         {
-            double *a0 = hh + j + (long)j * (m + 1), *a1 = a0 + 1;
+            double *a0 = hess + j + (long)j * (m + 1), *a1 = a0 + 1;
             double r = hypot(*a0, *a1);
             cs[j] = *a0 / r;
             sn[j] = *a1 / r;
@@ -534,8 +713,8 @@ static int newton_gmres(newton_work *w, int n, int nn, int force, double ep,
     if (!conv) return 1;
     for (k = j - 1; k >= 0; k--) {          /* y = H \ g */
         double sum = g[k];
-        for (i = k + 1; i < j; i++) sum -= hh[k + (long)i * (m + 1)] * y[i];
-        y[k] = sum / hh[k + (long)k * (m + 1)];
+        for (i = k + 1; i < j; i++) sum -= hess[k + (long)i * (m + 1)] * y[i];
+        y[k] = sum / hess[k + (long)k * (m + 1)];
     }
     memset(z, 0, (size_t)nn * sizeof(double));
     for (k = 0; k < j; k++)
@@ -546,291 +725,314 @@ static int newton_gmres(newton_work *w, int n, int nn, int force, double ep,
     return 0;
 }
 
+/* The single-precision LU of this tangent into w->lu.  0, or sgetrf's
+ * INFO > 0 with msg (no factor held then). */
+static int newton_surface_factor(newton_work *w, const newton_lj *lj, const sol_t *s, char *msg)
+{
+    const surf_t *sf = w->sf;
+    const int n = lj->n, nn = lj->order;
+    int i, k, info;
+    for (k = 0; k < n; k++) {
+        const double *ck = sf->col[w->idx[k]];
+        float *jk = w->lu + (long)k * nn;
+        for (i = 0; i < n; i++) jk[i] = (float)(-ck[w->idx[i]] * lj->dforce[k]);
+        jk[k] += (float)(lj->e + lj->prox);
+        if (lj->force_ctl) jk[n] = (float)-lj->dforce[k];
+    }
+    if (lj->force_ctl) {
+        for (i = 0; i < n; i++) w->lu[i + (long)n * nn] = (float)-lj->gdforce[i];
+        w->lu[n + (long)n * nn] = (float)-lj->dforce_sum;
+    }
+    w->lu_n = 0;
+    sgetrf_(&nn, &nn, w->lu, &nn, w->ipiv, &info);
+    if (info) {
+        snprintf(msg, NEWTON_MSG, "sgetrf: singular tangent at pivot %d "
+                 "(c/eps = %g, delta/eps = %g)", info, s->c, s->delta);
+        return info;
+    }
+    w->lu_n = nn;
+    w->lu_force = lj->force_ctl;
+    w->nlu++;
+    return 0;
+}
+
+/* rhs = J^-1 rhs for the tangent J: an earlier factor of the same shape
+ * preconditions GMRES (the tangent moves with the indenter) while it
+ * serves; else this tangent is factored.  0, or NEWTON_SINGULAR. */
+static int newton_surface_solve(newton_work *w, const newton_lj *lj, const sol_t *s, double *rhs,
+                            char *msg)
+{
+    if (w->lu_n == lj->order && w->lu_force == lj->force_ctl && w->lastit <= NREF &&
+        !newton_gmres(w, lj, rhs))
+        return 0;
+    if (newton_surface_factor(w, lj, s, msg)) return NEWTON_SINGULAR;
+    if (newton_gmres(w, lj, rhs)) {
+        snprintf(msg, NEWTON_MSG, "GMRES preconditioned by this very "
+                 "tangent's factor did not converge: ill-conditioned "
+                 "(c/eps = %g, delta/eps = %g)", s->c, s->delta);
+        return NEWTON_SINGULAR;
+    }
+    return 0;
+}
+
+/* y = G_window x on the window's block of G. */
+static void newton_surface_gwin(const newton_work *w, int n, const double *x, double *y)
+{
+    const surf_t *sf = w->sf;
+    const double *ga = sf->g + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
+    const double one = 1.0, zero = 0.0;
+    const int inc = 1;
+    char tr = 'N';
+    dgemv_(&tr, &n, &n, &one, ga, &sf->ns, x, &inc, &zero, y, &inc);
+}
+
+static int newton_surface_begin(newton_work *w, newton_lj *lj, char *msg)
+{
+    int info;
+    lj->order = lj->n + (lj->force_ctl ? 1 : 0);
+    w->i0 = lj->n > 0 ? w->idx[0] : 0;
+    if (newton_reserve_lu(w, lj->order > 0 ? lj->order : 1)) {
+        snprintf(msg, NEWTON_MSG, "out of memory for the tangent of %d nodes", lj->n);
+        return NEWTON_NOMEM;
+    }
+    if ((info = surf_need(w->sf, w->idx, lj->n, msg)))
+        return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
+    /* inexact solves (to ETA) apply G in GMRES in single precision:
+     * the product is accurate to about 1e-7, far inside ETA, at half
+     * the bytes; the residual, hence the answer, stays double */
+    w->g_single = lj->eta > lj->eta_tight;
+    return 0;
+}
+
+static int newton_surface_direction(newton_work *w, newton_lj *lj, const sol_t *s, int it,
+                                    char *msg)
+{
+    const model_t *m = w->m;
+    const double *h = lj->h, *u_entry = w->u_entry;
+    const int n = lj->n;
+    double fsum = 0, *rhs = lj->dir;
+    int i, k, rc;
+    lj->dforce_sum = 0;
+    for (k = 0; k < n; k++) {
+        int ik = w->idx[k];
+        double dp, p;
+        lj->gap[k] = newton_gap(w, s, ik, s->delta, s->uy[ik]);
+        p = lj_p(m->dgamma, lj->gap[k], m->cutoff, &dp);
+        lj->force[k] = -s->trib[ik] * p;
+        lj->dforce[k] = s->trib[ik] * dp;        /* df/du = df/ddelta */
+        fsum += s->trib[ik] * p;
+        lj->dforce_sum += lj->dforce[k];
+    }
+    /* residual e u + h - prox u_entry - G f on the window's block of G */
+    newton_surface_gwin(w, n, lj->force, lj->gforce);
+    if (lj->force_ctl)     /* G fp only borders the force row */
+        newton_surface_gwin(w, n, lj->dforce, lj->gdforce);
+    else
+        memset(lj->gdforce, 0, (size_t)n * sizeof(double));
+    for (i = 0; i < n; i++) {
+        int ii = w->idx[i];
+        rhs[i] = -((lj->e + lj->prox) * s->uy[ii] + (h ? h[ii] : 0.0) - lj->prox * u_entry[ii]
+                   - lj->gforce[i]);
+    }
+    if (lj->force_ctl) rhs[n] = -(fsum - lj->target);
+    lj->res = 0;
+    for (i = 0; i < lj->order; i++) lj->res = fmax(lj->res, fabs(rhs[i]));
+    for (i = 0; i < lj->order; i++)
+        if (!isfinite(rhs[i])) {
+            snprintf(msg, NEWTON_MSG, "residual not finite at iteration "
+                     "%d (c/eps = %g, delta/eps = %g)", it, s->c, s->delta);
+            return NEWTON_NAN;
+        }
+    if ((rc = newton_surface_solve(w, lj, s, rhs, msg))) return rc;
+    lj->ddelta = lj->force_ctl ? rhs[n] : 0.0;
+    return 0;
+}
+
+static void newton_surface_step(newton_work *w, const newton_lj *lj, sol_t *s, double a, double *du,
+                            double *umax)
+{
+    int k;
+    for (k = 0; k < lj->n; k++) {
+        int ik = w->idx[k];
+        s->uy[ik] += a * lj->dir[k];
+        *du = fmax(*du, fabs(a * lj->dir[k]));
+        *umax = fmax(*umax, fabs(s->uy[ik]));
+    }
+    if (lj->force_ctl) {
+        s->delta += a * lj->ddelta;
+        *du = fmax(*du, fabs(a * lj->ddelta));
+        *umax = fmax(*umax, fabs(s->delta));
+    }
+}
+
+/* uy on every node from the window's forces: e uy + h = G f + prox (u_entry - uy). */
+static void newton_surface_finish(newton_work *w, newton_lj *lj, sol_t *s)
+{
+    const model_t *m = w->m;
+    const double *h = lj->h;
+    const int n = lj->n, ns = s->ns, one = 1;
+    double *gf_all = lj->dgap;
+    int i, k;
+    char tr = 'N';
+    for (k = 0; k < n; k++) {
+        int ik = w->idx[k];
+        lj->force[k] = -s->trib[ik] * lj_p(m->dgamma, newton_gap(w, s, ik, s->delta, s->uy[ik]),
+                                           m->cutoff, NULL);
+    }
+    /* G(:, idx) f on every node (the window's columns are contiguous) */
+    if (n > 0) {
+        const double pone = 1.0, zero = 0.0;
+        dgemv_(&tr, &ns, &n, &pone, w->sf->col[w->i0], &ns, lj->force, &one, &zero, gf_all, &one);
+    } else
+        memset(gf_all, 0, (size_t)ns * sizeof(double));
+    for (i = 0; i < ns; i++)
+        s->uy[i] = (gf_all[i] - (h ? h[i] : 0.0) + lj->prox * w->u_entry[i]) / (lj->e + lj->prox);
+}
+
+/* Inexact solves can stall Newton on a stiff tangent (a glassy
+ * substrate, doc/theory.md sec. 8): the pass again from the solve's
+ * entry, its solves to min(ETA, EPSREL), before the step is cut. */
+static int newton_surface_retry(newton_work *w, newton_lj *lj, sol_t *s)
+{
+    if (!(lj->eta > lj->eta_tight)) return 0;
+    memcpy(s->uy, w->u_entry, (size_t)s->ns * sizeof(double));
+    s->delta = lj->delta_entry;
+    lj->eta = lj->eta_tight;
+    return 1;
+}
+
+static const lj_path newton_lj_on_surface = {
+    newton_surface_begin, newton_surface_direction, newton_surface_step, newton_surface_finish,
+    newton_surface_retry, 1
+};
+
 int newton_lj_surface(newton_work *w, double e, const double *h,
                       int force_ctl, double target, double prox, sol_t *s,
                       char *msg)
 {
-    model_t *m = w->m;
-    surf_t *sf = w->sf;
-    const newton_opts *o = &w->opt;
-    int ns = s->ns, n, nn, it, i, k, info, one = 1, pass;
-    double *uprev, *f, *fp, *gk, *rhs, *dgap, *gfv, *gfpv, eta, etat, delta0;
-    char tr = 'N';
-
+    newton_lj lj;
     if (!(e > 0)) return -2;
-    if (!sf) return -1;
-    /* inexact Newton (linear solves to ETA of the residual) under force
-     * control; under displacement control (approach runs, the crossing of
-     * folds) and in the proximal steps of a jump to the Newton tolerance:
-     * the state a jump lands in must not depend on the solver's path
-     * (check_paths.sh) */
-    etat = o->epsrel > 0 ? fmin(o->eta, o->epsrel) : o->eta;
-    eta = prox > 0 || !force_ctl ? etat : o->eta;
-    delta0 = s->delta;
-    if (!(uprev = malloc((size_t)ns * sizeof(double)))) return NEWTON_NOMEM;
-    memcpy(uprev, s->uy, (size_t)ns * sizeof(double));
-    f = w->vec;
-    fp = f + (ns + 1);
-    gk = fp + (ns + 1);
-    rhs = gk + (ns + 1);
-    dgap = rhs + (ns + 1);
-    gfv = dgap + (ns + 1);
-    gfpv = gfv + (ns + 1);
-    for (pass = 0; pass < 3; pass++) {
-        int conv = 0;
-        double ldu = 0, ltol = 0, lres = 0;    /* the last iteration's, for the message */
-        n = newton_select(w, s);
-        if (n == 0 && force_ctl) {
-            free(uprev);
-            snprintf(msg, NEWTON_MSG, "no surface node within the cutoff "
-                     "(c/eps = %g, delta/eps = %g)", s->c, s->delta);
-            return NEWTON_NOCONTACT;
-        }
-        nn = n + (force_ctl ? 1 : 0);
-        w->i0 = n > 0 ? w->idx[0] : 0;
-        if (newton_reserve_lu(w, nn > 0 ? nn : 1)) {
-            free(uprev);
-            snprintf(msg, NEWTON_MSG, "out of memory for the tangent of %d nodes", n);
-            return NEWTON_NOMEM;
-        }
-        if ((info = surf_need(sf, w->idx, n, msg))) {
-            free(uprev);
-            return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
-        }
-        /* inexact solves (to ETA) apply G in GMRES in single precision:
-         * the product is accurate to about 1e-7, far inside ETA, at half
-         * the bytes; the residual, hence the answer, stays double */
-        w->fmv = eta > etat;
-        for (it = 1; it <= o->maxit && n > 0; it++) {
-            double fsum = 0, fpsum = 0, a, du = 0, umax = 0;
-            for (k = 0; k < n; k++) {
-                int ik = w->idx[k];
-                double dp, p;
-                gk[k] = 1.0 + newton_profile(m, s, ik) - s->delta - s->uy[ik];
-                p = lj_p(m->dgamma, gk[k], m->cutoff, &dp);
-                f[k] = -s->trib[ik] * p;
-                fp[k] = s->trib[ik] * dp;        /* df/du = df/ddelta */
-                fsum += s->trib[ik] * p;
-                fpsum += fp[k];
-            }
-            /* residual e u + h - prox uprev - G f on the window's block of G */
-            {
-                const double *ga = sf->g + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
-                const double pone = 1.0, zero = 0.0;
-                dgemv_(&tr, &n, &n, &pone, ga, &sf->ns, f, &one, &zero, gfv, &one);
-                if (force_ctl)     /* G fp only borders the force row */
-                    dgemv_(&tr, &n, &n, &pone, ga, &sf->ns, fp, &one, &zero, gfpv, &one);
-                else
-                    memset(gfpv, 0, (size_t)n * sizeof(double));
-            }
-            for (i = 0; i < n; i++) {
-                int ii = w->idx[i];
-                rhs[i] = -((e + prox) * s->uy[ii] + (h ? h[ii] : 0.0) - prox * uprev[ii] - gfv[i]);
-            }
-            if (force_ctl) rhs[n] = -(fsum - target);
-            lres = 0;
-            for (i = 0; i < nn; i++) lres = fmax(lres, fabs(rhs[i]));
-            for (i = 0; i < nn; i++)
-                if (!isfinite(rhs[i])) {
-                    free(uprev);
-                    snprintf(msg, NEWTON_MSG, "residual not finite at iteration "
-                             "%d (c/eps = %g, delta/eps = %g)", it, s->c, s->delta);
-                    return NEWTON_NAN;
-                }
-            /* an earlier factor of the same shape preconditions GMRES (the
-             * tangent moves with the indenter); else factor this one */
-            if (!(w->lu_n == nn && w->lu_force == force_ctl &&
-                  w->lastit <= NREF &&
-                  !newton_gmres(w, n, nn, force_ctl, e + prox, fp, gfpv, fpsum, eta, rhs))) {
-                /* (a GMRES that gave up left rhs as it was) */
-                for (k = 0; k < n; k++) {
-                    const double *ck = sf->col[w->idx[k]];
-                    float *jk = w->luf + (long)k * nn;
-                    for (i = 0; i < n; i++) jk[i] = (float)(-ck[w->idx[i]] * fp[k]);
-                    jk[k] += (float)(e + prox);
-                    if (force_ctl) jk[n] = (float)-fp[k];
-                }
-                if (force_ctl) {
-                    for (i = 0; i < n; i++) w->luf[i + (long)n * nn] = (float)-gfpv[i];
-                    w->luf[n + (long)n * nn] = (float)-fpsum;
-                }
-                w->lu_n = 0;
-                sgetrf_(&nn, &nn, w->luf, &nn, w->ipiv, &info);
-                if (info) {
-                    free(uprev);
-                    snprintf(msg, NEWTON_MSG, "sgetrf: singular tangent at pivot %d "
-                             "(c/eps = %g, delta/eps = %g)", info, s->c, s->delta);
-                    return NEWTON_SINGULAR;
-                }
-                w->lu_n = nn;
-                w->lu_force = force_ctl;
-                w->nlu++;
-                if (newton_gmres(w, n, nn, force_ctl, e + prox, fp, gfpv, fpsum, eta, rhs)) {
-                    free(uprev);
-                    snprintf(msg, NEWTON_MSG, "GMRES preconditioned by this very "
-                             "tangent's factor did not converge: ill-conditioned "
-                             "(c/eps = %g, delta/eps = %g)", s->c, s->delta);
-                    return NEWTON_SINGULAR;
-                }
-            }
-            for (k = 0; k < n; k++) dgap[k] = -rhs[k] - (force_ctl ? rhs[n] : 0.0);
-            a = newton_limit(gk, dgap, n);
-            for (k = 0; k < n; k++) {
-                int ik = w->idx[k];
-                s->uy[ik] += a * rhs[k];
-                du = fmax(du, fabs(a * rhs[k]));
-                umax = fmax(umax, fabs(s->uy[ik]));
-            }
-            if (force_ctl) {
-                s->delta += a * rhs[n];
-                du = fmax(du, fabs(a * rhs[n]));
-                umax = fmax(umax, fabs(s->delta));
-            }
-            s->iters = it;
-            ldu = du;
-            ltol = o->epsabs + o->epsrel * umax;
-            if (a == 1.0 && du <= ltol) { conv = 1; break; }
-        }
-        if (n > 0 && !conv && eta > etat) {
-            /* inexact solves can stall Newton on a stiff tangent (glassy
-             * substrate, fig6b at V_hat = 1000): the pass again from its
-             * start, solves to min(ETA, EPSREL), before the step is cut */
-            memcpy(s->uy, uprev, (size_t)ns * sizeof(double));
-            s->delta = delta0;
-            eta = etat;
-            pass--;
-            continue;
-        }
-        if (n > 0 && !conv) {
-            free(uprev);
-            snprintf(msg, NEWTON_MSG, "Newton did not converge in %d iterations "
-                     "(last |du|/eps = %.3g against %.3g, residual max|r| = %.3g; "
-                     "c/eps = %g, delta/eps = %g)", o->maxit, ldu, ltol, lres, s->c, s->delta);
-            return NEWTON_MAXIT;
-        }
-        /* uy on every node from the forces, then is the set still right? */
-        for (k = 0; k < n; k++) {
-            int ik = w->idx[k];
-            f[k] = -s->trib[ik] * lj_p(m->dgamma, 1.0 + newton_profile(m, s, ik) -
-                                       s->delta - s->uy[ik], m->cutoff, NULL);
-        }
-        /* G(:, idx) f on every node (the window's columns are contiguous) */
-        if (n > 0) {
-            const double pone = 1.0, zero = 0.0;
-            dgemv_(&tr, &ns, &n, &pone, sf->col[w->i0], &ns, f, &one, &zero, dgap, &one);
-        } else
-            memset(dgap, 0, (size_t)ns * sizeof(double));
-        for (i = 0; i < ns; i++)
-            s->uy[i] = (dgap[i] - (h ? h[i] : 0.0) + prox * uprev[i]) / (e + prox);
-        /* the forces stay those of the solved set: the history needs them */
-        newton_lj_state(w, s, n);
-        if (!newton_grown(w, s, n)) break;
+    if (!w->sf) return -1;
+    newton_lj_init(w, &lj, e, h, force_ctl, target, prox, s);
+    memcpy(w->u_entry, s->uy, (size_t)s->ns * sizeof(double));
+    return newton_lj_solve(w, &newton_lj_on_surface, &lj, s, msg);
+}
+
+/* ---------------------------------------------------------------------- */
+/* LJ, FULL path: banded tangent e K1 - diag(df/du) on every dof          */
+
+/* The direction from the banded LU: the residual's correction x_res and,
+ * under force control, the correction per unit of delta x_delta, so that
+ * du = x_res + ddelta x_delta with ddelta from the force equation. */
+static int newton_full_direction(newton_work *w, newton_lj *lj, const sol_t *s, int it, char *msg)
+{
+    const model_t *m = w->m;
+    const mesh_t *me = m->mesh;
+    const double *h = lj->h;
+    const int nd = me->ndof, n = lj->n;
+    double *x_res = w->rhs2, *x_delta = w->rhs2 + nd;
+    double fsum = 0, fpsum = 0;
+    int i, k, info;
+    /* residual r = K1 ((e+prox) u + h - prox u_entry) - f */
+    for (i = 0; i < nd; i++)
+        w->eu_h[i] = (lj->e + lj->prox) * s->u[i] + (h ? h[i] : 0.0) - lj->prox * w->u_entry[i];
+    band_mv(m->k1, 1.0, w->eu_h, 0.0, x_res);
+    memset(w->tdiag, 0, (size_t)nd * sizeof(double));
+    memset(x_delta, 0, (size_t)nd * sizeof(double));
+    for (k = 0; k < n; k++) {
+        int ik = w->idx[k], dof = mesh_sdof(me, me->if0 + ik, 1);
+        double dp, p;
+        lj->gap[k] = newton_gap(w, s, ik, s->delta, s->u[dof]);
+        p = lj_p(m->dgamma, lj->gap[k], m->cutoff, &dp);
+        x_res[dof] += s->trib[ik] * p;               /* r = K1(..) - f, f = -trib p */
+        w->tdiag[dof] = -s->trib[ik] * dp;           /* -df/du */
+        x_delta[dof] = s->trib[ik] * dp;             /* -dr/ddelta = df/ddelta */
+        fsum += s->trib[ik] * p;
+        fpsum += s->trib[ik] * dp;
     }
-    free(uprev);
+    lj->res = lj->force_ctl ? fabs(lj->target - fsum) : 0;
+    for (i = 0; i < nd; i++) {
+        x_res[i] = -x_res[i];
+        lj->res = fmax(lj->res, fabs(x_res[i]));
+        if (!isfinite(x_res[i])) {
+            snprintf(msg, NEWTON_MSG, "residual not finite at iteration "
+                     "%d (c/eps = %g, delta/eps = %g)", it, s->c, s->delta);
+            return NEWTON_NAN;
+        }
+    }
+    band_sym_to_gen(w->kg, m->k1, lj->e + lj->prox, w->tdiag);
+    /* fixed dofs: K1 holds 1 on their diagonal; keep them at zero */
+    info = band_factor(w->kg);
+    if (info) {
+        snprintf(msg, NEWTON_MSG, "dgbtrf: singular tangent at dof %d "
+                 "(c/eps = %g, delta/eps = %g)", info - 1, s->c, s->delta);
+        return NEWTON_SINGULAR;
+    }
+    band_solve(w->kg, w->rhs2, lj->force_ctl ? 2 : 1);
+    lj->ddelta = 0;
+    if (lj->force_ctl) {
+        /* F(u+du, delta+dd) = target, dF/du_k = -fp_k, dF/dd = -sum fp;
+         * du = x_res + dd x_delta: -sum fp (x_res + dd x_delta) - fpsum dd
+         * = target - F */
+        double sx_res = 0, sx_delta = 0;
+        for (k = 0; k < n; k++) {
+            int dof = mesh_sdof(me, me->if0 + w->idx[k], 1);
+            double fpk = -w->tdiag[dof];
+            sx_res += fpk * x_res[dof];
+            sx_delta += fpk * x_delta[dof];
+        }
+        lj->ddelta = (-(lj->target - fsum) - sx_res) / (sx_delta + fpsum);
+    }
+    for (k = 0; k < n; k++) {
+        int dof = mesh_sdof(me, me->if0 + w->idx[k], 1);
+        lj->dir[k] = x_res[dof] + lj->ddelta * x_delta[dof];
+    }
     return 0;
 }
+
+/* The step on every dof and on delta (which counts in umax here even
+ * under displacement control, where its change is 0). */
+static void newton_full_step(newton_work *w, const newton_lj *lj, sol_t *s, double a, double *du,
+                         double *umax)
+{
+    const int nd = w->ndof;
+    const double *x_res = w->rhs2, *x_delta = w->rhs2 + nd;
+    int i;
+    for (i = 0; i < nd; i++) {
+        double st = a * (x_res[i] + lj->ddelta * x_delta[i]);
+        s->u[i] += st;
+        *du = fmax(*du, fabs(st));
+        *umax = fmax(*umax, fabs(s->u[i]));
+    }
+    s->delta += a * lj->ddelta;
+    *du = fmax(*du, fabs(a * lj->ddelta));
+    *umax = fmax(*umax, fabs(s->delta));
+}
+
+/* uy: the surface y-dofs of the field. */
+static void newton_full_finish(newton_work *w, newton_lj *lj, sol_t *s)
+{
+    const mesh_t *me = w->m->mesh;
+    int i;
+    (void)lj;
+    for (i = 0; i < s->ns; i++) s->uy[i] = s->u[mesh_sdof(me, me->if0 + i, 1)];
+}
+
+static const lj_path newton_lj_on_full = {
+    NULL, newton_full_direction, newton_full_step, newton_full_finish, NULL, 0
+};
 
 int newton_lj_full(newton_work *w, double e, const double *h, int force_ctl,
                    double target, double prox, sol_t *s, char *msg)
 {
-    model_t *m = w->m;
-    const mesh_t *me = m->mesh;
-    const newton_opts *o = &w->opt;
-    int nd = me->ndof, it, i, k, n, info, pass;
-    double *x1 = w->u2, *x2 = w->u2 + nd, *uprev = w->r2 + nd;
-
+    newton_lj lj;
     if (!(e > 0)) return -2;
     if (!s->u) return -7;
-    if (!w->kg && !(w->kg = band_alloc(nd, me->kd, 1))) return NEWTON_NOMEM;
-    memcpy(uprev, s->u, (size_t)nd * sizeof(double));
-    for (pass = 0; pass < 3; pass++) {
-        int conv = 0;
-        double ldu = 0, ltol = 0, lres = 0;    /* the last iteration's, for the message */
-        n = newton_select(w, s);
-        if (n == 0 && force_ctl) {
-            snprintf(msg, NEWTON_MSG, "no surface node within the cutoff "
-                     "(c/eps = %g, delta/eps = %g)", s->c, s->delta);
-            return NEWTON_NOCONTACT;
-        }
-        for (it = 1; it <= o->maxit; it++) {
-            double fsum = 0, fpsum = 0, a = 1.0, du = 0, umax = 0, ddelta = 0;
-            double sx1 = 0, sx2 = 0;
-            /* residual r = K1 ((e+prox) u + h - prox uprev) - f */
-            for (i = 0; i < nd; i++)
-                w->hx[i] = (e + prox) * s->u[i] + (h ? h[i] : 0.0) - prox * uprev[i];
-            band_mv(m->k1, 1.0, w->hx, 0.0, x1);
-            memset(w->dg, 0, (size_t)nd * sizeof(double));
-            memset(x2, 0, (size_t)nd * sizeof(double));
-            for (k = 0; k < n; k++) {
-                int ik = w->idx[k], dof = mesh_sdof(me, me->if0 + ik, 1);
-                double dp, g = 1.0 + newton_profile(m, s, ik) - s->delta - s->u[dof];
-                double p = lj_p(m->dgamma, g, m->cutoff, &dp);
-                x1[dof] += s->trib[ik] * p;                 /* r = K1(..) - f, f = -trib p */
-                w->dg[dof] = -s->trib[ik] * dp;              /* -df/du */
-                x2[dof] = s->trib[ik] * dp;                  /* -dr/ddelta = df/ddelta */
-                fsum += s->trib[ik] * p;
-                fpsum += s->trib[ik] * dp;
-            }
-            lres = force_ctl ? fabs(target - fsum) : 0;
-            for (i = 0; i < nd; i++) {
-                x1[i] = -x1[i];
-                lres = fmax(lres, fabs(x1[i]));
-                if (!isfinite(x1[i])) {
-                    snprintf(msg, NEWTON_MSG, "residual not finite at iteration "
-                             "%d (c/eps = %g, delta/eps = %g)", it, s->c, s->delta);
-                    return NEWTON_NAN;
-                }
-            }
-            band_sym_to_gen(w->kg, m->k1, e + prox, w->dg);
-            /* fixed dofs: K1 holds 1 on their diagonal; keep them at zero */
-            info = band_factor(w->kg);
-            if (info) {
-                snprintf(msg, NEWTON_MSG, "dgbtrf: singular tangent at dof %d "
-                         "(c/eps = %g, delta/eps = %g)", info - 1, s->c, s->delta);
-                return NEWTON_SINGULAR;
-            }
-            band_solve(w->kg, w->u2, force_ctl ? 2 : 1);
-            if (force_ctl) {
-                /* F(u+du, delta+dd) = target, dF/du_k = -fp_k, dF/dd = -sum fp */
-                for (k = 0; k < n; k++) {
-                    int dof = mesh_sdof(me, me->if0 + w->idx[k], 1);
-                    double fpk = -w->dg[dof];
-                    sx1 += fpk * x1[dof];
-                    sx2 += fpk * x2[dof];
-                }
-                /* du = x1 + dd x2;  -sum fp (x1 + dd x2) - fpsum dd = target - F */
-                ddelta = (-(target - fsum) - sx1) / (sx2 + fpsum);
-            }
-            for (k = 0; k < n; k++) {
-                int dof = mesh_sdof(me, me->if0 + w->idx[k], 1);
-                double g = 1.0 + newton_profile(m, s, w->idx[k]) - s->delta - s->u[dof];
-                double dgk = -(x1[dof] + ddelta * x2[dof]) - ddelta;
-                if (dgk < 0 && g + dgk < 0.5 * g) a = fmin(a, 0.5 * g / -dgk);
-            }
-            for (i = 0; i < nd; i++) {
-                double st = a * (x1[i] + ddelta * x2[i]);
-                s->u[i] += st;
-                du = fmax(du, fabs(st));
-                umax = fmax(umax, fabs(s->u[i]));
-            }
-            s->delta += a * ddelta;
-            du = fmax(du, fabs(a * ddelta));
-            umax = fmax(umax, fabs(s->delta));
-            s->iters = it;
-            ldu = du;
-            ltol = o->epsabs + o->epsrel * umax;
-            if (a == 1.0 && du <= ltol) { conv = 1; break; }
-        }
-        if (!conv) {
-            snprintf(msg, NEWTON_MSG, "Newton did not converge in %d iterations "
-                     "(last |du|/eps = %.3g against %.3g, residual max|r| = %.3g; "
-                     "c/eps = %g, delta/eps = %g)", o->maxit, ldu, ltol, lres, s->c, s->delta);
-            return NEWTON_MAXIT;
-        }
-        for (i = 0; i < s->ns; i++) s->uy[i] = s->u[mesh_sdof(me, me->if0 + i, 1)];
-        /* the forces stay those of the solved set: the history needs them */
-        newton_lj_state(w, s, n);
-        if (!newton_grown(w, s, n)) break;
+    if (!w->kg && !(w->kg = band_alloc(w->ndof, w->m->mesh->kd, 1))) {
+        snprintf(msg, NEWTON_MSG, "out of memory for the tangent (%d unknowns)", w->ndof);
+        return NEWTON_NOMEM;
     }
-    return 0;
+    newton_lj_init(w, &lj, e, h, force_ctl, target, prox, s);
+    memcpy(w->u_entry, s->u, (size_t)w->ndof * sizeof(double));
+    return newton_lj_solve(w, &newton_lj_on_full, &lj, s, msg);
 }

@@ -9,11 +9,23 @@
  * under displacement control (s->delta given) or force control
  * (sum trib p = target, delta the extra unknown bordering the system).
  * The SURFACE solvers work on uy alone, e uy + h_s = G f_s (surf.h); the
- * FULL solvers on the whole banded system; both solve the same equations.
+ * FULL solvers on the whole banded system; both solve the same equations,
+ * and path.h puts each pair behind one table.
  *
- * Return codes, LAPACK-like: 0 converged; < 0 argument -i is wrong;
- * > 0 a numerical event (enum newton_fail): a reason to cut the step, with
- * msg (NEWTON_MSG chars) saying what and where.
+ * Options: a newton_opts filled once by the caller (path.h reads it from
+ * the SOLVER card) and copied at newton_alloc: the solvers never see the
+ * deck.
+ *
+ * Return codes, LAPACK's three classes: 0 converged; < 0 argument -i is
+ * wrong, nothing done; > 0 an event (enum newton_status) that the driver
+ * answers, by cutting the step or by stopping (NEWTON_INTERRUPTED).
+ *
+ * Errors, one convention for newton, surf and model_factor: they print
+ * nothing.  Every return > 0 writes what happened and where (c/eps,
+ * delta/eps, the pivot, the iteration) into the caller's msg of NEWTON_MSG
+ * chars, NUL-terminated; the caller decides where it goes.  A solver that
+ * returns > 0 leaves s at its last iterate, not an equilibrium: the
+ * driver goes back to its own copy.
  */
 #ifndef RECIP_NEWTON_H
 #define RECIP_NEWTON_H
@@ -24,23 +36,28 @@
 
 #define NEWTON_MSG MODEL_MSG     /* one size: a message of surf or model_factor passes through */
 
-enum newton_fail {
+enum newton_status {
     NEWTON_MAXIT = 1,     /* no convergence within MAXIT iterations */
-    NEWTON_SINGULAR = 2,  /* the tangent could not be factored */
+    NEWTON_SINGULAR = 2,  /* the tangent (or K1) could not be factored */
     NEWTON_NOCONTACT = 3, /* force control lost every contact node */
-    NEWTON_NOMEM = 4,
-    NEWTON_NAN = 5        /* a NaN or Inf arose */
+    NEWTON_NOMEM = 4,     /* out of memory */
+    NEWTON_NAN = 5,       /* a NaN or Inf arose */
+    NEWTON_INTERRUPTED = 6 /* opts.stop said so, before an iteration */
 };
 
-/* How the solvers iterate: filled once by the caller (path.h reads them
- * from the SOLVER card) and copied into the workspace; the solvers never
- * see the deck. */
+/* How the solvers iterate: filled once by the caller and copied into the
+ * workspace. */
 typedef struct {
     int maxit;          /* Newton (active-set) iterations per solve, >= 1 */
     double epsabs;      /* converged: a full step with max |du| <= */
     double epsrel;      /*   epsabs + epsrel max |u| (eps) */
     double eta;         /* SURFACE LJ: each linear solve to eta times the
                            Newton residual (inexact Newton), 0 < eta < 1 */
+    double step_gap;    /* step limit: a Newton step keeps every gap above
+                           this fraction of its value (0 < step_gap < 1) */
+    int (*stop)(void *arg); /* polled before every iteration: nonzero
+                               returns NEWTON_INTERRUPTED (NULL: never) */
+    void *stop_arg;
 } newton_opts;
 
 typedef struct newton_work newton_work;
@@ -66,7 +83,10 @@ void newton_stats(const newton_work *w, long *nlu, long *ngm, long *ngmit);
  * FULL: the active nodes held at the profile as Dirichlet rows of a
  * dpbtrf-factored copy of e K1; SURFACE: dense Cholesky of G on the
  * active nodes.  s->p > 0 marks the initial active set on entry.
- * h: history, [ndof] for FULL, [ns] for SURFACE, or NULL. */
+ * h: history, [ndof] for FULL, [ns] for SURFACE, or NULL.
+ * [in]     w, e > 0 (-2), h, force_ctl, target (force control: F_n)
+ * [in,out] s: the state (FULL: s->u needed, -6); on 0 the equilibrium
+ * [out]    msg on > 0.  SURFACE without a surface cache: -1. */
 int newton_unilateral_full(newton_work *w, double e, const double *h,
                            int force_ctl, double target, sol_t *s, char *msg);
 int newton_unilateral_surface(newton_work *w, double e, const double *h,
@@ -76,9 +96,13 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
 /* Lennard-Jones adhesive contact, Newton from the state in s, the gap
  * kept positive by limiting the step; the nodes whose gap is below the
  * cutoff take part.  FULL: banded LU (dgbtrf) of e K1 - diag(df/du);
- * SURFACE: dense LU of e I - G diag(df/du) on the interacting nodes.
+ * SURFACE: LU of e I - G diag(df/du) on the interacting nodes,
+ * preconditioning GMRES (doc/theory.md sec. 8).
  * prox >= 0 adds prox*(u - s->uy at entry) to the equations: a proximal
- * step that stays stable through a jump (0 for a plain solve). */
+ * step that stays stable through a jump (0 for a plain solve).
+ * [in]     w, e > 0 (-2), h, force_ctl, target, prox
+ * [in,out] s (FULL: s->u needed, -7); on 0 the equilibrium
+ * [out]    msg on > 0.  SURFACE without a surface cache: -1. */
 int newton_lj_full(newton_work *w, double e, const double *h, int force_ctl,
                    double target, double prox, sol_t *s, char *msg);
 int newton_lj_surface(newton_work *w, double e, const double *h,
