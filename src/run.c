@@ -49,6 +49,15 @@ typedef struct {
  * the step under way. */
 static volatile sig_atomic_t run_stop_flag = 0;
 
+/* The solvers' stop test (newton_opts.stop): a signal stops a solve under
+ * way (NEWTON_INTERRUPTED), but not once sliding has begun, where the step
+ * in hand is finished and checkpointed. */
+static int run_stopped(void *arg)
+{
+    const run_ctx *r = arg;
+    return run_stop_flag && !r->slide;
+}
+
 static void run_history_start(run_ctx *r);
 static int run_step(run_ctx *r, double c1, double d1, double dt, int force_ctl,
                     double target, int depth, char *msg);
@@ -76,6 +85,8 @@ static int run_ctx_init(run_ctx *r, const deck_t *d, int quiet)
     r->quiet = quiet;
     r->path = path_from_deck(d);
     path_opts_from_deck(d, &opt);
+    opt.stop = run_stopped;
+    opt.stop_arg = r;
     r->m = model_alloc(d, quiet ? NULL : stderr, stderr);
     if (!r->m) return -1;
     r->e = r->m->e0;
@@ -134,17 +145,17 @@ static int run_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
     *jumped = 0;
     sol_copy(r->dbak, r->s, nd);
     r->s->delta = delta;
-    if (!run_solve(r, 0, 0.0, 0.0, msg)) return 0;
-    if (!r->m->adhesion) return 1;
+    rc = run_solve(r, 0, 0.0, 0.0, msg);
+    if (!rc || rc == NEWTON_INTERRUPTED || !r->m->adhesion) return rc;
     snprintf(why, sizeof why, "%s", msg);     /* why the plain Newton failed */
     sol_copy(r->s, r->dbak, nd);
     r->s->delta = delta;
     *jumped = 1;
     for (k = 0; k < 400; k++) {
-        /* a jump can take hundreds of proximal steps: SIGTERM stops it */
-        if (run_stop_flag && !r->slide) { snprintf(msg, NEWTON_MSG, "interrupted"); return NEWTON_MAXIT; }
         sol_copy(r->dbak, r->s, nd);
         rc = run_solve(r, 0, 0.0, c, msg);
+        /* a jump can take hundreds of proximal steps: SIGTERM stops it */
+        if (rc == NEWTON_INTERRUPTED) return rc;
         if (rc) {
             sol_copy(r->s, r->dbak, nd);
             c *= 8;
@@ -158,7 +169,8 @@ static int run_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
         step = run_maxdiff(r->s->uy, r->dbak->uy, r->s->ns);
         if (step < 1e-3) {
             sol_copy(r->dbak, r->s, nd);
-            if (!run_solve(r, 0, 0.0, 0.0, msg)) return 0;
+            rc = run_solve(r, 0, 0.0, 0.0, msg);
+            if (!rc || rc == NEWTON_INTERRUPTED) return rc;
             sol_copy(r->s, r->dbak, nd);
         }
         c = fmax(0.5 * c, 1e-3 * r->e);
@@ -185,10 +197,13 @@ static int run_force_ramp(run_ctx *r, double target, char *msg)
     int cuts = 0, rc = 0;
     while (fabs(target - fgood) > 0) {
         double fnew;
-        if (run_stop_flag) { snprintf(msg, NEWTON_MSG, "interrupted"); return NEWTON_MAXIT; }
         fnew = fabs(target - fgood) <= fabs(df) ? target : fgood + df;
         sol_copy(r->bak, r->s, nd);
         rc = run_solve(r, 1, fnew, 0.0, msg);
+        if (rc == NEWTON_INTERRUPTED) {
+            sol_copy(r->s, r->bak, nd);
+            return rc;
+        }
         if (!rc && r->m->adhesion && fabs(df) > 1e-9 * fabs(target - f) &&
             fabs(sol_contact_length(r->s, 1) - sol_contact_length(r->bak, 1)) > RUN_RAMP_DL * h) {
             sol_copy(r->s, r->bak, nd);      /* too far at once: half of it */
@@ -347,7 +362,6 @@ static int run_engage(run_ctx *r, double flow, char *msg)
     int jumped, rc, k, prev = 0;
     r->s->delta = delta;
     for (k = 0; k < 100000; k++) {
-        if (run_stop_flag) { snprintf(msg, NEWTON_MSG, "interrupted"); return NEWTON_MAXIT; }
         rc = run_disp_step(r, delta, &jumped, msg);
         if (rc) return rc;
         if (sol_contact_length(r->s, r->m->adhesion) > 0 && r->s->fn >= flow &&
@@ -381,7 +395,7 @@ static int run_static(run_ctx *r, const char *dir)
         rc = run_engage(r, -1e300, msg);
         if (!rc) rc = run_force_ramp(r, target, msg);
     }
-    if (rc && run_stop_flag) {
+    if (rc == NEWTON_INTERRUPTED) {
         fprintf(stderr, "%s: interrupted; a LOAD run is short: run it again\n", d->path);
         return RUN_INTERRUPTED;
     }
@@ -452,7 +466,7 @@ static int run_approach(run_ctx *r, const char *dir)
             rc = run_disp_step(r, delta, &jumped, msg);
             if (!rc && k == 0) run_history_start(r);
         }
-        if (rc && run_stop_flag) {
+        if (rc == NEWTON_INTERRUPTED) {
             out_abort(&o);
             fprintf(stderr, "%s: interrupted at step %d; an APPROACH run is short: "
                             "run it again\n", d->path, k);
@@ -605,7 +619,7 @@ static int run_step(run_ctx *r, double c1, double d1, double dt, int force_ctl,
     if (force_ctl) rc = run_solve(r, 1, target, 0.0, msg);
     else rc = run_disp_step(r, d1, &jumped, msg);
     r->jumped |= jumped;
-    if (rc && r->havep) {          /* the predictor may have overshot */
+    if (rc && rc != NEWTON_INTERRUPTED && r->havep) {  /* the predictor may have overshot */
         sol_copy(s, r->bak, nd);
         s->c = c1;
         rc = force_ctl ? run_solve(r, 1, target, 0.0, msg) : run_disp_step(r, d1, &jumped, msg);
@@ -613,7 +627,7 @@ static int run_step(run_ctx *r, double c1, double d1, double dt, int force_ctl,
     r->havep = 0;
     if (rc) {
         sol_copy(s, r->bak, nd);
-        if (depth >= r->d->ncut || (run_stop_flag && !r->slide)) return rc;
+        if (depth >= r->d->ncut || rc == NEWTON_INTERRUPTED) return rc;
         r->cuts++;
         rc = run_step(r, 0.5 * (c0 + c1), 0.5 * (d0 + d1), 0.5 * dt, force_ctl,
                       target, depth + 1, msg);
@@ -1084,7 +1098,7 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
                 rc = run_disp_step(r, dl, &jumped, msg);
             }
         }
-        if (rc && run_stop_flag) {
+        if (rc == NEWTON_INTERRUPTED) {
             /* nothing to keep yet: the run starts again from the beginning */
             fprintf(stderr, "%s: interrupted while loading the start of the track; "
                             "nothing to restart from: run it again\n", d->path);
