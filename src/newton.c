@@ -626,26 +626,26 @@ static void newton_jv(const newton_work *w, const newton_lj *lj, const double *v
     const int n = lj->n, force = lj->force_ctl;
     const double ep = lj->e + lj->prox;
     int i, k;
-    double vb = force ? v[n] : 0.0, row = 0;
-    const double *a = sf->g + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
+    double v_delta = force ? v[n] : 0.0, force_row = 0;
+    const double *g_win = sf->g + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
     const double mone = -1.0, pone = 1.0;
     const int inc = 1;
     char tr = 'N';
-    for (i = 0; i < n; i++) out[i] = ep * v[i] - lj->gdforce[i] * vb;
+    for (i = 0; i < n; i++) out[i] = ep * v[i] - lj->gdforce[i] * v_delta;
     for (k = 0; k < n; k++) {              /* out -= G_SS (fp .* v) */
         t[k] = lj->dforce[k] * v[k];
-        row -= t[k];
+        force_row -= t[k];
     }
     if (w->g_single) {            /* half the bytes (see newton_surface_begin) */
         const float fone = 1.0f, fzero = 0.0f;
-        const float *af = sf->gf + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
-        float *tf = w->gv_single, *of = w->gv_single + n;
-        for (k = 0; k < n; k++) tf[k] = (float)t[k];
-        sgemv_(&tr, &n, &n, &fone, af, &sf->ns, tf, &inc, &fzero, of, &inc);
-        for (i = 0; i < n; i++) out[i] -= (double)of[i];
+        const float *gf_win = sf->gf + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
+        float *t_single = w->gv_single, *out_single = w->gv_single + n;
+        for (k = 0; k < n; k++) t_single[k] = (float)t[k];
+        sgemv_(&tr, &n, &n, &fone, gf_win, &sf->ns, t_single, &inc, &fzero, out_single, &inc);
+        for (i = 0; i < n; i++) out[i] -= (double)out_single[i];
     } else
-        dgemv_(&tr, &n, &n, &mone, a, &sf->ns, t, &inc, &pone, out, &inc);
-    if (force) out[n] = row - lj->dforce_sum * vb;
+        dgemv_(&tr, &n, &n, &mone, g_win, &sf->ns, t, &inc, &pone, out, &inc);
+    if (force) out[n] = force_row - lj->dforce_sum * v_delta;
 }
 
 /* Solve J x = b (b overwritten by x) by GMRES, right-preconditioned by

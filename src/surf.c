@@ -130,17 +130,20 @@ static int surf_prop(surf_t *s, char *msg)
     const mesh_t *me = s->m->mesh;
     const band_t *u = s->m->k1f;
     const int m = 2 * me->nny, nb = me->nnx, ns = s->ns, i0 = me->if0;
-    const int sl = mesh_sdof(me, i0, 1) - i0 * m, mp = m + 1;
+    const int ydof = mesh_sdof(me, i0, 1) - i0 * m, mp = m + 1;
     const double one = 1.0, zero = 0.0, mone = -1.0;
     const size_t mm = (size_t)m * (size_t)m, M = (size_t)m, NS = (size_t)ns;
     double *uii = malloc(mm * sizeof(double)), *t = malloc(mm * 2 * sizeof(double));
-    double *z = malloc(mm * sizeof(double)), *x = malloc(mm * sizeof(double));
-    double *dv = malloc(mm * sizeof(double));
-    double *zc = malloc((size_t)ns * M * sizeof(double));
+    double *z = malloc(mm * sizeof(double)), *tz = malloc(mm * sizeof(double));
+    double *zii = malloc(mm * sizeof(double));
+    double *zcol = malloc((size_t)ns * M * sizeof(double));
     double *v = malloc((size_t)ns * (size_t)mp * sizeof(double));
     double *w = malloc((size_t)ns * (size_t)mp * sizeof(double));
     int I, b, k, c, info = 0, one_i = 1;
-    if (!uii || !t || !z || !x || !dv || !zc || !v || !w) {
+    /* uii = U_II, t = T_I (then [T_b z_b]), z = Z_I+1,I+1, zii = Z_II being
+     * made, tz = T_I Z_I+1,I+1, zcol = the z_j of the fine zone's blocks,
+     * ydof = the surface y dof's place in a block */
+    if (!uii || !t || !z || !tz || !zii || !zcol || !v || !w) {
         snprintf(msg, MODEL_MSG, "out of memory for the propagation of G (%d dofs a block)", m);
         info = -1;
         goto done;
@@ -148,21 +151,21 @@ static int surf_prop(surf_t *s, char *msg)
     /* down: Z_II from the last block to the fine zone's first */
     for (I = nb - 1; I >= i0 && !info; I--) {
         band_ublock(u, I * m, m, I * m, m, uii);
-        memcpy(dv, uii, mm * sizeof(double));
-        dpotri_("U", &m, dv, &m, &info);
+        memcpy(zii, uii, mm * sizeof(double));
+        dpotri_("U", &m, zii, &m, &info);
         for (c = 0; c < m; c++)
-            for (k = c + 1; k < m; k++) dv[(size_t)k + (size_t)c * M] = dv[(size_t)c + (size_t)k * M];
+            for (k = c + 1; k < m; k++) zii[(size_t)k + (size_t)c * M] = zii[(size_t)c + (size_t)k * M];
         if (I < nb - 1) {
             double *sw;
             band_ublock(u, I * m, m, (I + 1) * m, m, t);
             dtrsm_("L", "U", "N", "N", &m, &m, &mone, uii, &m, t, &m);
-            dgemm_("N", "N", &m, &m, &m, &one, t, &m, z, &m, &zero, x, &m);
-            dgemm_("N", "T", &m, &m, &m, &one, x, &m, t, &m, &one, dv, &m);
-            sw = z; z = dv; dv = sw;
+            dgemm_("N", "N", &m, &m, &m, &one, t, &m, z, &m, &zero, tz, &m);
+            dgemm_("N", "T", &m, &m, &m, &one, tz, &m, t, &m, &one, zii, &m);
+            sw = z; z = zii; zii = sw;
         } else {
-            memcpy(z, dv, mm * sizeof(double));
+            memcpy(z, zii, mm * sizeof(double));
         }
-        if (I - i0 < ns) memcpy(zc + (size_t)(I - i0) * M, z + (size_t)sl * M, M * sizeof(double));
+        if (I - i0 < ns) memcpy(zcol + (size_t)(I - i0) * M, z + (size_t)ydof * M, M * sizeof(double));
     }
     if (info) {
         snprintf(msg, MODEL_MSG, "dpotri: the diagonal block of K1's factor at node "
@@ -173,19 +176,19 @@ static int surf_prop(surf_t *s, char *msg)
     for (b = 0; b < ns; b++) {
         const int rows = b + 1, J = i0 + b;
         double *g = s->col[b], *sw;
-        for (c = 0; c < m; c++) v[(size_t)b + (size_t)c * NS] = c == sl ? 1.0 : 0.0;
+        for (c = 0; c < m; c++) v[(size_t)b + (size_t)c * NS] = c == ydof ? 1.0 : 0.0;
         if (b < ns - 1 && J < nb - 1) {
             /* T_J again, as on the way down: m^3 flops, against ns m^2 a
              * block for the dgemm, rather than ns m^2 doubles to keep them */
             band_ublock(u, J * m, m, J * m, m, uii);
             band_ublock(u, J * m, m, (J + 1) * m, m, t);
             dtrsm_("L", "U", "N", "N", &m, &m, &mone, uii, &m, t, &m);
-            memcpy(t + mm, zc + (size_t)b * M, M * sizeof(double));
+            memcpy(t + mm, zcol + (size_t)b * M, M * sizeof(double));
             dgemm_("N", "N", &rows, &mp, &m, &one, v, &ns, t, &m, &zero, w, &ns);
             memcpy(g, w + M * NS, (size_t)rows * sizeof(double));
             sw = v; v = w; w = sw;
         } else {
-            dgemv_("N", &rows, &m, &one, v, &ns, zc + (size_t)b * M, &one_i, &zero, g, &one_i);
+            dgemv_("N", &rows, &m, &one, v, &ns, zcol + (size_t)b * M, &one_i, &zero, g, &one_i);
         }
     }
     /* the lower triangle, by tiles (G is symmetric) */
@@ -203,7 +206,7 @@ static int surf_prop(surf_t *s, char *msg)
     s->ncol = ns;
     s->nload = 0;
 done:
-    free(uii); free(t); free(z); free(x); free(dv); free(zc); free(v); free(w);
+    free(uii); free(t); free(z); free(tz); free(zii); free(zcol); free(v); free(w);
     return info;
 }
 
