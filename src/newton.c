@@ -786,6 +786,9 @@ static void newton_surface_gwin(const newton_work *w, int n, const double *x, do
     dgemv_(&tr, &n, &n, &one, ga, &sf->ns, x, &inc, &zero, y, &inc);
 }
 
+/* lj_path.begin: the tangent's order, room for its LU, the window's
+ * columns of G, and which G GMRES applies.  0, or NEWTON_NOMEM /
+ * NEWTON_SINGULAR (K1 would not factor) with msg. */
 static int newton_surface_begin(newton_work *w, newton_lj *lj, char *msg)
 {
     int info;
@@ -804,6 +807,10 @@ static int newton_surface_begin(newton_work *w, newton_lj *lj, char *msg)
     return 0;
 }
 
+/* lj_path.direction: forces and their derivatives on the window, the
+ * residual e u + h - prox u_entry - G f (and the force row), and the
+ * Newton step from the tangent (newton_surface_solve) into lj->dir.
+ * 0, or NEWTON_NAN / NEWTON_SINGULAR with msg (iteration it). */
 static int newton_surface_direction(newton_work *w, newton_lj *lj, const sol_t *s, int it,
                                     char *msg)
 {
@@ -848,6 +855,7 @@ static int newton_surface_direction(newton_work *w, newton_lj *lj, const sol_t *
     return 0;
 }
 
+/* lj_path.step: uy on the window (and delta under force control). */
 static void newton_surface_step(newton_work *w, const newton_lj *lj, sol_t *s, double a, double *du,
                             double *umax)
 {
@@ -865,7 +873,8 @@ static void newton_surface_step(newton_work *w, const newton_lj *lj, sol_t *s, d
     }
 }
 
-/* uy on every node from the window's forces: e uy + h = G f + prox (u_entry - uy). */
+/* lj_path.finish: uy on every node from the window's forces,
+ * e uy + h = G f + prox (u_entry - uy). */
 static void newton_surface_finish(newton_work *w, newton_lj *lj, sol_t *s)
 {
     const model_t *m = w->m;
@@ -889,7 +898,7 @@ static void newton_surface_finish(newton_work *w, newton_lj *lj, sol_t *s)
         s->uy[i] = (gf_all[i] - (h ? h[i] : 0.0) + lj->prox * w->u_entry[i]) / (lj->e + lj->prox);
 }
 
-/* Inexact solves can stall Newton on a stiff tangent (a glassy
+/* lj_path.retry: inexact solves can stall Newton on a stiff tangent (a glassy
  * substrate, doc/theory.md sec. 8): the pass again from the solve's
  * entry, its solves to min(ETA, EPSREL), before the step is cut. */
 static int newton_surface_retry(newton_work *w, newton_lj *lj, sol_t *s)
@@ -901,6 +910,7 @@ static int newton_surface_retry(newton_work *w, newton_lj *lj, sol_t *s)
     return 1;
 }
 
+/* The SURFACE path's parts of the LJ Newton. */
 static const lj_path newton_lj_on_surface = {
     newton_surface_begin, newton_surface_direction, newton_surface_step, newton_surface_finish,
     newton_surface_retry, 1
@@ -921,7 +931,7 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
 /* ---------------------------------------------------------------------- */
 /* LJ, FULL path: banded tangent e K1 - diag(df/du) on every dof          */
 
-/* The direction from the banded LU: the residual's correction x_res and,
+/* lj_path.direction: from the banded LU, the residual's correction x_res and,
  * under force control, the correction per unit of delta x_delta, so that
  * du = x_res + ddelta x_delta with ddelta from the force equation. */
 static int newton_full_direction(newton_work *w, newton_lj *lj, const sol_t *s, int it, char *msg)
@@ -990,7 +1000,7 @@ static int newton_full_direction(newton_work *w, newton_lj *lj, const sol_t *s, 
     return 0;
 }
 
-/* The step on every dof and on delta (which counts in umax here even
+/* lj_path.step: every dof and delta (which counts in umax here even
  * under displacement control, where its change is 0). */
 static void newton_full_step(newton_work *w, const newton_lj *lj, sol_t *s, double a, double *du,
                          double *umax)
@@ -1009,7 +1019,7 @@ static void newton_full_step(newton_work *w, const newton_lj *lj, sol_t *s, doub
     *umax = fmax(*umax, fabs(s->delta));
 }
 
-/* uy: the surface y-dofs of the field. */
+/* lj_path.finish: uy, the surface y-dofs of the field. */
 static void newton_full_finish(newton_work *w, newton_lj *lj, sol_t *s)
 {
     const mesh_t *me = w->m->mesh;
@@ -1018,6 +1028,8 @@ static void newton_full_finish(newton_work *w, newton_lj *lj, sol_t *s)
     for (i = 0; i < s->ns; i++) s->uy[i] = s->u[mesh_sdof(me, me->if0 + i, 1)];
 }
 
+/* The FULL path's: no preparation, no retry, and the empty window iterated
+ * like any other (its equations are the field's, not the surface's). */
 static const lj_path newton_lj_on_full = {
     NULL, newton_full_direction, newton_full_step, newton_full_finish, NULL, 0
 };

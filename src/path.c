@@ -1,6 +1,8 @@
 /* path.c -- the two solver paths behind one table (see path.h). */
 #include "path.h"
 
+/* path_ops.unknowns and nunknowns: the surface nodes' uy (SURFACE) or
+ * the whole field u (FULL), and their length. */
 static double *path_surface_unknowns(sol_t *s) { return s->uy; }
 static double *path_full_unknowns(sol_t *s) { return s->u; }
 
