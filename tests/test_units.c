@@ -42,10 +42,11 @@
  *    displacement and force control reaches uy*, delta* within its own
  *    test EPSABS + EPSREL max|u| = 1.6e-9 (measured 1.4e-17 and 1.1e-14),
  *    in at most 8 iterations (quadratic: measured 5 and 6); MAXIT 1 gives
- *    NEWTON_MAXIT and a message.  The unilateral solver (an LCP with a
- *    positive definite matrix: one solution), started with every node
- *    active, finds the active set, pressures, gaps and delta to 1e-12 (a
- *    dense Cholesky; measured 9e-17).
+ *    NEWTON_MAXIT and a message, a stop asked for NEWTON_INTERRUPTED.
+ *    The unilateral solver (an LCP with a positive definite matrix: one
+ *    solution), started with every node active, finds the active set,
+ *    pressures, gaps and delta to 1e-12 (a dense Cholesky; measured
+ *    9e-17).
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -442,6 +443,9 @@ static void scene_gx(const scene *z, const double *x, double *y)
     }
 }
 
+/* newton_opts.stop that always says stop. */
+static int stop_now(void *arg) { (void)arg; return 1; }
+
 /* LJ Newton from uy = 0 to the chosen root uy*, delta*. */
 static void newton_lj_case(int force_ctl)
 {
@@ -492,6 +496,15 @@ static void newton_lj_case(int force_ctl)
     rc = newton_lj_surface(w, e, h, force_ctl, target, 0.0, &z.s, msg);
     assert_int_equal(rc, NEWTON_MAXIT);
     assert_true(strlen(msg) > 0);
+    /* a stop asked for: its own status before the first iteration */
+    z.opt.stop = stop_now;
+    newton_free(w);
+    w = newton_alloc(&z.m, &z.sf, &z.opt);
+    assert_non_null(w);
+    msg[0] = '\0';
+    rc = newton_lj_surface(w, e, h, force_ctl, target, 0.0, &z.s, msg);
+    assert_int_equal(rc, NEWTON_INTERRUPTED);
+    assert_non_null(strstr(msg, "interrupted"));
     newton_free(w);
 }
 
