@@ -110,7 +110,13 @@ if inst make -s -j 2 -f "$p/share/recip/sweep.mk" DECK=tiny.deck OUT=viamake >"$
     [ "$(rows viamake | cksum)" = "$ref" ] && ok "make -j 2 -f PREFIX/share/recip/sweep.mk: sweep.dat rows equal the serial run's" \
         || fail "make -f share/recip/sweep.mk: sweep.dat differs from the serial run's"
 else fail "make -f $p/share/recip/sweep.mk: $(tail -n 3 "$tmp/mk.log")"; fi
-out=$(inst recip-slurm tiny.deck 2>&1); rc=$?
+# without sbatch: a PATH of the system's commands less sbatch (the machine
+# may have SLURM installed, as CI does)
+mkdir -p "$tmp/nosb"
+for f in /usr/bin/* /bin/*; do
+    b=${f##*/}; [ "$b" = sbatch ] || [ -e "$tmp/nosb/$b" ] || ln -s "$f" "$tmp/nosb/$b"
+done
+out=$(cd "$w" && env -i HOME="$tmp/home" PATH="$p/bin:$tmp/nosb" OPENBLAS_NUM_THREADS=1 recip-slurm tiny.deck 2>&1); rc=$?
 [ $rc -eq 2 ] && printf '%s' "$out" | grep -q 'sbatch not found' \
     && ok "recip-slurm without sbatch: exit 2, '$out'" || fail "recip-slurm without sbatch: exit $rc, '$out'"
 # a stand-in sbatch: runs each job at once (the array's tasks in turn)
