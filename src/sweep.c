@@ -633,9 +633,10 @@ int sweep_collect(const deck_t *d, const char *dir, int quiet)
                 count[T_OK], nt, dir);
         sweep_name_tasks(stderr, "recip: ", r, nt);
         bad = 1;
-    } else if (!quiet)
-        fprintf(stderr, "recip: collect: %ld of %ld tasks finished; %s/sweep.dat\n",
-                nt, nt, dir);
+    }
+    if (!quiet)   /* the result line (doc/output.md): the table and its rows */
+        fprintf(stderr, "recip: result: %s/sweep.dat written, %ld rows (one a task: %ld "
+                "finished, %ld not)\n", dir, nt, count[T_OK], nt - count[T_OK]);
     free(r);
     free(t);
     return bad ? RUN_NUMFAIL : RUN_OK;

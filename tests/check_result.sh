@@ -4,7 +4,8 @@
 # an APPROACH run with the pull-off force and the jumps, a sliding run
 # with W_hat and its bulk twin, L0, the cycles run and whether the cycle is
 # periodic; each number equal to its summary.dat key to the 6 digits
-# printed (relative 5e-6).  With -q there is no result line.  About 1 s.
+# printed (relative 5e-6); `--collect` with the table written and its rows
+# (the rows of sweep.dat).  With -q there is no result line.  About 1 s.
 . tests/lib.sh
 card MATERIAL 1.0 0.49 >"$tmp/load.deck"
 { card INDENTER 100.0; card LOAD 0.012; card MESH 1.0 0 100; echo END; } >>"$tmp/load.deck"
@@ -35,4 +36,15 @@ for n in load app slide; do
     "$bin" -q -o "$tmp/q$n" "$tmp/$n.deck" 2>"$tmp/q$n.err"
     if grep -q 'result' "$tmp/q$n.err"; then fail "$n: -q still prints the result line"; else ok "$n: -q prints no result line"; fi
 done
+# a 2-task sweep: --task each, then --collect
+{ card MATERIAL 1.0 0.49; card INDENTER 100.0; card LOAD 0.004; card MESH 1.0 0 100
+  card SWEEP FN_HAT LIST 0.004 0.008; echo END; } >"$tmp/sw.deck"
+for k in 0 1; do "$bin" -q --task $k -o "$tmp/sw" "$tmp/sw.deck" 2>/dev/null; done
+"$bin" --collect -o "$tmp/sw" "$tmp/sw.deck" 2>"$tmp/sw.err"
+rows=$(awk '!/^#/ && NF' "$tmp/sw/sweep.dat" 2>/dev/null | wc -l)
+if grep -q "^recip: result: $tmp/sw/sweep.dat written, $rows rows (one a task: 2 finished, 0 not)" "$tmp/sw.err" && [ "$rows" = 2 ]; then
+    ok "collect: result line names sweep.dat and its $rows rows"
+else
+    fail "collect: result line (sweep.dat has $rows rows):"; sed 's/^/    /' "$tmp/sw.err"
+fi
 exit $bad
