@@ -1331,7 +1331,7 @@ int run_check(const deck_t *d, FILE *err)
 }
 
 /* Warnings for a deck that runs but whose answer will be poor, each naming
- * the card and field to change (doc/deck.md, "Warnings").  On stderr, -q
+ * the card and field to change (doc/output.md, stderr).  On stderr, -q
  * or not: they are about the answer, not the progress. */
 static void run_warn(const run_ctx *r)
 {
