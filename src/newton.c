@@ -541,6 +541,15 @@ static int newton_lj_iterate(newton_work *w, const lj_path *path, newton_lj *lj,
         double a, umax = 0;
         if (newton_stopped(w)) return newton_interrupted(s, msg);
         if ((rc = path->direction(w, lj, s, it, msg))) return rc;
+        /* a non-finite direction (a blown-up tangent) must fail here: fmax
+         * drops a NaN, so the test below would call the NaN state converged */
+        for (k = 0; k < lj->n; k++)
+            if (!isfinite(lj->dir[k])) break;
+        if (k < lj->n || !isfinite(lj->ddelta)) {
+            snprintf(msg, NEWTON_MSG, "Newton direction not finite at iteration %d "
+                     "(c/eps = %g, delta/eps = %g)", it, s->c, s->delta);
+            return NEWTON_NAN;
+        }
         for (k = 0; k < lj->n; k++) lj->dgap[k] = -lj->dir[k] - lj->ddelta;
         a = newton_limit(lj->gap, lj->dgap, lj->n, o->step_gap);
         du = 0;
@@ -923,9 +932,14 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
     newton_lj lj;
     if (!(e > 0)) return -2;
     if (!w->sf) return -1;
+    int rc;
     newton_lj_init(w, &lj, e, h, force_ctl, target, prox, s);
     memcpy(w->u_entry, s->uy, (size_t)s->ns * sizeof(double));
-    return newton_lj_solve(w, &newton_lj_on_surface, &lj, s, msg);
+    rc = newton_lj_solve(w, &newton_lj_on_surface, &lj, s, msg);
+    /* the factor of a failed solve may be of a diverged tangent: it must not
+     * precondition the next solve (it gave NaNs after a jump-in) */
+    if (rc) w->lu_n = 0;
+    return rc;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -6,6 +6,11 @@
 # relative 1e-8 (absolute 1e-10), and the VTK field of the sliding run
 # (which the surface path rebuilds from its surface history) to its 9
 # printed digits.  Measured when written: equal to the printed digits.
+# visco-approach: a rate-dependent approach at V_hat = 0.01 (steps of 10
+# tau) on a viscoelastic substrate, where the SURFACE path once lost the
+# contact after the jump-in (its plain Newton diverged, the proximal solve
+# was preconditioned by the diverged factor, and a NaN state passed the
+# convergence test: F_n = L = 0 to the end, exit 0); FULL kept it.
 . tests/lib.sh
 deck() {   # deck NAME CARDS...: write $tmp/NAME.deck
     name=$1; shift
@@ -21,7 +26,9 @@ deck sliding 'MATERIAL         0.1      0.49' "$I" 'ADHESION         1.0       5
     'LOAD         -0.0047' 'SLIDING          1.0      10.0         1       0.5' \
     'RUNIN           20.0      FULL' 'OUTPUT           VTK        30' \
     'MESH             0.5     300.0      60.0'
-for name in adh-load adh-approach hertz sliding; do
+deck visco-approach 'MATERIAL         0.1      0.49' "$I" 'ADHESION         2.0' \
+    'APPROACH         0.5      -6.0      0.01       0.1' 'MESH             0.5     300.0     100.0'
+for name in adh-load adh-approach hertz sliding visco-approach; do
     for path in SURFACE FULL; do
         { grep -v '^END' "$tmp/$name.deck"
           printf '%-10s%10s%10s%10s\n' SOLVER "$path" 1e-13 1e-12
