@@ -2,6 +2,7 @@
 #include "sweep.h"
 #include "model.h"
 #include "out.h"
+#include "report.h"
 #include "run.h"
 
 #include <errno.h>
@@ -10,27 +11,21 @@
 #include <string.h>
 #include <time.h>
 
-/* The summary keys of the contract (doc/interface.md), in sweep.dat's order. */
-#define NKEY 10
-static const char *const sweep_keys[NKEY] = {
-    "Fn_hat", "delta_eps", "L_eps", "pmax_E0s", "pulloff_Fn_hat",
-    "W_hat", "W_hat_bulk", "L0_eps", "Ft_hat_steady", "cycles_run"
+/* The summary keys sweep.dat copies, one column each in this order
+ * (doc/interface.md): their names and labels are report.h's. */
+static const enum report_key sweep_keys[] = {
+    KEY_FN_HAT, KEY_DELTA, KEY_L, KEY_PMAX, KEY_PULLOFF,
+    KEY_W_HAT, KEY_W_HAT_BULK, KEY_L0, KEY_FT_STEADY, KEY_CYCLES_RUN
 };
-static const char *const sweep_key_labels[NKEY] = {
-    "Fn_hat normal force at the end, F_n/(E0* R)",
-    "delta_eps indenter approach at the end, delta/eps",
-    "L_eps contact length at the end, L/eps",
-    "pmax_E0s largest compressive pressure at the end, p/E0*",
-    "pulloff_Fn_hat APPROACH: most tensile force on retraction, F_n/(E0* R)",
-    "W_hat SLIDING: energy dissipated in the last cycle, W/(E0* R l0)",
-    "W_hat_bulk SLIDING: the same from the bulk viscous dissipation, W/(E0* R l0)",
-    "L0_eps SLIDING: steady contact length before the last reversal, L/eps",
-    "Ft_hat_steady SLIDING: steady tangential force after the run-in, F_t/(E0* R)",
-    "cycles_run SLIDING: cycles run after the run-in"
-};
-enum { KEY_W = 5, KEY_WBULK = 6 };
-/* The keys whose values are counts: written as integers. */
-static const int sweep_key_int[NKEY] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 1 };
+#define NKEY ((int)(sizeof sweep_keys / sizeof sweep_keys[0]))
+enum { COL_W = 5, COL_WBULK = 6 };   /* W_hat and W_hat_bulk among them */
+
+/* Column label of sweep.dat's i-th key: "name meaning, unit". */
+static void sweep_key_label(int i, char *buf, size_t n)
+{
+    const report_keydef *k = &report_keys[sweep_keys[i]];
+    snprintf(buf, n, "%s %s", k->name, k->meaning);
+}
 
 /* What the collect found in a task folder. */
 enum { T_OK, T_MISSING, T_UNFINISHED, T_FAILED, T_STALE, T_NSTATE };
@@ -342,7 +337,7 @@ static void sweep_parse_summary(const char *buf, double *v)
             line[len] = '\0';
             if (sscanf(line, "%63s %63s", key, val) == 2)
                 for (i = 0; i < NKEY; i++)
-                    if (!strcmp(key, sweep_keys[i])) {
+                    if (!strcmp(key, report_keys[sweep_keys[i]].name)) {
                         char *end;
                         double x = strtod(val, &end);
                         v[i] = *end ? NAN : x;
@@ -388,8 +383,8 @@ static void sweep_read_task(const char *tdir, const char *expect, sweep_res *r,
         r->state = T_OK;
         sweep_parse_summary(sum, v);
     }
-    r->w = v[KEY_W];
-    r->wb = v[KEY_WBULK];
+    r->w = v[COL_W];
+    r->wb = v[COL_WBULK];
     free(st);
     free(sum);
     free(echo);
@@ -471,8 +466,8 @@ static int sweep_figure(const deck_t *d, const char *dir, int sx,
     for (s = d->nsweep - 2; s >= 0; s--) stride[s] = stride[s + 1] * d->sweep[s + 1].n;
 
     sweep_label(d, d->sweep[sx].name, lab[ncol++], sizeof lab[0]);
-    snprintf(lab[ncol++], sizeof lab[0], "%s", sweep_key_labels[KEY_W]);
-    snprintf(lab[ncol++], sizeof lab[0], "%s", sweep_key_labels[KEY_WBULK]);
+    sweep_key_label(COL_W, lab[ncol++], sizeof lab[0]);
+    sweep_key_label(COL_WBULK, lab[ncol++], sizeof lab[0]);
     snprintf(lab[ncol++], sizeof lab[0], "task task number, folder task-NNNN");
     for (s = 0; s < d->nsweep; s++)
         if (s != sx) sweep_label(d, d->sweep[s].name, lab[ncol++], sizeof lab[0]);
@@ -559,7 +554,7 @@ int sweep_collect(const deck_t *d, const char *dir, int quiet)
     for (s = 0; s < d->nsweep; s++)
         sweep_label(d, d->sweep[s].name, lab[ncol++], sizeof lab[0]);
     for (i = 0; i < NKEY; i++)
-        snprintf(lab[ncol++], sizeof lab[0], "%s", sweep_key_labels[i]);
+        sweep_key_label(i, lab[ncol++], sizeof lab[0]);
     snprintf(lab[ncol++], sizeof lab[0], "status the task's exit status "
              "(0 finished; -1 missing, unfinished or stale)");
     for (i = 0; i < ncol; i++) labels[i] = lab[i];
@@ -590,7 +585,8 @@ int sweep_collect(const deck_t *d, const char *dir, int quiet)
             fprintf(o.f, " %16.9e", sweep_get(t, d->sweep[s].name));
         for (i = 0; i < NKEY; i++)
             if (isnan(v[i])) fprintf(o.f, " %16s", "nan");
-            else if (sweep_key_int[i] && v[i] == floor(v[i]) && fabs(v[i]) < 1e15)
+            else if (report_keys[sweep_keys[i]].integer && v[i] == floor(v[i]) &&
+                     fabs(v[i]) < 1e15)
                 fprintf(o.f, " %16.0f", v[i]);
             else fprintf(o.f, " %16.9e", v[i]);
         fprintf(o.f, " %3d\n", r[k].state == T_OK ? 0 :

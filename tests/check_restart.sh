@@ -85,9 +85,12 @@ grep -Ev "$counters" "$tmp/full/cycles.dat" >"$tmp/a"; grep -Ev "$counters" "$tm
 if [ $rc -eq 0 ] && grep -q "warning: resuming a checkpoint of recip v0-other-build" "$tmp/err" && cmp -s "$tmp/a" "$tmp/b"; then
     echo "ok   RECIP_RESTART_FORCE=1: another build's checkpoint resumed, with a warning"
 else echo "FAIL RECIP_RESTART_FORCE=1: exit $rc: $(cat "$tmp/err")"; bad=1; fi
-printf '\003\000\000\000' | dd of="$tmp/fmt/checkpoint" bs=1 seek=8 conv=notrunc 2>/dev/null
+# this build's format (4 bytes, little-endian, after the magic), and the next one
+fmt=$(od -An -tu4 -j8 -N4 "$tmp/fmt/checkpoint" | tr -d ' ')
+next=$((fmt + 1))
+printf "\\$(printf '%03o' "$next")\\000\\000\\000" | dd of="$tmp/fmt/checkpoint" bs=1 seek=8 conv=notrunc 2>/dev/null
 printf 'RECIPCK\000' | dd of="$tmp/fmt1/checkpoint" bs=1 seek=0 conv=notrunc 2>/dev/null
-for f in fmt:"in checkpoint format 3; this is recip $mine (format 2), which cannot read it" \
+for f in fmt:"in checkpoint format $next; this is recip $mine (format $fmt), which cannot read it" \
          fmt1:"older build of recip (checkpoint format 1"; do
     RECIP_RESTART_FORCE=1 "$bin" -q -o "$tmp/${f%%:*}" --restart "$deck" 2>"$tmp/err"; rc=$?
     if [ $rc -eq 2 ] && grep -Fq "${f#*:}" "$tmp/err" && grep -q "must start afresh" "$tmp/err"; then

@@ -1,0 +1,360 @@
+/* report.c -- the tables and stderr lines of a run (see report.h). */
+#include "report.h"
+
+#include <math.h>
+#include <string.h>
+
+/* ---------------------------------------------------------------------- */
+/* summary.dat                                                             */
+
+const report_keydef report_keys[REPORT_NKEY] = {
+    { "Fn_hat", 0, "normal force at the end, F_n/(E0* R)" },
+    { "delta_eps", 0, "indenter approach at the end, delta/eps" },
+    { "L_eps", 0, "contact length at the end, L/eps" },
+    { "pmax_E0s", 0, "largest compressive pressure at the end, p/E0*" },
+    { "newton_iters", 1, "LOAD: Newton (active-set) iterations of the last solve" },
+    { "pulloff_Fn_hat", 0, "APPROACH: most tensile force on retraction, F_n/(E0* R)" },
+    { "jump_in_delta", 0, "APPROACH: the first jump of the approach (nan: none), delta/eps" },
+    { "jump_out_delta", 0, "APPROACH: the last jump of the retraction (nan: none), delta/eps" },
+    { "W_hat", 0, "SLIDING: energy dissipated in the last cycle, W/(E0* R l0)" },
+    { "W_hat_bulk", 0, "SLIDING: the same from the bulk viscous dissipation, W/(E0* R l0)" },
+    { "L0_eps", 0, "SLIDING: steady contact length before the last reversal, L/eps" },
+    { "Ft_hat_steady", 0, "SLIDING: steady tangential force after the run-in, F_t/(E0* R)" },
+    { "cycles_run", 1, "SLIDING: cycles run after the run-in" },
+    { "W_change", 0, "SLIDING: relative change of W_hat over the last cycle (nan after one)" },
+    { "steady", 1, "SLIDING: 1 if the run-in reached steady sliding" },
+    { "periodic", 1, "SLIDING: 1 if the last cycle balanced its bulk dissipation to 1%" },
+    { "runin_eps", 0, "SLIDING: travel of the run-in, eps" },
+    { "relax_len_eps", 0, "SLIDING: relaxation length V tau Einf/E0 of the slowest arm, eps" },
+    { "steps", 1, "SLIDING: time steps, sub-steps included" },
+    { "step_cuts", 1, "SLIDING: step bisections" },
+    { "dense_lu", 1, "single-precision factorizations of the surface tangent" },
+    { "gmres_solves", 1, "preconditioned GMRES solves" },
+    { "gmres_iters", 1, "GMRES iterations" },
+    { "h_eps", 0, "element size of the fine zone, eps" },
+    { "unknowns", 1, "degrees of freedom of the mesh" },
+    { "G_columns", 1, "columns of the surface compliance computed by this run" },
+    { "G_cached", 1, "columns of the surface compliance read from the cache" }
+};
+
+void report_put(report_sum *sum, enum report_key key, double v)
+{
+    sum->val[key] = v;
+    sum->set[key] = 1;
+}
+
+void report_put_state(report_sum *sum, const model_t *m, const sol_t *s)
+{
+    report_put(sum, KEY_FN_HAT, s->fn / m->r);
+    report_put(sum, KEY_DELTA, s->delta);
+    report_put(sum, KEY_L, sol_contact_length(s, m->adhesion));
+    report_put(sum, KEY_PMAX, sol_pmax(s));
+}
+
+void report_put_solver(report_sum *sum, const model_t *m, const newton_work *w,
+                       const surf_t *sf)
+{
+    long nlu, ngm, ngmit;
+    newton_stats(w, &nlu, &ngm, &ngmit);
+    report_put(sum, KEY_DENSE_LU, (double)nlu);
+    report_put(sum, KEY_GMRES_SOLVES, (double)ngm);
+    report_put(sum, KEY_GMRES_ITERS, (double)ngmit);
+    report_put(sum, KEY_H, m->mesh->h);
+    report_put(sum, KEY_UNKNOWNS, m->mesh->ndof);
+    report_put(sum, KEY_G_COLUMNS, sf ? (double)sf->ncol : 0.0);
+    report_put(sum, KEY_G_CACHED, sf ? (double)sf->nload : 0.0);
+}
+
+void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
+                      const deck_t *d, double relax_len)
+{
+    const slide_books *b = &st->sl;
+    if (d->ncycles > 0) {
+        report_put(sum, KEY_W_HAT, b->w_hat);
+        report_put(sum, KEY_W_HAT_BULK, b->w_bulk);
+    }
+    report_put(sum, KEY_L0, b->len0);
+    report_put(sum, KEY_FT_STEADY, b->ft_steady / m->r);
+    report_put(sum, KEY_CYCLES_RUN, b->cycles_done);
+    report_put(sum, KEY_W_CHANGE, b->w_change);
+    report_put(sum, KEY_STEADY, b->steady);
+    report_put(sum, KEY_PERIODIC, b->periodic);
+    report_put(sum, KEY_RUNIN, b->travel - 2.0 * d->stroke * b->cycles_done);
+    report_put(sum, KEY_RELAX_LEN, relax_len);
+    report_put(sum, KEY_STEPS, (double)st->steps);
+    report_put(sum, KEY_STEP_CUTS, st->cuts);
+}
+
+int report_summary(const char *dir, const char *what, const report_sum *sum)
+{
+    out_t o;
+    int k;
+    if (out_open(&o, dir, "summary.dat")) return -1;
+    fprintf(o.f, "# recip %s summary.dat: key value (units of doc/theory.md)\n",
+            RECIP_VERSION);
+    fprintf(o.f, "# %s\n", what);
+    for (k = 0; k < REPORT_NKEY; k++) {
+        if (!sum->set[k]) continue;
+        if (report_keys[k].integer)
+            fprintf(o.f, "%-14s %ld\n", report_keys[k].name, (long)sum->val[k]);
+        else
+            fprintf(o.f, "%-14s %.12g\n", report_keys[k].name, sum->val[k]);
+    }
+    return out_close(&o);
+}
+
+/* ---------------------------------------------------------------------- */
+/* Tables                                                                  */
+
+int report_profile(const model_t *m, const sol_t *s, const char *dir)
+{
+    static const char *const lab[] = {
+        "x/R position from the indenter's axis over R, -",
+        "x/eps position from the indenter's axis, eps",
+        "p/E0* pressure (compressive +), E0*",
+        "p/sigma_max pressure over the LJ tensile peak (0 without adhesion), -",
+        "g/eps gap, eps", "uy/eps vertical surface displacement (up +), eps"};
+    out_t o;
+    int i;
+    if (out_open(&o, dir, "profile.dat")) return -1;
+    out_header(&o, "surface profile at the end of the run", 6, lab);
+    for (i = 0; i < s->ns; i++)
+        fprintf(o.f, "%16.9e %16.9e %16.9e %16.9e %16.9e %16.9e\n",
+                (s->xs[i] - s->c) / m->r, s->xs[i] - s->c, s->p[i],
+                m->adhesion ? s->p[i] / m->sigma_max : 0.0, s->g[i], s->uy[i]);
+    return out_close(&o);
+}
+
+void report_approach_head(out_t *o)
+{
+    static const char *const lab[] = {
+        "step step number, -", "phase +1 approach / -1 retraction, -",
+        "delta/eps approach of the indenter, eps",
+        "Fn_hat normal force F_n/(E0* R) (compressive +), -",
+        "L/eps contact length, eps", "pmax/E0* largest pressure, E0*",
+        "jump 1 where the step jumped (no nearby equilibrium), -",
+        "iters Newton iterations of the step, -"};
+    out_header(o, "displacement-controlled approach and retraction", 8, lab);
+}
+
+void report_approach_row(FILE *f, const model_t *m, const sol_t *s, int k,
+                         int phase, double delta, int jumped)
+{
+    fprintf(f, "%6d %3d %16.9e %16.9e %16.9e %16.9e %2d %3d\n", k, phase,
+            delta, s->fn / m->r, sol_contact_length(s, m->adhesion),
+            sol_pmax(s), jumped, s->iters);
+}
+
+void report_history_head(out_t *o)
+{
+    static const char *const lab[] = {
+        "t_hat time t/tau from the start of sliding, -",
+        "r_hat indenter position c/R, -",
+        "dir direction of motion, +1 or -1",
+        "delta/eps approach, eps",
+        "Fn_hat normal force F_n/(E0* R), -",
+        "Ft_hat tangential force by the paper's Eq. 3, F_t/(E0* R), -",
+        "Ftp_hat tangential force -dU/dc, F_t'/(E0* R), -",
+        "Ft/Fn friction ratio by Eq. 3, -",
+        "L/eps contact length, eps",
+        "L/L0 contact length over its value before the last reversal, -",
+        "Ftp/Fn friction ratio by F_t', -",
+        "iters Newton iterations, -",
+        "D_hat bulk dissipation rate / (E0* R eps / tau), -"};
+    out_header(o, "one row per time step of the sliding", 13, lab);
+}
+
+/* F_t = -sum l_i p_i duy/dx (the paper's Eq. 3), central differences: a
+ * column of the history, beside F_t' = -dU/dc that the books use. */
+static double report_ft(const sol_t *s)
+{
+    double f = 0;
+    int i;
+    for (i = 1; i + 1 < s->ns; i++)
+        f -= s->trib[i] * s->p[i] * (s->uy[i + 1] - s->uy[i - 1]) /
+             (s->xs[i + 1] - s->xs[i - 1]);
+    return f;
+}
+
+void report_history_row(FILE *f, const model_t *m, const run_state *st, double dir,
+                        double len0)
+{
+    const sol_t *s = st->s;
+    double ft = report_ft(s), ftp = st->ft_prime, fn = s->fn;
+    double len = sol_contact_length(s, m->adhesion);
+    fprintf(f, "%16.9e %16.9e %3.0f %16.9e %16.9e %16.9e %16.9e %16.9e "
+               "%16.9e %16.9e %16.9e %3d %16.9e\n",
+            st->sl.t, s->c / m->r, dir, s->delta, fn / m->r, ft / m->r,
+            ftp / m->r, fn != 0 ? ft / fn : 0.0, len,
+            len0 > 0 ? len / len0 : 0.0, ftp != 0 && fn != 0 ? ftp / fn : 0.0,
+            s->iters, st->diss / (m->r));
+}
+
+void report_cycles_head(out_t *o)
+{
+    static const char *const lab[] = {
+        "cycle cycle number after the run-in, -",
+        "W_hat energy dissipated, -(closed integral of F_t' dc)/(E0* R l0), -",
+        "W_hat_bulk the same from the bulk dissipation, -",
+        "reldiff (W_hat_bulk - W_hat)/W_hat, -",
+        "change relative change of W_hat from the previous cycle, -",
+        "L0/eps contact length before the cycle's last reversal, eps"};
+    out_header(o, "energy dissipated per reciprocating cycle", 6, lab);
+}
+
+void report_cycles_row(FILE *f, const slide_books *b)
+{
+    fprintf(f, "%4d %16.9e %16.9e %16.9e %16.9e %16.9e\n", b->cycle, b->w_hat,
+            b->w_bulk, b->w_hat != 0 ? (b->w_bulk - b->w_hat) / b->w_hat : 0.0,
+            b->w_change, b->len0);
+}
+
+int report_snapshots(const model_t *m, const sol_t *s, const run_snap *snap, int n,
+                     const char *dir)
+{
+    static const char *const lab[] = {
+        "x/R position over R (absolute), -",
+        "xc/R position from the indenter's axis over R, -",
+        "p_hat pressure p/sigma_max (p/E0* without adhesion), -"};
+    out_t o;
+    int k, i;
+    if (out_open(&o, dir, "snapshots.dat")) return -1;
+    out_header(&o, "pressure after the last reversal of the last cycle "
+                   "(one block per time, gnuplot index k)", 3, lab);
+    for (k = 0; k < n; k++) {
+        if (!snap[k].taken) continue;
+        fprintf(o.f, "# block %d: t_hat after reversal %.9e, travel/eps %.9e, c/R %.9e\n",
+                k, snap[k].t, snap[k].x, snap[k].c / m->r);
+        for (i = 0; i < s->ns; i++)
+            fprintf(o.f, "%16.9e %16.9e %16.9e\n", s->xs[i] / m->r,
+                    (s->xs[i] - snap[k].c) / m->r,
+                    snap[k].p[i] / (m->adhesion ? m->sigma_max : 1.0));
+        fprintf(o.f, "\n\n");
+    }
+    return out_close(&o);
+}
+
+/* ---------------------------------------------------------------------- */
+/* stderr                                                                  */
+
+void report_result_static(const model_t *m, const sol_t *s, const char *dir)
+{
+    fprintf(stderr, "recip: result: at F_hat = %.6g: L/eps = %.6g, delta/eps = %.6g, "
+            "pmax/E0* = %.6g (%s/summary.dat)\n", s->fn / m->r,
+            sol_contact_length(s, m->adhesion), s->delta, sol_pmax(s), dir);
+}
+
+void report_result_approach(double pulloff_hat, double jump_in, double jump_out,
+                            const char *dir)
+{
+    char in[64], out[64];
+    if (isnan(jump_in)) snprintf(in, sizeof in, "no jump-in");
+    else snprintf(in, sizeof in, "jump-in at delta/eps = %.6g", jump_in);
+    if (isnan(jump_out)) snprintf(out, sizeof out, "no jump-out");
+    else snprintf(out, sizeof out, "jump-out at delta/eps = %.6g", jump_out);
+    fprintf(stderr, "recip: result: pull-off F_hat = %.6g; %s, %s (%s/summary.dat)\n",
+            pulloff_hat, in, out, dir);
+}
+
+void report_result_slide(const deck_t *d, const slide_books *b, const char *dir)
+{
+    char wtxt[96] = "no cycles (NCYCLES 0)";
+    if (d->ncycles > 0)
+        snprintf(wtxt, sizeof wtxt, "W_hat = %.6g (bulk %.6g)", b->w_hat, b->w_bulk);
+    fprintf(stderr, "recip: result: %s, L0/eps = %.6g, %d cycle%s run, %s "
+            "(%s/summary.dat)\n", wtxt, b->len0, b->cycles_done,
+            b->cycles_done == 1 ? "" : "s",
+            d->ncycles == 0 ? "steady sliding only" :
+            b->periodic ? "periodic" : "NOT periodic yet", dir);
+}
+
+void report_jump(const model_t *m, int phase, double delta, double f0, double f1)
+{
+    fprintf(stderr, "recip: jump-%s at delta/eps = %.4g: F_n/(E0* R) %.5g -> %.5g\n",
+            phase > 0 ? "in" : "out", delta, f0 / m->r, f1 / m->r);
+}
+
+void report_cycle(const slide_books *b)
+{
+    if (isnan(b->w_change))     /* no cycle before to compare */
+        fprintf(stderr, "recip: cycle %d: W_hat = %.6g (bulk %.6g), change - "
+                        "(first cycle)\n", b->cycle, b->w_hat, b->w_bulk);
+    else
+        fprintf(stderr, "recip: cycle %d: W_hat = %.6g (bulk %.6g), change %.3g\n",
+                b->cycle, b->w_hat, b->w_bulk, b->w_change);
+}
+
+void report_clock_start(report_clock *ck, long steps)
+{
+    ck->t0 = ck->tlast = out_clock(0);
+    ck->steps0 = steps;
+}
+
+void report_progress(report_clock *ck, const char *phase, double done, double total,
+                     long steps, int iters, int force)
+{
+    double t = out_clock(0), rate, left;
+    if (!force && t - ck->tlast < 1.0) return;
+    rate = (double)(steps - ck->steps0) / fmax(t - ck->t0, 1e-9);
+    left = done > 0 ? (t - ck->t0) * (total - done) / done : 0;
+    fprintf(stderr, "recip: %s: travel %.4g of %.4g eps, %.1f steps/s, "
+                    "about %.0f s left, %d Newton iterations\n",
+            phase, done, total, rate, left, iters);
+    ck->tlast = t;
+}
+
+/* Warnings for a deck that runs but whose answer will be poor, each naming
+ * the card and field to change (doc/output.md, stderr).  The thresholds
+ * are measured in doc/verification.md (sec. 3, mesh convergence; sec. 6,
+ * the warnings). */
+void report_warn_deck(const deck_t *d, const model_t *m)
+{
+    double hauto = model_h_auto(m), l = 2 * m->a_est;
+    /* twice the bound: one element per cohesive zone, where lattice
+     * trapping sets in */
+    if (m->adhesion && d->h > 2 * hauto)
+        fprintf(stderr, "recip: warning: %s: MESH H/EPS %g is %.3g times the automatic "
+                "size %.4g eps for this adhesion (eps/3, half the cohesive zone, a/32): "
+                "expect errors above 1%% in L and the pull-off; set MESH H/EPS to at "
+                "most %.4g, or 0 for the automatic size\n", d->path, d->h, d->h / hauto,
+                hauto, hauto);
+    if (!d->sliding) return;
+    /* half the contact: shorter, the pressure cannot invert at a reversal */
+    if (d->stroke < 0.5 * l)
+        fprintf(stderr, "recip: warning: %s: SLIDING STROKE/EPS %g is shorter than half "
+                "the contact length (about %.3g eps): the pressure cannot invert at a "
+                "reversal and W_hat may even come out negative; set SLIDING STROKE/EPS "
+                "to at least %.3g\n", d->path, d->stroke, l, l);
+    if (m->lam > d->stroke && d->ncycles > 0) {
+        /* the cycle map contracts by about exp(-2 stroke / lambda) a cycle */
+        double q = exp(-2 * d->stroke / m->lam);
+        double n = ceil(log(fmax(d->wtol, 1e-12)) / log(q));
+        fprintf(stderr, "recip: warning: %s: SLIDING STROKE/EPS %g is shorter than the "
+                "relaxation length V tau Einf/E0 = %.4g eps: each cycle removes only "
+                "%.2g of the start-up transient, so about %.0f cycles are needed to settle "
+                "to WTOL %g (NCYCLES is %d); raise SLIDING NCYCLES, or lengthen STROKE/EPS\n",
+                d->path, d->stroke, m->lam, 1 - q, n, d->wtol, d->ncycles);
+    }
+    if (d->sstep > 0 && m->lam > 0 && d->sstep > m->lam)
+        fprintf(stderr, "recip: warning: %s: SLIDING DSTEP/EPS %g is longer than the "
+                "relaxation length V tau Einf/E0 = %.4g eps: a step outlasts the "
+                "material's memory; set SLIDING DSTEP/EPS to at most %.3g, or 0 for "
+                "one element\n", d->path, d->sstep, m->lam, m->lam);
+}
+
+void report_warn_unsteady(const slide_books *b, double relax_len)
+{
+    fprintf(stderr, "recip: warning: steady sliding not reached after a run-in "
+                    "of %g eps (relaxation length %g eps; summary key steady 0): "
+                    "L0 and Ft_steady are not the steady values; raise RUNIN "
+                    "TRAVEL/EPS to %.4g or more (3 relaxation lengths), or MODE "
+                    "FULL to run it whole\n", b->travel, relax_len,
+            fmax(3 * relax_len, 2 * b->travel));
+}
+
+void report_warn_not_periodic(const slide_books *b)
+{
+    fprintf(stderr, "recip: warning: the last cycle is not periodic yet: "
+                    "W_hat %.6g against the bulk dissipation %.6g; more "
+                    "cycles (NCYCLES) would settle it\n", b->w_hat, b->w_bulk);
+}

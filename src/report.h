@@ -1,0 +1,132 @@
+/* report.h -- what a run writes for its reader: the tables (profile.dat,
+ * approach.dat, history.dat, cycles.dat, snapshots.dat, summary.dat) and
+ * its lines on stderr (progress, jumps, cycles, the result line, the
+ * warnings about a deck), doc/output.md.  The drivers (run.c) compute and
+ * decide; report formats, so the wording of every table and line is here.
+ *
+ * Tables go through out.h (written whole or not at all); a writer that
+ * fails returns -1 with out_error() saying which file and why.
+ */
+#ifndef RECIP_REPORT_H
+#define RECIP_REPORT_H
+
+#include <stdio.h>
+
+#include "deck.h"
+#include "model.h"
+#include "newton.h"
+#include "out.h"
+#include "sol.h"
+#include "state.h"
+#include "surf.h"
+
+/* ---- summary.dat ---- */
+
+/* The keys of summary.dat (doc/interface.md: only ever added to), in the
+ * order a summary lists them. */
+enum report_key {
+    KEY_FN_HAT, KEY_DELTA, KEY_L, KEY_PMAX, KEY_NEWTON_ITERS,
+    KEY_PULLOFF, KEY_JUMP_IN, KEY_JUMP_OUT,
+    KEY_W_HAT, KEY_W_HAT_BULK, KEY_L0, KEY_FT_STEADY, KEY_CYCLES_RUN,
+    KEY_W_CHANGE, KEY_STEADY, KEY_PERIODIC, KEY_RUNIN, KEY_RELAX_LEN,
+    KEY_STEPS, KEY_STEP_CUTS,
+    KEY_DENSE_LU, KEY_GMRES_SOLVES, KEY_GMRES_ITERS, KEY_H, KEY_UNKNOWNS,
+    KEY_G_COLUMNS, KEY_G_CACHED,
+    REPORT_NKEY
+};
+
+typedef struct {
+    const char *name;     /* as in summary.dat */
+    int integer;          /* a count or a flag: written as an integer */
+    const char *meaning;  /* "meaning, unit": sweep.dat's column label */
+} report_keydef;
+
+/* Every key, indexed by enum report_key: the one list of their names. */
+extern const report_keydef report_keys[REPORT_NKEY];
+
+/* The values of one summary: those set are written. */
+typedef struct {
+    double val[REPORT_NKEY];
+    unsigned char set[REPORT_NKEY];
+} report_sum;
+
+/* sum[key] = v. */
+void report_put(report_sum *sum, enum report_key key, double v);
+
+/* The keys of the state at the end: F_n, delta, L, pmax. */
+void report_put_state(report_sum *sum, const model_t *m, const sol_t *s);
+
+/* The mesh and the solver counters of the run (sf: NULL on FULL). */
+void report_put_solver(report_sum *sum, const model_t *m, const newton_work *w,
+                       const surf_t *sf);
+
+/* The keys of a sliding run of deck d from its state, relax_len the
+ * relaxation length (eps). */
+void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
+                      const deck_t *d, double relax_len);
+
+/* Write DIR/summary.dat: a header naming the run (what), then the keys set,
+ * in table order.  0 or -1. */
+int report_summary(const char *dir, const char *what, const report_sum *sum);
+
+/* ---- tables ---- */
+
+/* DIR/profile.dat: the surface of s.  0 or -1. */
+int report_profile(const model_t *m, const sol_t *s, const char *dir);
+
+/* The header of approach.dat, and the row of step k of phase +1
+ * (approach) or -1 (retraction) to approach delta, the state s; jumped 1
+ * where the step jumped. */
+void report_approach_head(out_t *o);
+void report_approach_row(FILE *f, const model_t *m, const sol_t *s, int k,
+                         int phase, double delta, int jumped);
+
+/* The header of history.dat, and the row of the state after a step of a
+ * leg of direction dir (+1 in the run-in), len0 the contact length before
+ * the last reversal (0 in the run-in). */
+void report_history_head(out_t *o);
+void report_history_row(FILE *f, const model_t *m, const run_state *st, double dir,
+                        double len0);
+
+/* The header of cycles.dat, and the row of the cycle just closed. */
+void report_cycles_head(out_t *o);
+void report_cycles_row(FILE *f, const slide_books *b);
+
+/* DIR/snapshots.dat: the snapshots taken, one gnuplot block each.  0 or -1. */
+int report_snapshots(const model_t *m, const sol_t *s, const run_snap *snap, int n,
+                     const char *dir);
+
+/* ---- stderr ---- */
+
+/* The result lines (not with -q): the numbers of summary.dat that say
+ * what the run found. */
+void report_result_static(const model_t *m, const sol_t *s, const char *dir);
+void report_result_approach(double pulloff_hat, double jump_in, double jump_out,
+                            const char *dir);
+void report_result_slide(const deck_t *d, const slide_books *b, const char *dir);
+
+/* An APPROACH step that jumped: from force f0 to the state's (per length). */
+void report_jump(const model_t *m, int phase, double delta, double f0, double f1);
+
+/* The line of the cycle just closed. */
+void report_cycle(const slide_books *b);
+
+/* Progress of a sliding run, at most once a second (force: now). */
+typedef struct {
+    double t0, tlast;     /* when it started, and the last line */
+    long steps0;          /* steps taken when it started */
+} report_clock;
+
+void report_clock_start(report_clock *ck, long steps);
+void report_progress(report_clock *ck, const char *phase, double done, double total,
+                     long steps, int iters, int force);
+
+/* Warnings (with -q too: they are about the answer): a deck whose answer
+ * will be poor, each naming the card and field to change. */
+void report_warn_deck(const deck_t *d, const model_t *m);
+/* The run-in ended before steady sliding. */
+void report_warn_unsteady(const slide_books *b, double relax_len);
+/* The last cycle is not periodic yet. */
+void report_warn_not_periodic(const slide_books *b);
+
+#endif

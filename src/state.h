@@ -1,0 +1,95 @@
+/* state.h -- what a run carries from one time step to the next: the
+ * solution, the history, the solver's memory, the energy books and the
+ * sliding's bookkeeping, in one run_state.
+ *
+ * A checkpoint saves a run_state whole and nothing else (ckpt.h), so a
+ * restarted run repeats the uninterrupted one bit for bit; the report
+ * writers read it (report.h).  A field added here is added to ckpt.c's
+ * list too, and bumps its format.  The driver (run.c) owns every object a
+ * run_state points to: it allocates them once, before the first step, and
+ * frees them (run_ctx_free).
+ */
+#ifndef RECIP_STATE_H
+#define RECIP_STATE_H
+
+#include "newton.h"
+#include "out.h"
+#include "sol.h"
+#include "visco.h"
+
+/* Where a sliding run is: the run-in, the reciprocating cycles, or done. */
+enum slide_phase { SLIDE_RUNIN = 1, SLIDE_CYCLES = 2, SLIDE_DONE = 3 };
+
+/* The sliding's bookkeeping: plain numbers (doc/theory.md sec. 7). */
+typedef struct {
+    int phase;            /* enum slide_phase */
+    double t;             /* time since sliding began, tau */
+    double travel;        /* distance slid, eps */
+    long runin_steps;     /* run-in steps taken: the ring buffers' clock */
+    int steady;           /* the run-in reached steady sliding */
+    double ft_steady;     /* F_t' at the end of the run-in */
+    double len0;          /* contact length before the last reversal (at
+                             the end of the run-in before the first), eps */
+    int cycle;            /* the cycle under way, from 1 */
+    int leg;              /* 0: the stroke towards -x, 1: back towards +x */
+    int leg_step;         /* the leg's next step, 1..nleg; 0 before the
+                             leg began, nleg + 1 once it is done */
+    double dir;           /* the leg's direction of motion, -1 or +1 */
+    double c_cycle;       /* the axis where the cycle began, eps */
+    double c_leg;         /* the axis where the leg began, eps */
+    double t_reversal;    /* the time the leg began (its reversal) */
+    double work_cycle0;   /* work_ft and work_bulk (run_state) when the */
+    double bulk_cycle0;   /*   cycle began */
+    double w_hat;         /* W_hat of the last cycle closed */
+    double w_bulk;        /* the same from the bulk dissipation */
+    double w_prev;        /* W_hat of the cycle before it (nan: none) */
+    double w_change;      /* W_hat's relative change (nan after one cycle) */
+    int cycles_done;      /* cycles closed */
+    int periodic;         /* the last cycle balanced its bulk dissipation */
+} slide_books;
+
+/* A pressure snapshot after the last cycle's second reversal, held until
+ * the run ends (snapshots.dat). */
+typedef struct {
+    int taken;
+    double t;             /* time since the reversal */
+    double c;             /* the axis, eps */
+    double x;             /* travel since the reversal, eps */
+    double *p;            /* [ns] the pressure */
+} run_snap;
+
+/* The predictor's memory: the state before the last step, from which the
+ * next step's Newton starts by extrapolation (surface path only). */
+typedef struct {
+    int have;             /* the last step left one */
+    double *u;            /* [nh] the unknowns before the last step */
+    double delta;         /* its approach */
+    double dc;            /* the last step's move of the axis */
+} run_pred;
+
+typedef struct {
+    /* the state proper, saved through these pointers */
+    sol_t *s;             /* the solution */
+    visco_t *vis;         /* the history (narm 0: elastic) */
+    newton_work *w;       /* the solver's window and stored factor */
+    int ndof;             /* the length of s->u when it is carried */
+    /* the energy books of the time steps (doc/theory.md sec. 7, item 4) */
+    double ft_prime;      /* F_t' of the state */
+    double diss;          /* bulk dissipation rate of the state */
+    double work_ft;       /* work of -F_t' accumulated (trapezoidal rule) */
+    double work_bulk;     /* bulk dissipation accumulated */
+    long steps;           /* time steps taken, sub-steps included */
+    int cuts;             /* step bisections taken */
+    run_pred pred;
+    /* sliding only */
+    slide_books sl;
+    int nring;            /* F_t' and L of the last nring run-in steps */
+    double *ring_ft;      /*   [nring], a ring indexed by runin_steps */
+    double *ring_len;
+    int nsnap;
+    run_snap *snap;       /* [nsnap] */
+    out_t hist, cycles;   /* history.dat and cycles.dat being written:
+                             their bytes so far go into the checkpoint */
+} run_state;
+
+#endif
