@@ -29,10 +29,8 @@ double model_halfwidth(double f, double r, double estar, double dgamma)
 
 /* Default fine element size: a fraction of the contact without adhesion;
  * with adhesion also at most eps/3 and half of the cohesive zone
- * 0.37 mu_T^(-3/2) sqrt(R eps) (doc/theory.md sec. 3): the measured need
- * for 0.2% in pull-off and contact length from mu_T = 1 to 6.08 (eps/2
- * lattice-traps the retraction at mu_T = 2), and 1% in W_hat on the
- * Fig. 5a scene (doc/verification.md, performance.md). */
+ * 0.37 mu_T^(-3/2) sqrt(R eps) (doc/theory.md sec. 3; the mesh study that
+ * sets them: doc/verification.md sec. 3, doc/performance.md). */
 static double model_auto_h(const model_t *m, const deck_t *d)
 {
     double h = m->a_est / 32;
@@ -78,26 +76,34 @@ static void model_setup(model_t *m, const deck_t *d)
     if (d->sliding) {
         /* run-in: at least one stroke, three relaxation lengths V tau_k
          * Einf/E0 if that fits within 12 contact half-widths */
-        double tmax = 1.0, lam;
+        double tmax = 1.0, relax_len;
         int k;
         for (k = 0; k < d->nprony; k++) tmax = fmax(tmax, d->prony_tau[k]);
-        lam = d->e0_einf < 1 ? d->v_hat * tmax / d->e0_einf : 0.0;
-        m->lam = lam;
+        relax_len = d->e0_einf < 1 ? d->v_hat * tmax / d->e0_einf : 0.0;
+        m->relax_len = relax_len;
         m->runin = d->runin > 0 ? fmax(d->stroke, d->runin)
-                                : fmax(d->stroke, fmin(fmax(4 * m->a_est, 3 * lam), 12 * m->a_est));
+                                : fmax(d->stroke, fmin(fmax(4 * m->a_est, 3 * relax_len),
+                                                       12 * m->a_est));
         m->track_len = m->runin;
     }
     m->track = 0.5 * m->track_len;
-    m->mh = d->h > 0 ? d->h : model_auto_h(m, d);
+    m->mesh_h = d->h > 0 ? d->h : model_auto_h(m, d);
     /* beyond the contact: the LJ reach, and never less than 2 a (a graded
-     * zone close ahead of the contact gives a spurious tangential force:
-     * F_t/F_n = -1e-4 on an elastic substrate with 1.5 a, doc/verification.md) */
-    m->mfine = d->fine > 0 ? d->fine : 1.5 * m->a_est + fmax(reach, 2 * m->a_est) + m->track;
+     * zone close ahead of the contact gives a spurious tangential force,
+     * doc/verification.md sec. 6) */
+    m->mesh_fine = d->fine > 0 ? d->fine : 1.5 * m->a_est + fmax(reach, 2 * m->a_est) + m->track;
     /* depth: 20 contact half-widths, and 6 relaxation lengths V T when
      * sliding (the creep term reaches V T ahead; a shallower layer cuts it
-     * off: 5% friction error at D = 2.5 V T, doc/verification.md) */
-    m->mdep = d->depth > 0 ? d->depth : fmax(20 * m->a_est, 6 * m->lam);
-    m->mw = d->width > 0 ? d->width : 2 * (m->mfine + m->mdep);
+     * off, doc/theory.md sec. 3) */
+    m->mesh_depth = d->depth > 0 ? d->depth : fmax(20 * m->a_est, 6 * m->relax_len);
+    m->mesh_width = d->width > 0 ? d->width : 2 * (m->mesh_fine + m->mesh_depth);
+}
+
+/* The mesh of the sizes model_setup chose (NULL if they do not make one). */
+static mesh_t *model_lay_mesh(const model_t *m, const deck_t *d)
+{
+    return mesh_alloc(-m->mesh_fine, m->mesh_fine, m->mesh_h, m->mesh_width,
+                      m->mesh_depth, d->growth);
 }
 
 double model_dstep_auto(double h)
@@ -118,8 +124,7 @@ void model_echo_auto(const deck_t *d, FILE *out)
     double h, fine, width, depth;
     memset(&m, 0, sizeof m);
     model_setup(&m, d);
-    me = 2 * m.mfine < m.mw ? mesh_alloc(-m.mfine, m.mfine, m.mh, m.mw, m.mdep, d->growth)
-                            : NULL;
+    me = 2 * m.mesh_fine < m.mesh_width ? model_lay_mesh(&m, d) : NULL;
     if (!me) return;                /* the run itself names the MESH error */
     h = me->h;
     fine = 0.5 * (me->x[me->if1] - me->x[me->if0]);
@@ -138,7 +143,7 @@ void model_echo_auto(const deck_t *d, FILE *out)
                 d->dstep > 0 ? d->dstep : model_dstep_auto(h), model_how(d->dstep));
     if (d->sliding) {
         fprintf(out, "$   SLIDING   DSTEP/EPS %.6g (%s), WTOL %.6g; relaxation length %.6g eps\n",
-                d->sstep > 0 ? d->sstep : h, model_how(d->sstep), d->wtol, m.lam);
+                d->sstep > 0 ? d->sstep : h, model_how(d->sstep), d->wtol, m.relax_len);
         fprintf(out, "$   RUNIN     TRAVEL/EPS %.6g (%s: at most; %s)\n", m.runin,
                 model_how(d->runin), d->runin_full ? "FULL: all of it" : "AUTO: until steady");
     }
@@ -152,17 +157,17 @@ int model_check(const deck_t *d, FILE *err)
     double need, ns;
     memset(&m, 0, sizeof m);
     model_setup(&m, d);
-    if (!(2 * m.mfine < m.mw)) {
+    if (!(2 * m.mesh_fine < m.mesh_width)) {
         fprintf(err, "%s: MESH: the fine zone is %g eps wide (the contact, the "
                      "LJ reach and the track), WIDTH/EPS is %g; expected WIDTH/EPS "
-                     "> %g or a smaller FINE/EPS\n", d->path, 2 * m.mfine, m.mw,
-                2 * m.mfine);
+                     "> %g or a smaller FINE/EPS\n", d->path, 2 * m.mesh_fine, m.mesh_width,
+                2 * m.mesh_fine);
         return 1;
     }
     /* the mesh itself is cheap to lay out: the band of K1 (twice: K1 and
      * its factor), G in double and single precision and, at worst, a dense
      * tangent on every fine-zone node */
-    me = mesh_alloc(-m.mfine, m.mfine, m.mh, m.mw, m.mdep, d->growth);
+    me = model_lay_mesh(&m, d);
     if (!me) return 0;              /* model_alloc names the MESH error */
     ns = (double)(me->if1 - me->if0 + 1);
     need = 16.0 * (me->kd + 1.0) * me->ndof + 20.0 * ns * ns;
@@ -171,7 +176,7 @@ int model_check(const deck_t *d, FILE *err)
         fprintf(err, "%s: MESH: about %.0f GiB would be needed (element size %g "
                      "eps over a fine zone %g eps wide), expected at most 16 GiB: "
                      "use a coarser H/EPS or a shorter stroke\n", d->path,
-                need / 1073741824.0, m.mh, 2 * m.mfine);
+                need / 1073741824.0, m.mesh_h, 2 * m.mesh_fine);
         return 1;
     }
     return 0;
@@ -180,19 +185,14 @@ int model_check(const deck_t *d, FILE *err)
 model_t *model_alloc(const deck_t *d, FILE *log, FILE *err)
 {
     model_t *m = calloc(1, sizeof *m);
-    double h, fine, w, dep;
     if (!m) return NULL;
     model_setup(m, d);
-    h = m->mh;
-    fine = m->mfine;
-    w = m->mw;
-    dep = m->mdep;
-    m->mesh = mesh_alloc(-fine, fine, h, w, dep, d->growth);
+    m->mesh = model_lay_mesh(m, d);
     if (!m->mesh) {
         fprintf(err, "%s: MESH: cannot build a mesh with H/EPS = %g, "
                      "WIDTH/EPS = %g, DEPTH/EPS = %g, FINE/EPS = %g, GROWTH = %g; "
-                     "expected 0 < 2*FINE < WIDTH\n",
-                d->path, h, w, dep, fine, d->growth);
+                     "expected 0 < 2*FINE < WIDTH\n", d->path, m->mesh_h,
+                m->mesh_width, m->mesh_depth, m->mesh_fine, d->growth);
         return model_free(m);
     }
     if (log) mesh_print(m->mesh, log);

@@ -27,8 +27,11 @@ typedef struct {
     double track;           /* half-length of the indenter's track / eps */
     double track_len;       /* the track: -track_len/2 .. track_len/2 */
     double runin;           /* longest run-in travel / eps (>= the stroke) */
-    double lam;             /* relaxation length V tau_max Einf/E0 / eps (sliding) */
-    double mh, mfine, mw, mdep; /* mesh sizes: h, fine half-width, width, depth */
+    double relax_len;       /* relaxation length V tau_max Einf/E0 / eps (sliding) */
+    double mesh_h;          /* the mesh as sized from the deck, eps: */
+    double mesh_fine;       /*   the fine zone's element size and half-width, */
+    double mesh_width;      /*   the substrate's width */
+    double mesh_depth;      /*   and depth */
     mesh_t *mesh;
     band_t *k1;             /* unit-modulus stiffness, unfactored */
     band_t *k1f;            /* its Cholesky factor (NULL until needed) */

@@ -325,21 +325,21 @@ void report_warn_deck(const deck_t *d, const model_t *m)
                 "the contact length (about %.3g eps): the pressure cannot invert at a "
                 "reversal and W_hat may even come out negative; set SLIDING STROKE/EPS "
                 "to at least %.3g\n", d->path, d->stroke, l, l);
-    if (m->lam > d->stroke && d->ncycles > 0) {
+    if (m->relax_len > d->stroke && d->ncycles > 0) {
         /* the cycle map contracts by about exp(-2 stroke / lambda) a cycle */
-        double q = exp(-2 * d->stroke / m->lam);
+        double q = exp(-2 * d->stroke / m->relax_len);
         double n = ceil(log(fmax(d->wtol, 1e-12)) / log(q));
         fprintf(stderr, "recip: warning: %s: SLIDING STROKE/EPS %g is shorter than the "
                 "relaxation length V tau Einf/E0 = %.4g eps: each cycle removes only "
                 "%.2g of the start-up transient, so about %.0f cycles are needed to settle "
                 "to WTOL %g (NCYCLES is %d); raise SLIDING NCYCLES, or lengthen STROKE/EPS\n",
-                d->path, d->stroke, m->lam, 1 - q, n, d->wtol, d->ncycles);
+                d->path, d->stroke, m->relax_len, 1 - q, n, d->wtol, d->ncycles);
     }
-    if (d->sstep > 0 && m->lam > 0 && d->sstep > m->lam)
+    if (d->sstep > 0 && m->relax_len > 0 && d->sstep > m->relax_len)
         fprintf(stderr, "recip: warning: %s: SLIDING DSTEP/EPS %g is longer than the "
                 "relaxation length V tau Einf/E0 = %.4g eps: a step outlasts the "
                 "material's memory; set SLIDING DSTEP/EPS to at most %.3g, or 0 for "
-                "one element\n", d->path, d->sstep, m->lam, m->lam);
+                "one element\n", d->path, d->sstep, m->relax_len, m->relax_len);
 }
 
 void report_warn_unsteady(const slide_books *b, double relax_len)
