@@ -1,6 +1,5 @@
 /* main.c -- recip's command line (doc/interface.md, doc/recip.1). */
 #include "deck.h"
-#include "model.h"
 #include "out.h"
 #include "run.h"
 #include "sweep.h"
@@ -10,9 +9,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <time.h>
-#include <unistd.h>
 
 /* OpenBLAS's thread control, when the BLAS in use is OpenBLAS. */
 void openblas_set_num_threads(int n) __attribute__((weak));
@@ -67,18 +63,6 @@ static void unknown_option(const char *a)
     usage(stderr);
 }
 
-/* DIR/deck.echo (the deck with every default) and DIR/run.info.  0 or -1. */
-static int write_echo(const deck_t *d, const char *dir, const char *deckpath,
-                      int restart, time_t start)
-{
-    out_t o;
-    if (out_open(&o, dir, "deck.echo")) return -1;
-    deck_echo(d, o.f);
-    model_echo_auto(d, o.f);
-    if (out_close(&o)) return -1;
-    return out_runinfo(dir, deckpath, restart, start);
-}
-
 /* output/<base name of deck without .deck> */
 static void default_outdir(const char *deck, char *dir, size_t n)
 {
@@ -102,163 +86,142 @@ static long task_number(const char *a)
     return *end || errno ? -1 : k;
 }
 
-int main(int argc, char **argv)
-{
-    const char *deckpath = NULL, *outdir = NULL, *taskarg = NULL, *env;
-    int quiet = 0, echo = 0, list = 0, collect = 0, restart = 0, i, nerr, rc;
-    long task = -1, ntasks;
-    char dir[4096];
-    deck_t *d;
+/* What the command line asks for. */
+typedef struct {
+    const char *deckpath;
+    const char *outdir;   /* -o, or NULL: output/<deck name> */
+    const char *taskarg;  /* the task as given (or $SLURM_ARRAY_TASK_ID), or NULL */
+    long task;            /* its number */
+    int quiet, echo, list, collect, restart;
+} options;
 
-    for (i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "-o") && i + 1 < argc) {
-            if (!*(outdir = argv[++i])) {
-                fprintf(stderr, "recip: -o: an empty folder name, expected a folder\n");
-                return RUN_BADDECK;
-            }
-        }
-        else if (!strcmp(a, "-q")) quiet = 1;
-        else if (!strcmp(a, "--echo")) echo = 1;
-        else if (!strcmp(a, "--list")) list = 1;
-        else if (!strcmp(a, "--collect")) collect = 1;
-        else if (!strcmp(a, "--restart")) restart = 1;
-        else if (!strcmp(a, "--task") && i + 1 < argc) {
-            taskarg = argv[++i];
-            if ((task = task_number(taskarg)) < 0) {
-                fprintf(stderr, "recip: --task: '%s' is not a task number, "
-                                "expected an integer >= 0\n", taskarg);
-                return RUN_BADDECK;
-            }
-        }
-        else if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); return 0; }
-        else if (!strcmp(a, "--version")) { printf("recip %s\n", RECIP_VERSION); return 0; }
-        else if (!strcmp(a, "-o") || !strcmp(a, "--task")) {
-            fprintf(stderr, "recip: option %s needs a value\n", a);
-            usage(stderr);
-            return RUN_BADDECK;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            unknown_option(a);
-            return RUN_BADDECK;
-        } else if (!deckpath) deckpath = a;
-        else {
-            fprintf(stderr, "recip: one deck only ('%s' and '%s')\n", deckpath, a);
+/* The argument argv[*i] into o (an option's value too: *i moves past it).
+ * -1 to go on, else the exit status to return: 0 after --help or
+ * --version, RUN_BADDECK having said why. */
+static int parse_arg(int argc, char **argv, int *i, options *o)
+{
+    const char *a = argv[*i];
+    if (!strcmp(a, "-o") && *i + 1 < argc) {
+        if (!*(o->outdir = argv[++*i])) {
+            fprintf(stderr, "recip: -o: an empty folder name, expected a folder\n");
             return RUN_BADDECK;
         }
     }
-    blas_threads();
-    run_signals();
-    if (!deckpath) {
+    else if (!strcmp(a, "-q")) o->quiet = 1;
+    else if (!strcmp(a, "--echo")) o->echo = 1;
+    else if (!strcmp(a, "--list")) o->list = 1;
+    else if (!strcmp(a, "--collect")) o->collect = 1;
+    else if (!strcmp(a, "--restart")) o->restart = 1;
+    else if (!strcmp(a, "--task") && *i + 1 < argc) {
+        o->taskarg = argv[++*i];
+        if ((o->task = task_number(o->taskarg)) < 0) {
+            fprintf(stderr, "recip: --task: '%s' is not a task number, "
+                            "expected an integer >= 0\n", o->taskarg);
+            return RUN_BADDECK;
+        }
+    }
+    else if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); return 0; }
+    else if (!strcmp(a, "--version")) { printf("recip %s\n", RECIP_VERSION); return 0; }
+    else if (!strcmp(a, "-o") || !strcmp(a, "--task")) {
+        fprintf(stderr, "recip: option %s needs a value\n", a);
         usage(stderr);
         return RUN_BADDECK;
-    }
-    if (collect && taskarg) {
-        fprintf(stderr, "recip: --collect merges every task: not with --task\n");
+    } else if (a[0] == '-' && a[1] != '\0') {
+        unknown_option(a);
+        return RUN_BADDECK;
+    } else if (!o->deckpath) o->deckpath = a;
+    else {
+        fprintf(stderr, "recip: one deck only ('%s' and '%s')\n", o->deckpath, a);
         return RUN_BADDECK;
     }
-    d = malloc(sizeof *d);
-    if (!d) return RUN_NUMFAIL;
-    nerr = deck_read(deckpath, d, stderr);
-    if (nerr) {
-        fprintf(stderr, "recip: %d error%s in %s; nothing written\n", nerr,
-                nerr > 1 ? "s" : "", deckpath);
-        free(d);
-        return RUN_BADDECK;
-    }
-    ntasks = deck_ntasks(d);
-    /* a job array's index names the task of a sweep deck to run (a deck
-     * without SWEEP is one job of the array, whatever its index) */
-    env = getenv("SLURM_ARRAY_TASK_ID");
-    if (!taskarg && !collect && !echo && !list && d->nsweep > 0 && env && *env) {
-        if ((task = task_number(env)) < 0) {
+    return -1;
+}
+
+/* The task to run: --task N, else for a sweep deck the job array's index
+ * (a deck without SWEEP is one job of the array, whatever its index), in
+ * range of the deck's ntasks.  0, or RUN_BADDECK having said why. */
+static int pick_task(options *o, const deck_t *d, long ntasks)
+{
+    const char *env = getenv("SLURM_ARRAY_TASK_ID");
+    int from_env = 0;
+    if (!o->taskarg && !o->collect && !o->echo && !o->list && d->nsweep > 0 && env && *env) {
+        if ((o->task = task_number(env)) < 0) {
             fprintf(stderr, "recip: SLURM_ARRAY_TASK_ID is '%s', expected a task "
                             "number (or --task N)\n", env);
-            free(d);
             return RUN_BADDECK;
         }
-        taskarg = env;
+        o->taskarg = env;
+        from_env = 1;
     }
-    if (taskarg && task >= ntasks) {
+    if (o->taskarg && o->task >= ntasks) {
         fprintf(stderr, "recip: no task %ld in %s: it has %ld task%s (0 to %ld)%s\n",
-                task, deckpath, ntasks, ntasks > 1 ? "s" : "", ntasks - 1,
-                taskarg == env ? " [from SLURM_ARRAY_TASK_ID]" : "");
-        free(d);
+                o->task, o->deckpath, ntasks, ntasks > 1 ? "s" : "", ntasks - 1,
+                from_env ? " [from SLURM_ARRAY_TASK_ID]" : "");
         return RUN_BADDECK;
     }
-    if (restart && !echo && !list && (collect || (d->nsweep > 0 && !taskarg))) {
-        fprintf(stderr, "recip: --restart resumes one run: %s\n", collect ?
+    return 0;
+}
+
+/* What the options ask of the deck d, read and valid: its echo, its
+ * number of tasks, or its runs (a deck without SWEEP is a sweep of one
+ * task whose folder is DIR itself).  The exit status. */
+static int run_deck(options *o, const deck_t *d)
+{
+    long ntasks = deck_ntasks(d);
+    char dir[4096];
+    int rc = pick_task(o, d, ntasks);
+    if (rc) return rc;
+    if (o->restart && !o->echo && !o->list && (o->collect || (d->nsweep > 0 && !o->taskarg))) {
+        fprintf(stderr, "recip: --restart resumes one run: %s\n", o->collect ?
                 "not with --collect" : "name the task of the sweep to resume (--task N)");
-        free(d);
         return RUN_BADDECK;
     }
-    if (echo) {
-        if (taskarg) sweep_echo_task(d, task, stdout);
-        else {
-            deck_echo(d, stdout);
-            if (d->nsweep == 0) model_echo_auto(d, stdout);
-        }
-        free(d);
+    if (o->echo) {
+        sweep_echo_task(d, o->taskarg ? o->task : SWEEP_DECK, stdout);
         return 0;
     }
     if (sweep_check(d, stderr)) {
-        fprintf(stderr, "recip: %s cannot be run; nothing written\n", deckpath);
-        free(d);
+        fprintf(stderr, "recip: %s cannot be run; nothing written\n", o->deckpath);
         return RUN_BADDECK;
     }
-    if (list) { printf("%ld\n", ntasks); free(d); return 0; }
-
-    if (outdir) snprintf(dir, sizeof dir, "%s", outdir);
-    else default_outdir(deckpath, dir, sizeof dir);
-    if (collect) rc = sweep_collect(d, dir, quiet);
-    else if (taskarg) rc = sweep_run_task(d, task, dir, quiet, restart);
-    else if (d->nsweep > 0) rc = sweep_run_all(d, dir, quiet);
-    else {
-        /* --restart: the folder's deck.echo and run.info are those of the
-         * run being resumed until the checkpoint is found to be this deck's
-         * (a refused restart exits 2 having written nothing), so they are
-         * written after the run; a new run writes them first */
-        time_t start = time(NULL);
-        double c0 = out_clock(1), w0 = out_clock(0);
-        struct stat st;
-        int existed = stat(dir, &st) == 0;
-        /* a refused restart is told before anything is made */
-        if (restart && run_restart_check(d, dir, stderr)) {
-            free(d);
-            return RUN_BADDECK;
-        }
-        /* a folder that cannot be used is the user's to fix, as a bad
-         * deck is: exit 2, nothing written (a folder made here for
-         * nothing removed again) */
-        if (out_mkdir(dir)) {
-            fprintf(stderr, "recip: cannot use the output folder %s: %s\n", dir,
-                    out_error_for(dir));
-            free(d);
-            return RUN_BADDECK;
-        }
-        if (!restart && write_echo(d, dir, deckpath, 0, start)) {
-            fprintf(stderr, "recip: cannot write deck.echo and run.info into %s: %s\n",
-                    dir, out_error());
-            if (!existed) {
-                char path[4200];
-                snprintf(path, sizeof path, "%s/deck.echo", dir);
-                remove(path);
-                rmdir(dir);
-            }
-            free(d);
-            return RUN_BADDECK;
-        }
-        rc = run_scene(d, dir, quiet, restart);
-        if (restart && rc != RUN_BADDECK && write_echo(d, dir, deckpath, 1, start)) {
-            fprintf(stderr, "recip: cannot write deck.echo and run.info into %s: %s\n",
-                    dir, out_error());
-            if (!rc) rc = RUN_NUMFAIL;
-        }
-        if (!(restart && rc == RUN_BADDECK) &&
-            out_runtime(dir, out_clock(1) - c0, out_clock(0) - w0, rc)) {
-            fprintf(stderr, "recip: cannot write run.info into %s: %s\n", dir, out_error());
-            if (!rc) rc = RUN_NUMFAIL;
-        }
+    if (o->list) {
+        printf("%ld\n", ntasks);
+        return 0;
     }
+    if (o->outdir) snprintf(dir, sizeof dir, "%s", o->outdir);
+    else default_outdir(o->deckpath, dir, sizeof dir);
+    if (o->collect) return sweep_collect(d, dir, o->quiet);
+    if (d->nsweep > 0 && !o->taskarg) return sweep_run_all(d, dir, o->quiet);
+    return sweep_run_task(d, o->taskarg ? o->task : SWEEP_DECK, dir, o->quiet, o->restart);
+}
+
+int main(int argc, char **argv)
+{
+    options o;
+    deck_t *d;
+    int i, nerr, rc;
+    memset(&o, 0, sizeof o);
+    o.task = -1;
+    for (i = 1; i < argc; i++)
+        if ((rc = parse_arg(argc, argv, &i, &o)) >= 0) return rc;
+    blas_threads();
+    run_signals();
+    if (!o.deckpath) {
+        usage(stderr);
+        return RUN_BADDECK;
+    }
+    if (o.collect && o.taskarg) {
+        fprintf(stderr, "recip: --collect merges every task: not with --task\n");
+        return RUN_BADDECK;
+    }
+    if (!(d = malloc(sizeof *d))) return RUN_NUMFAIL;
+    nerr = deck_read(o.deckpath, d, stderr);
+    if (nerr) {
+        fprintf(stderr, "recip: %d error%s in %s; nothing written\n", nerr,
+                nerr > 1 ? "s" : "", o.deckpath);
+        rc = RUN_BADDECK;
+    } else
+        rc = run_deck(&o, d);
     free(d);
     return rc;
 }

@@ -9,7 +9,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 /* The summary keys sweep.dat copies, one column each in this order
  * (doc/interface.md): their names and labels are report.h's. */
@@ -134,9 +136,14 @@ long sweep_check(const deck_t *d, FILE *err)
 
 void sweep_echo_task(const deck_t *d, long k, FILE *out)
 {
-    deck_t *t = malloc(sizeof *t);
+    deck_t *t;
     char desc[512];
-    if (!t) return;
+    if (k == SWEEP_DECK) {
+        deck_echo(d, out);
+        if (d->nsweep == 0) model_echo_auto(d, out);   /* a sweep's differ by task */
+        return;
+    }
+    if (!(t = malloc(sizeof *t))) return;
     sweep_apply(d, k, t);
     sweep_describe(d, k, desc, sizeof desc);
     fprintf(out, "$ task %ld of %ld of the sweep %s: %s\n", k, deck_ntasks(d),
@@ -155,82 +162,151 @@ static int sweep_write_status(const char *dir, int rc)
     return out_close(&o);
 }
 
-/* TDIR/deck.echo (task k's deck) and TDIR/run.info. */
-static int sweep_task_echo(const deck_t *d, long k, const char *tdir, int restart)
+/* One run: the deck d itself into DIR (k = SWEEP_DECK), or task k of the
+ * sweep d into DIR/task-NNNN.  The same steps either way: the folder made,
+ * its deck.echo and run.info, the run, its cost; a task also clears what
+ * an earlier run left, and ends with its status file. */
+typedef struct {
+    const deck_t *d;      /* the deck as read */
+    long k;               /* the task, or SWEEP_DECK */
+    deck_t *t;            /* the deck that runs: d, or task k's */
+    char dir[4096];       /* its folder */
+    char what[64];        /* the folder, for messages */
+    int existed;          /* the folder was there before the run */
+    time_t start;         /* when the run started (run.info) */
+    double cpu0, wall0;   /* and its clocks then */
+} sweep_one;
+
+/* The run's deck and folder.  0, or an exit status having said why. */
+static int sweep_one_begin(sweep_one *o, const deck_t *d, long k, const char *dir)
 {
-    out_t o;
-    if (out_open(&o, tdir, "deck.echo")) return -1;
-    sweep_echo_task(d, k, o.f);
-    if (out_close(&o)) return -1;
-    return out_runinfo(tdir, d->path, restart, time(NULL));
+    memset(o, 0, sizeof *o);
+    o->d = d;
+    o->k = k;
+    o->start = time(NULL);
+    o->cpu0 = out_clock(1);
+    o->wall0 = out_clock(0);
+    if (!(o->t = malloc(sizeof *o->t))) {
+        fprintf(stderr, "recip: out of memory\n");
+        return RUN_NUMFAIL;
+    }
+    if (k == SWEEP_DECK) {
+        *o->t = *d;
+        snprintf(o->dir, sizeof o->dir, "%s", dir);
+        snprintf(o->what, sizeof o->what, "the output folder");
+        return 0;
+    }
+    sweep_apply(d, k, o->t);
+    snprintf(o->what, sizeof o->what, "the folder of task %ld,", k);
+    if (sweep_taskdir(dir, k, o->dir, sizeof o->dir)) {
+        fprintf(stderr, "recip: the folder of task %ld in %s: %s\n", k, dir,
+                strerror(ENAMETOOLONG));
+        return RUN_BADDECK;
+    }
+    return 0;
+}
+
+/* DIR/deck.echo (the deck that runs) and DIR/run.info.  0 or -1. */
+static int sweep_one_echo(const sweep_one *o, int restart)
+{
+    out_t e;
+    if (out_open(&e, o->dir, "deck.echo")) return -1;
+    sweep_echo_task(o->d, o->k, e.f);
+    if (out_close(&e)) return -1;
+    return out_runinfo(o->dir, o->d->path, restart, o->start);
+}
+
+/* A task's rerun: the status and summary.dat an earlier run left must not
+ * pass for this one's.  0, or -1 with errno and the file in path. */
+static int sweep_one_clear(const sweep_one *o, char *path, size_t n)
+{
+    static const char *const old[] = { "status", "summary.dat" };
+    size_t i;
+    for (i = 0; i < sizeof old / sizeof old[0]; i++) {
+        snprintf(path, n, "%s/%s", o->dir, old[i]);
+        if (remove(path) && errno != ENOENT) return -1;
+    }
+    return 0;
+}
+
+/* The folder made and ready before the run.  A refused restart is told
+ * before anything is made, and a restart leaves the folder as it is until
+ * its checkpoint is accepted (deck.echo and run.info are then written
+ * after the run).  A folder that cannot be used is the user's to fix, as a
+ * bad deck is: RUN_BADDECK, nothing written.  0 when the run may start. */
+static int sweep_one_ready(sweep_one *o, int restart)
+{
+    struct stat st;
+    char path[4200];
+    if (restart && run_restart_check(o->t, o->dir, stderr)) return RUN_BADDECK;
+    o->existed = stat(o->dir, &st) == 0;
+    if (out_mkdir(o->dir)) {
+        fprintf(stderr, "recip: cannot use %s %s: %s\n", o->what, o->dir,
+                out_error_for(o->dir));
+        return RUN_BADDECK;
+    }
+    if (restart) return 0;
+    if (o->k != SWEEP_DECK && sweep_one_clear(o, path, sizeof path)) {
+        fprintf(stderr, "recip: cannot remove what an earlier run left in %s: %s: %s\n",
+                o->dir, path, strerror(errno));
+        return RUN_BADDECK;
+    }
+    if (sweep_one_echo(o, 0)) {
+        fprintf(stderr, "recip: cannot write deck.echo and run.info into %s: %s\n",
+                o->dir, out_error());
+        if (!o->existed) {             /* a folder made here for nothing */
+            snprintf(path, sizeof path, "%s/deck.echo", o->dir);
+            remove(path);
+            rmdir(o->dir);
+        }
+        return RUN_BADDECK;
+    }
+    return 0;
+}
+
+/* After the run that ended with status rc: a restart's deck.echo and
+ * run.info, the run's cost in run.info, a task's status file.  Returns the
+ * exit status (RUN_NUMFAIL for a file that cannot be written after a run
+ * that succeeded). */
+static int sweep_one_end(const sweep_one *o, int rc, int restart)
+{
+    if (restart && sweep_one_echo(o, 1)) {
+        fprintf(stderr, "recip: cannot write deck.echo and run.info into %s: %s\n",
+                o->dir, out_error());
+        if (!rc) rc = RUN_NUMFAIL;
+    }
+    if (out_runtime(o->dir, out_clock(1) - o->cpu0, out_clock(0) - o->wall0, rc)) {
+        fprintf(stderr, "recip: cannot write run.info into %s: %s\n", o->dir, out_error());
+        if (!rc) rc = RUN_NUMFAIL;
+    }
+    if (o->k == SWEEP_DECK) return rc;
+    if (sweep_write_status(o->dir, rc)) {
+        fprintf(stderr, "recip: cannot write the status of task %ld: %s\n", o->k,
+                out_error());
+        return rc ? rc : RUN_NUMFAIL;
+    }
+    if (rc) fprintf(stderr, "recip: task %ld failed (exit status %d)\n", o->k, rc);
+    return rc;
 }
 
 int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int restart)
 {
-    char tdir[4096], path[4200], desc[512];
-    deck_t *t;
-    double c0 = out_clock(1), w0 = out_clock(0);
-    int rc;
-    if (!(t = malloc(sizeof *t))) {
-        fprintf(stderr, "recip: out of memory\n");
-        return RUN_NUMFAIL;
-    }
-    sweep_apply(d, k, t);
-    if (sweep_taskdir(dir, k, tdir, sizeof tdir)) {
-        fprintf(stderr, "recip: the folder of task %ld in %s: %s\n", k, dir, strerror(ENAMETOOLONG));
-        free(t);
-        return RUN_BADDECK;
-    }
-    /* a refused restart is told before anything is made */
-    if (restart && run_restart_check(t, tdir, stderr)) {
-        free(t);
-        return RUN_BADDECK;
-    }
-    if (out_mkdir(tdir)) {
-        fprintf(stderr, "recip: cannot use the folder of task %ld, %s: %s\n", k, tdir,
-                out_error_for(tdir));
-        free(t);
-        return RUN_BADDECK;
-    }
-    /* a rerun: what an earlier run left must not pass for this one's (a
-     * restart leaves the folder alone until its checkpoint is accepted) */
-    if (!restart) {
-        snprintf(path, sizeof path, "%s/status", tdir);
-        if (remove(path) && errno != ENOENT) goto stale;
-        snprintf(path, sizeof path, "%s/summary.dat", tdir);
-        if (remove(path) && errno != ENOENT) goto stale;
-        if (sweep_task_echo(d, k, tdir, 0)) {
-            fprintf(stderr, "recip: cannot write deck.echo and run.info into %s: %s\n",
-                    tdir, out_error());
-            free(t);
-            return RUN_BADDECK;
+    sweep_one o;
+    char desc[512];
+    int rc = sweep_one_begin(&o, d, k, dir);
+    if (!rc) rc = sweep_one_ready(&o, restart);
+    if (!rc) {
+        if (!quiet && k != SWEEP_DECK) {
+            sweep_describe(d, k, desc, sizeof desc);
+            fprintf(stderr, "recip: task %ld of %ld (%s) into %s\n", k,
+                    deck_ntasks(d), desc, o.dir);
         }
+        rc = run_scene(o.t, o.dir, quiet, restart);
+        if (!(restart && rc == RUN_BADDECK))    /* refused: nothing touched */
+            rc = sweep_one_end(&o, rc, restart);
     }
-    if (!quiet) {
-        sweep_describe(d, k, desc, sizeof desc);
-        fprintf(stderr, "recip: task %ld of %ld (%s) into %s\n", k,
-                deck_ntasks(d), desc, tdir);
-    }
-    rc = run_scene(t, tdir, quiet, restart);
-    free(t);
-    if (restart && rc == RUN_BADDECK) return rc;   /* refused: nothing touched */
-    if ((restart && sweep_task_echo(d, k, tdir, 1)) ||
-        out_runtime(tdir, out_clock(1) - c0, out_clock(0) - w0, rc)) goto io;
-    if (sweep_write_status(tdir, rc)) {
-        fprintf(stderr, "recip: cannot write the status of task %ld: %s\n", k, out_error());
-        return rc ? rc : RUN_NUMFAIL;
-    }
-    if (rc)
-        fprintf(stderr, "recip: task %ld failed (exit status %d)\n", k, rc);
+    free(o.t);
     return rc;
-io:
-    fprintf(stderr, "recip: cannot write into %s: %s\n", tdir, out_error());
-    return RUN_NUMFAIL;
-stale:
-    fprintf(stderr, "recip: cannot remove what an earlier run left in %s: %s: %s\n",
-            tdir, path, strerror(errno));
-    free(t);
-    return RUN_BADDECK;
 }
 
 /* DIR/deck.echo: the deck of the whole sweep. */

@@ -1,13 +1,15 @@
-/* sweep.h -- the tasks of a SWEEP deck: their folders, running them, and
- * merging their results (doc/output.md, "Batch runs and sweeps";
- * doc/batch.md).
+/* sweep.h -- the runs of a deck: the tasks of a SWEEP deck, their
+ * folders, running them, and merging their results (doc/output.md, "Batch
+ * runs and sweeps"; doc/batch.md).
  *
  * Task k (0-based, the last SWEEP name varying fastest, deck_task) runs in
  * DIR/task-NNNN/ (k in at least four digits) and leaves there its deck.echo
  * (the task's own deck: the swept values filled in, no SWEEP cards), its
  * tables, and at the end a file `status` holding its exit status.  The
  * collect step reads them back into DIR/sweep.dat.  A deck without SWEEP
- * is a sweep of one task.
+ * is a sweep of one task whose folder is DIR itself (k = SWEEP_DECK): one
+ * code path, sweep_run_task, makes every run's folder, deck.echo, run.info
+ * and exit status.
  */
 #ifndef RECIP_SWEEP_H
 #define RECIP_SWEEP_H
@@ -28,12 +30,19 @@ void sweep_describe(const deck_t *d, long k, char *buf, size_t n);
  * few failing tasks named.  Returns the number of tasks that cannot run. */
 long sweep_check(const deck_t *d, FILE *err);
 
+/* The task that is the deck itself, run into DIR (a deck without SWEEP). */
+#define SWEEP_DECK (-1L)
+
 /* Print the deck of task k (swept values set, no SWEEP cards), preceded by
- * a comment naming the task, onto out. */
+ * a comment naming the task, onto out; for k = SWEEP_DECK, d as read (with
+ * the values the code chose, as comments, unless it sweeps). */
 void sweep_echo_task(const deck_t *d, long k, FILE *out);
 
-/* Run task k of d into DIR/task-NNNN/ (created): its deck.echo, the run,
- * then its status file.  d has been checked.  Returns the exit status. */
+/* Run task k of d into DIR/task-NNNN/, or (k = SWEEP_DECK) d itself into
+ * DIR: the folder made (exit 2 if it cannot be used, nothing written), its
+ * deck.echo and run.info, the run, its cost added to run.info, and for a
+ * task its status file.  With restart, a refused checkpoint exits 2 before
+ * anything is made.  d has been checked.  Returns the exit status. */
 int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int restart);
 
 /* Run every task in order into DIR, then collect.  Returns 0 when every
