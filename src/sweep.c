@@ -600,96 +600,136 @@ static int sweep_figure(const deck_t *d, const char *dir, int sx,
     return out_close(&o);
 }
 
-int sweep_collect(const deck_t *d, const char *dir, int quiet)
+/* The labels of sweep.dat's columns into lab, labels pointing at them:
+ * the task, the swept names, the keys, the status.  Their number. */
+static int sweep_table_labels(const deck_t *d, char lab[][128], const char **labels)
 {
-    long nt = deck_ntasks(d), k, count[T_NSTATE] = { 0 };
-    char lab[DECK_MAXSWEEP + NKEY + 2][128], tdir[4096];
-    const char *labels[DECK_MAXSWEEP + NKEY + 2];
-    sweep_res *r = malloc((size_t)nt * sizeof *r);
-    deck_t *t = malloc(sizeof *t);
-    char *expect = NULL;
+    int ncol = 0, s, i;
+    snprintf(lab[ncol++], 128, "task task number, folder task-NNNN");
+    for (s = 0; s < d->nsweep; s++)
+        sweep_label(d, d->sweep[s].name, lab[ncol++], 128);
+    for (i = 0; i < NKEY; i++)
+        sweep_key_label(i, lab[ncol++], 128);
+    snprintf(lab[ncol++], 128, "status the task's exit status "
+             "(0 finished; -1 missing, unfinished or stale)");
+    for (i = 0; i < ncol; i++) labels[i] = lab[i];
+    return ncol;
+}
+
+/* Read task k's folder in DIR into r (its key values into v), against the
+ * echo the task should have.  0, or -1 with errno. */
+static int sweep_collect_task(const deck_t *d, long k, const char *dir, sweep_res *r,
+                              double *v)
+{
+    char tdir[4096], *expect = NULL;
     size_t elen = 0;
-    int ncol = 0, s, i, bad = 0;
+    FILE *m;
+    if (sweep_taskdir(dir, k, tdir, sizeof tdir)) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    if (!(m = open_memstream(&expect, &elen))) return -1;
+    sweep_echo_task(d, k, m);
+    if (fclose(m)) {
+        free(expect);
+        return -1;
+    }
+    sweep_read_task(tdir, expect, r, v);
+    free(expect);
+    return 0;
+}
+
+/* Task k's row of sweep.dat (t: a deck to set its values in). */
+static void sweep_table_row(FILE *f, const deck_t *d, long k, deck_t *t,
+                            const sweep_res *r, const double *v)
+{
+    int s, i;
+    sweep_apply(d, k, t);
+    fprintf(f, "%6ld", k);
+    for (s = 0; s < d->nsweep; s++)
+        fprintf(f, " %16.9e", sweep_get(t, d->sweep[s].name));
+    for (i = 0; i < NKEY; i++)
+        if (isnan(v[i])) fprintf(f, " %16s", "nan");
+        else if (report_keys[sweep_keys[i]].integer && v[i] == floor(v[i]) &&
+                 fabs(v[i]) < 1e15)
+            fprintf(f, " %16.0f", v[i]);
+        else fprintf(f, " %16.9e", v[i]);
+    fprintf(f, " %3d\n", r->state == T_OK ? 0 : r->state == T_FAILED ? r->status : -1);
+}
+
+/* The last lines of sweep.dat: how many tasks finished, which did not. */
+static void sweep_table_tail(FILE *f, const sweep_res *r, long nt, const long *count)
+{
+    fprintf(f, "# %ld of %ld tasks finished", count[T_OK], nt);
+    if (count[T_OK] < nt)
+        fprintf(f, "; missing %ld, unfinished %ld, failed %ld, stale %ld",
+                count[T_MISSING], count[T_UNFINISHED], count[T_FAILED], count[T_STALE]);
+    fputc('\n', f);
+    sweep_name_tasks(f, "# ", r, nt);
+}
+
+/* DIR/sweep.dat, one row per task, each task's folder read into r[k] and
+ * counted by state.  0, or RUN_NUMFAIL having said why. */
+static int sweep_write_table(const deck_t *d, const char *dir, sweep_res *r, long *count)
+{
+    long nt = deck_ntasks(d), k;
+    char lab[DECK_MAXSWEEP + NKEY + 2][128];
+    const char *labels[DECK_MAXSWEEP + NKEY + 2];
+    int ncol = sweep_table_labels(d, lab, labels);
+    deck_t *t = malloc(sizeof *t);
     out_t o;
-    o.f = NULL;
-    if (!r || !t) {
-        fprintf(stderr, "recip: out of memory\n");
-        free(r);
+    if (!t || out_open(&o, dir, "sweep.dat")) {
+        if (t) fprintf(stderr, "recip: collect: cannot write the tables into %s: %s\n",
+                       dir, out_error());
+        else fprintf(stderr, "recip: out of memory\n");
         free(t);
         return RUN_NUMFAIL;
     }
-    if (out_mkdir(dir) || sweep_write_echo(d, dir)) {
-        fprintf(stderr, "recip: collect: cannot use the output folder %s: %s\n", dir,
-                out_error_for(dir));
-        free(r);
-        free(t);
-        return RUN_BADDECK;
-    }
-
-    snprintf(lab[ncol++], sizeof lab[0], "task task number, folder task-NNNN");
-    for (s = 0; s < d->nsweep; s++)
-        sweep_label(d, d->sweep[s].name, lab[ncol++], sizeof lab[0]);
-    for (i = 0; i < NKEY; i++)
-        sweep_key_label(i, lab[ncol++], sizeof lab[0]);
-    snprintf(lab[ncol++], sizeof lab[0], "status the task's exit status "
-             "(0 finished; -1 missing, unfinished or stale)");
-    for (i = 0; i < ncol; i++) labels[i] = lab[i];
-
-    if (out_open(&o, dir, "sweep.dat")) goto io;
     out_header(&o, "one row per task of the sweep; nan where a task has no value "
                    "(the key is not in its summary.dat, or the task did not finish)",
                ncol, labels);
     for (k = 0; k < nt; k++) {
         double v[NKEY];
-        FILE *m;
-        if (sweep_taskdir(dir, k, tdir, sizeof tdir)) {
-            errno = ENAMETOOLONG;
-            goto sys;
+        if (sweep_collect_task(d, k, dir, &r[k], v)) {
+            fprintf(stderr, "recip: collect: task %ld: %s\n", k, strerror(errno));
+            out_abort(&o);
+            free(t);
+            return RUN_NUMFAIL;
         }
-        m = open_memstream(&expect, &elen);
-        if (!m) goto sys;
-        sweep_echo_task(d, k, m);
-        if (fclose(m)) goto sys;
-        sweep_read_task(tdir, expect, &r[k], v);
-        free(expect);
-        expect = NULL;
         count[r[k].state]++;
-
-        sweep_apply(d, k, t);
-        fprintf(o.f, "%6ld", k);
-        for (s = 0; s < d->nsweep; s++)
-            fprintf(o.f, " %16.9e", sweep_get(t, d->sweep[s].name));
-        for (i = 0; i < NKEY; i++)
-            if (isnan(v[i])) fprintf(o.f, " %16s", "nan");
-            else if (report_keys[sweep_keys[i]].integer && v[i] == floor(v[i]) &&
-                     fabs(v[i]) < 1e15)
-                fprintf(o.f, " %16.0f", v[i]);
-            else fprintf(o.f, " %16.9e", v[i]);
-        fprintf(o.f, " %3d\n", r[k].state == T_OK ? 0 :
-                               r[k].state == T_FAILED ? r[k].status : -1);
+        sweep_table_row(o.f, d, k, t, &r[k], v);
     }
-    fprintf(o.f, "# %ld of %ld tasks finished", count[T_OK], nt);
-    if (count[T_OK] < nt)
-        fprintf(o.f, "; missing %ld, unfinished %ld, failed %ld, stale %ld",
-                count[T_MISSING], count[T_UNFINISHED], count[T_FAILED], count[T_STALE]);
-    fputc('\n', o.f);
-    sweep_name_tasks(o.f, "# ", r, nt);
-    if (out_close(&o)) goto io;
-
-    /* the figure tables the swept names make meaningful */
-    if (d->sliding) {
-        int sv = deck_sweep_find(d, "V_HAT"), sm = deck_sweep_find(d, "MU_T");
-        if (sv >= 0 && sweep_figure(d, dir, sv, "sweep-W_vs_V.dat",
-                "dissipated energy per cycle against the sliding speed, "
-                "one block per value of the other swept names", r))
-            goto io;
-        if (sm >= 0 && sweep_figure(d, dir, sm, "sweep-W_vs_MU.dat",
-                "dissipated energy per cycle against the Tabor parameter, "
-                "one block per value of the other swept names", r))
-            goto io;
+    free(t);
+    sweep_table_tail(o.f, r, nt, count);
+    if (out_close(&o)) {
+        fprintf(stderr, "recip: collect: cannot write the tables into %s: %s\n", dir,
+                out_error());
+        return RUN_NUMFAIL;
     }
+    return 0;
+}
 
-    if (out_open(&o, dir, "summary.dat")) goto io;
+/* The figure tables the swept names make meaningful.  0 or -1. */
+static int sweep_write_figures(const deck_t *d, const char *dir, const sweep_res *r)
+{
+    int sv = deck_sweep_find(d, "V_HAT"), sm = deck_sweep_find(d, "MU_T");
+    if (!d->sliding) return 0;
+    if (sv >= 0 && sweep_figure(d, dir, sv, "sweep-W_vs_V.dat",
+            "dissipated energy per cycle against the sliding speed, "
+            "one block per value of the other swept names", r))
+        return -1;
+    if (sm >= 0 && sweep_figure(d, dir, sm, "sweep-W_vs_MU.dat",
+            "dissipated energy per cycle against the Tabor parameter, "
+            "one block per value of the other swept names", r))
+        return -1;
+    return 0;
+}
+
+/* DIR/summary.dat of the sweep: its tasks by state.  0 or -1. */
+static int sweep_write_counts(const char *dir, long nt, const long *count)
+{
+    out_t o;
+    if (out_open(&o, dir, "summary.dat")) return -1;
     fprintf(o.f, "# recip %s summary.dat: key value, the tasks of the sweep "
                  "(their results: sweep.dat)\n", RECIP_VERSION);
     fprintf(o.f, "tasks          %ld\n", nt);
@@ -698,30 +738,43 @@ int sweep_collect(const deck_t *d, const char *dir, int quiet)
     fprintf(o.f, "unfinished     %ld\n", count[T_UNFINISHED]);
     fprintf(o.f, "failed         %ld\n", count[T_FAILED]);
     fprintf(o.f, "stale          %ld\n", count[T_STALE]);
-    if (out_close(&o)) goto io;
+    return out_close(&o);
+}
 
+int sweep_collect(const deck_t *d, const char *dir, int quiet)
+{
+    long nt = deck_ntasks(d), count[T_NSTATE] = { 0 };
+    sweep_res *r = malloc((size_t)nt * sizeof *r);
+    int rc;
+    if (!r) {
+        fprintf(stderr, "recip: out of memory\n");
+        return RUN_NUMFAIL;
+    }
+    if (out_mkdir(dir) || sweep_write_echo(d, dir)) {
+        fprintf(stderr, "recip: collect: cannot use the output folder %s: %s\n", dir,
+                out_error_for(dir));
+        free(r);
+        return RUN_BADDECK;
+    }
+    rc = sweep_write_table(d, dir, r, count);
+    if (!rc && (sweep_write_figures(d, dir, r) || sweep_write_counts(dir, nt, count))) {
+        fprintf(stderr, "recip: collect: cannot write the tables into %s: %s\n", dir,
+                out_error());
+        rc = RUN_NUMFAIL;
+    }
+    if (rc) {
+        free(r);
+        return rc;
+    }
     if (count[T_OK] < nt) {
         fprintf(stderr, "recip: collect: %ld of %ld tasks finished in %s\n",
                 count[T_OK], nt, dir);
         sweep_name_tasks(stderr, "recip: ", r, nt);
-        bad = 1;
+        rc = RUN_NUMFAIL;
     }
     if (!quiet)   /* the result line (doc/output.md): the table and its rows */
         fprintf(stderr, "recip: result: %s/sweep.dat written, %ld rows (one a task: %ld "
                 "finished, %ld not)\n", dir, nt, count[T_OK], nt - count[T_OK]);
     free(r);
-    free(t);
-    return bad ? RUN_NUMFAIL : RUN_OK;
-sys:
-    fprintf(stderr, "recip: collect: task %ld: %s\n", k, strerror(errno));
-    goto fail;
-io:
-    fprintf(stderr, "recip: collect: cannot write the tables into %s: %s\n", dir,
-            out_error());
-fail:
-    if (o.f) out_abort(&o);
-    free(r);
-    free(t);
-    free(expect);
-    return RUN_NUMFAIL;
+    return rc;
 }
