@@ -1012,18 +1012,14 @@ static void comma_err(reader *r, int line, const char *lab, const char *s,
            fit && nf > 0 ? ex : "", fit && nf > 0 ? "\"" : "", why);
 }
 
-/* Read the line s[0..n) (line end removed) into d. */
-static void do_line(reader *r, deck_t *d, const char *s, size_t n)
+/* A character that may not be in a deck, reported: before $ (at cend)
+ * only printable ASCII; a comment may hold anything but control
+ * characters (tabs there are harmless).  1 when there was one. */
+static int line_bad_char(reader *r, int line, const char *s, size_t n, size_t cend)
 {
-    const char *dollar = memchr(s, '$', n);
-    size_t cend = dollar ? (size_t)(dollar - s) : n; /* end of the part before $ */
-    size_t i, last, nc, wl;
-    int line = r->nline, id, k, bad = 0;
-    char code[NCOL + 1], lab[FW + 1];
-    cardline c;
-
-    /* Characters: before $ only printable ASCII; a comment may hold
-     * anything but control characters (tabs there are harmless). */
+    char lab[FW + 1];
+    size_t i;
+    int id;
     for (i = 0; i < n; i++) {
         unsigned char ch = (unsigned char)s[i];
         const char *what = NULL;
@@ -1049,55 +1045,60 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
                    "expected printable ASCII text%s", what, (unsigned)ch,
                    (unsigned long)i + 1, ch >= 0x80 ? " (other characters "
                    "may appear only in $ comments)" : " (is this a text file?)");
-        return;
+        return 1;
     }
+    return 0;
+}
 
-    last = cend;
-    while (last > 0 && s[last - 1] == ' ')
-        last--;
-    if (last == 0)
-        return;                    /* blank line or comment */
-    r->ncard++;
-    line_label(s, last, lab);
-    {
-        const char *comma = memchr(s, ',', last);
-        size_t a = 0, b;
-        while (s[a] == ' ')
-            a++;
-        for (b = a; b < last && s[b] != ' '; b++)
-            ;
-        /* a TITLE is text: commas welcome */
-        if (comma && !(b - a == 5 && card_lookup(lab) == C_TITLE)) {
-            comma_err(r, line, lab, s, last, (size_t)(comma - s));
-            return;
-        }
-    }
-    if (last > NCOL) {
-        size_t m = last - NCOL;
-        rd_err(r, line, lab, "text past column 80: \"%.*s%s\" (%lu more "
-               "columns), expected at most 80 columns before a $ comment",
-               (int)(m > 20 ? 20 : m), s + NCOL, m > 20 ? "..." : "",
-               (unsigned long)m);
-    }
-    nc = last > NCOL ? NCOL : last;
-    memcpy(code, s, nc);
-    memset(code + nc, ' ', NCOL - nc);
-    code[NCOL] = '\0';
+/* A comma in s[0..last) of card lab, reported (a TITLE is text: commas
+ * welcome).  1 when there was one. */
+static int line_comma(reader *r, int line, const char *lab, const char *s, size_t last)
+{
+    const char *comma = memchr(s, ',', last);
+    size_t a = 0, b;
+    while (s[a] == ' ')
+        a++;
+    for (b = a; b < last && s[b] != ' '; b++)
+        ;
+    if (!comma || (b - a == 5 && card_lookup(lab) == C_TITLE))
+        return 0;
+    comma_err(r, line, lab, s, last, (size_t)(comma - s));
+    return 1;
+}
 
-    /* The keyword: left-justified in columns 1-10, alone there. */
+/* An unknown card lab, reported with the card it probably is. */
+static void unknown_card(reader *r, int line, const char *lab)
+{
+    const char *names[NCARD], *sug;
+    char all[160];
+    card_names(names);
+    sug = deck_suggest(lab, names, NCARD);
+    guess_card(r, sug ? card_lookup(sug) : -1, line);
+    word_list(names, NCARD, all, sizeof all);
+    if (sug)
+        rd_err(r, line, lab, "unknown card \"%s\", did you mean %s?", lab, sug);
+    else
+        rd_err(r, line, lab, "unknown card \"%s\", expected one of %s", lab, all);
+}
+
+/* The keyword of the 80 columns code: left-justified in columns 1-10,
+ * alone there, a known card.  Its card, or -1 when it was reported. */
+static int line_keyword(reader *r, int line, const char *code, const char *lab)
+{
+    size_t i, wl;
+    int id;
     if (code[0] == ' ') {
         for (i = 0; code[i] == ' '; i++)
             ;
         if (i >= FW) {
             rd_err(r, line, "DECK", "no keyword in columns 1-10, expected a "
                    "card keyword starting in column 1");
-            return;
+            return -1;
         }
-        id = card_lookup(lab);
-        note_card(r, id, line);
+        note_card(r, card_lookup(lab), line);
         rd_err(r, line, lab, "keyword \"%s\" starts in column %lu, expected "
                "the keyword to start in column 1", lab, (unsigned long)i + 1);
-        return;
+        return -1;
     }
     for (wl = 0; wl < NCOL && code[wl] != ' '; wl++)
         ;
@@ -1108,7 +1109,7 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
         rd_err(r, line, lab, "keyword \"%.*s\" runs past column 10, expected "
                "the keyword in columns 1-10 and the fields from column 11",
                (int)wl, code);
-        return;
+        return -1;
     }
     id = card_lookup(lab);
     for (i = wl; i < FW && code[i] == ' '; i++)
@@ -1121,46 +1122,40 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
         rd_err(r, line, lab, "text \"%.*s\" starts in column %lu, expected the "
                "keyword alone in columns 1-10 (fields start in column 11)",
                (int)(j - i), code + i, (unsigned long)i + 1);
-        return;
+        return -1;
     }
-    if (id < 0) {
-        const char *names[NCARD], *sug;
-        char all[160];
-        card_names(names);
-        sug = deck_suggest(lab, names, NCARD);
-        guess_card(r, sug ? card_lookup(sug) : -1, line);
-        word_list(names, NCARD, all, sizeof all);
-        if (sug)
-            rd_err(r, line, lab, "unknown card \"%s\", did you mean %s?", lab, sug);
-        else
-            rd_err(r, line, lab, "unknown card \"%s\", expected one of %s", lab, all);
-        return;
-    }
-    if (id == C_END) {
-        for (i = FW; i < NCOL && code[i] == ' '; i++)
-            ;
-        if (i < NCOL)
-            rd_err(r, line, lab, "text \"%.*s\" after END, expected nothing "
-                   "(comments start with $)", (int)(nc - i), code + i);
-        r->ended = line;
-        return;
-    }
-    if (!card_def[id].repeat && r->first[id]) {
-        rd_err(r, line, lab, "card given again (first on line %d), expected "
-               "one %s card", r->first[id], lab);
-        return;
-    }
-    note_card(r, id, line);
-    if (id == C_TITLE) {
-        size_t t = nc > FW ? nc - FW : 0;
-        while (t > 0 && code[FW + t - 1] == ' ')
-            t--;                   /* a line cut at column 80 may end in blanks */
-        memcpy(d->title, code + FW, t);
-        d->title[t] = '\0';
-        return;
-    }
+    if (id < 0)
+        unknown_card(r, line, lab);
+    return id;
+}
 
-    /* A value must sit inside its field: no text across a boundary. */
+/* END on line, code its nc columns: the deck ends; nothing may follow it. */
+static void line_end(reader *r, int line, const char *code, size_t nc, const char *lab)
+{
+    size_t i;
+    for (i = FW; i < NCOL && code[i] == ' '; i++)
+        ;
+    if (i < NCOL)
+        rd_err(r, line, lab, "text \"%.*s\" after END, expected nothing "
+               "(comments start with $)", (int)(nc - i), code + i);
+    r->ended = line;
+}
+
+/* The TITLE's text, columns 11-80 of code (nc of them given). */
+static void line_title(deck_t *d, const char *code, size_t nc)
+{
+    size_t t = nc > FW ? nc - FW : 0;
+    while (t > 0 && code[FW + t - 1] == ' ')
+        t--;                   /* a line cut at column 80 may end in blanks */
+    memcpy(d->title, code + FW, t);
+    d->title[t] = '\0';
+}
+
+/* A value must sit inside its field: every text across a boundary of
+ * code reported.  1 when there was one. */
+static int line_straddle(reader *r, int line, const char *code, const char *lab)
+{
+    int k, bad = 0;
     for (k = 2; k <= NFIELD; k++) {
         size_t a = (size_t)(FW * k - 1), b = a + 1, i0 = a, i1 = b;
         if (code[a] == ' ' || code[b] == ' ')
@@ -1175,11 +1170,15 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
                (unsigned long)a + 1, (unsigned long)b + 1);
         bad = 1;
     }
-    if (bad)
-        return;
+    return bad;
+}
 
-    c.line = line;
-    c.card = card_def[id].name;
+/* The card line c of card id on line: each field of code, trimmed. */
+static void line_fields(const char *code, int line, int id, cardline *c)
+{
+    int k;
+    c->line = line;
+    c->card = card_def[id].name;
     for (k = 0; k < NFIELD; k++) {
         const char *f = code + FW * (k + 1);
         size_t a = 0, b = FW;
@@ -1187,9 +1186,64 @@ static void do_line(reader *r, deck_t *d, const char *s, size_t n)
             a++;
         while (b > a && f[b - 1] == ' ')
             b--;
-        memcpy(c.f[k], f + a, b - a);
-        c.f[k][b - a] = '\0';
+        memcpy(c->f[k], f + a, b - a);
+        c->f[k][b - a] = '\0';
     }
+}
+
+/* Read the line s[0..n) (line end removed) into d: its characters, commas
+ * and columns checked, then its keyword, then the card's fields. */
+static void do_line(reader *r, deck_t *d, const char *s, size_t n)
+{
+    const char *dollar = memchr(s, '$', n);
+    size_t cend = dollar ? (size_t)(dollar - s) : n; /* end of the part before $ */
+    size_t last, nc;
+    int line = r->nline, id;
+    char code[NCOL + 1], lab[FW + 1];
+    cardline c;
+
+    if (line_bad_char(r, line, s, n, cend))
+        return;
+    last = cend;
+    while (last > 0 && s[last - 1] == ' ')
+        last--;
+    if (last == 0)
+        return;                    /* blank line or comment */
+    r->ncard++;
+    line_label(s, last, lab);
+    if (line_comma(r, line, lab, s, last))
+        return;
+    if (last > NCOL) {
+        size_t m = last - NCOL;
+        rd_err(r, line, lab, "text past column 80: \"%.*s%s\" (%lu more "
+               "columns), expected at most 80 columns before a $ comment",
+               (int)(m > 20 ? 20 : m), s + NCOL, m > 20 ? "..." : "",
+               (unsigned long)m);
+    }
+    nc = last > NCOL ? NCOL : last;
+    memcpy(code, s, nc);
+    memset(code + nc, ' ', NCOL - nc);
+    code[NCOL] = '\0';
+
+    if ((id = line_keyword(r, line, code, lab)) < 0)
+        return;
+    if (id == C_END) {
+        line_end(r, line, code, nc, lab);
+        return;
+    }
+    if (!card_def[id].repeat && r->first[id]) {
+        rd_err(r, line, lab, "card given again (first on line %d), expected "
+               "one %s card", r->first[id], lab);
+        return;
+    }
+    note_card(r, id, line);
+    if (id == C_TITLE) {
+        line_title(d, code, nc);
+        return;
+    }
+    if (line_straddle(r, line, code, lab))
+        return;
+    line_fields(code, line, id, &c);
     if (card_def[id].read)
         card_def[id].read(r, d, &c);
     else
