@@ -531,7 +531,8 @@ static int run_vtk(run_ctx *r, const char *dir, long step, double t)
             size_t dof = (size_t)mesh_sdof(me, me->if0 + i, 1);
             buf[dof] = narm ? v->zeta[i] : r->fsurf[i] / m->e0;
             buf[nd + dof] = r->fsurf[i];
-            for (k = 0; k < narm; k++) buf[(size_t)(k + 2) * nd + dof] = v->z[(size_t)k * (size_t)v->n + (size_t)i];
+            for (k = 0; k < narm; k++)
+                buf[(size_t)(k + 2) * nd + dof] = v->z[(size_t)k * (size_t)v->n + (size_t)i];
         }
         band_solve(m->k1f, buf, nv);
     }
