@@ -120,31 +120,7 @@ out=$(cd "$w" && env -i HOME="$tmp/home" PATH="$p/bin:$tmp/nosb" OPENBLAS_NUM_TH
 [ $rc -eq 2 ] && printf '%s' "$out" | grep -q 'sbatch not found' \
     && ok "recip-slurm without sbatch: exit 2, '$out'" || fail "recip-slurm without sbatch: exit $rc, '$out'"
 # a stand-in sbatch: runs each job at once (the array's tasks in turn)
-mkdir -p "$tmp/fakebin"
-cat >"$tmp/fakebin/sbatch" <<'EOF'
-#!/bin/sh
-n=$(cat "$0.n" 2>/dev/null || echo 700); n=$((n + 1)); echo "$n" >"$0.n"
-array=""; output=/dev/null
-while [ $# -gt 0 ]; do
-    case $1 in --array=*) array=${1#--array=} ;; --output=*) output=${1#--output=} ;; --*) ;; *) break ;; esac
-    shift
-done
-script=$1; shift
-echo "$script $*" >>"$0.log"
-if [ -n "$array" ]; then
-    lo=${array%%-*}; hi=${array#*-}; hi=${hi%%%*}; i=$lo
-    while [ "$i" -le "$hi" ]; do
-        o=$(printf '%s' "$output" | sed "s/%A/$n/g; s/%a/$i/g; s/%j/$n/g")
-        SLURM_ARRAY_TASK_ID=$i sh "$script" "$@" >"$o" 2>&1
-        i=$((i + 1))
-    done
-else
-    o=$(printf '%s' "$output" | sed "s/%A/$n/g; s/%j/$n/g")
-    sh "$script" "$@" >"$o" 2>&1
-fi
-echo "$n"
-EOF
-chmod +x "$tmp/fakebin/sbatch"
+fake_sbatch "$tmp/fakebin" 700
 out=$(cd "$w" && env -i HOME="$tmp/home" PATH="$p/bin:$tmp/fakebin:/usr/bin:/bin" OPENBLAS_NUM_THREADS=1 \
     recip-slurm tiny.deck viaslurm 2>&1); rc=$?
 if [ $rc -eq 0 ] && [ "$(rows viaslurm | cksum)" = "$ref" ]; then

@@ -172,31 +172,7 @@ set +f
 
 # 3. the SLURM step under a stand-in sbatch (runs each job at once, in the
 # foreground, the array's tasks one after the other; prints a job id)
-mkdir -p "$tmp/fakebin"
-cat >"$tmp/fakebin/sbatch" <<'EOF'
-#!/bin/sh
-n=$(cat "$0.n" 2>/dev/null || echo 4100); n=$((n + 1)); echo "$n" >"$0.n"
-array=""; output=/dev/null
-while [ $# -gt 0 ]; do
-    case $1 in --array=*) array=${1#--array=} ;; --output=*) output=${1#--output=} ;; --*) ;; *) break ;; esac
-    shift
-done
-script=$1; shift
-echo "sbatch${array:+ --array=$array} $script $*" >>"$0.log"
-if [ -n "$array" ]; then
-    lo=${array%%-*}; hi=${array#*-}; hi=${hi%%%*}; i=$lo
-    while [ "$i" -le "$hi" ]; do
-        o=$(printf '%s' "$output" | sed "s/%A/$n/g; s/%a/$i/g; s/%j/$n/g")
-        SLURM_ARRAY_TASK_ID=$i SLURM_JOB_ID=$n sh "$script" "$@" >"$o" 2>&1
-        i=$((i + 1))
-    done
-else
-    o=$(printf '%s' "$output" | sed "s/%A/$n/g; s/%j/$n/g")
-    SLURM_JOB_ID=$n sh "$script" "$@" >"$o" 2>&1
-fi
-echo "$n"
-EOF
-chmod +x "$tmp/fakebin/sbatch"
+fake_sbatch "$tmp/fakebin" 4100
 for name in $sweeps; do
     out=$(PATH="$tmp/fakebin:$PATH" RECIP="$bin" sh tools/recip.sbatch --submit "$tmp/decks/$name.deck" "$tmp/run/$name-slurm" 2>&1); rc=$?
     n=$("$bin" --list "$tmp/decks/$name.deck")

@@ -12,6 +12,10 @@
 #   key DIR KEY       KEY's value in DIR/summary.dat (nan if missing)
 #   one NAME          run $tmp/NAME.deck into $tmp/NAME: stderr in
 #                     $tmp/NAME.err, exit status in $tmp/NAME.rc
+#   fake_sbatch DIR N a stand-in sbatch in DIR (DIR/sbatch): runs each job
+#                     at once, in the foreground, an array's tasks one after
+#                     the other, job ids from N+1; logs each submission as
+#                     "SCRIPT ARGS..." into DIR/sbatch.log
 #   short_sliding     the cards of a short adhesive sliding scene (mu_T 1,
 #                     F_hat -0.0047, one cycle of 10 eps, coarse mesh), a
 #                     second or two of CPU
@@ -26,6 +30,34 @@ need() { [ "${CI:-}" = true ] && { echo "FAIL CI=true and $*"; exit 1; }; skip "
 card() { printf '%-10s' "$1"; shift; for _cf in "$@"; do printf '%10s' "$_cf"; done; printf '\n'; }
 key() { awk -v k="$2" '$1 == k { v = $2 } END { print (v == "" ? "nan" : v) }' "$1/summary.dat" 2>/dev/null; }
 one() { "$bin" -q -o "$tmp/$1" "$tmp/$1.deck" 2>"$tmp/$1.err"; echo $? >"$tmp/$1.rc"; }
+fake_sbatch() {
+    mkdir -p "$1"
+    echo "$2" >"$1/sbatch.n"
+    cat >"$1/sbatch" <<'EOF'
+#!/bin/sh
+n=$(cat "$0.n"); n=$((n + 1)); echo "$n" >"$0.n"
+array=""; output=/dev/null
+while [ $# -gt 0 ]; do
+    case $1 in --array=*) array=${1#--array=} ;; --output=*) output=${1#--output=} ;; --*) ;; *) break ;; esac
+    shift
+done
+script=$1; shift
+echo "$script $*" >>"$0.log"
+if [ -n "$array" ]; then
+    lo=${array%%-*}; hi=${array#*-}; hi=${hi%%%*}; i=$lo
+    while [ "$i" -le "$hi" ]; do
+        o=$(printf '%s' "$output" | sed "s/%A/$n/g; s/%a/$i/g; s/%j/$n/g")
+        SLURM_ARRAY_TASK_ID=$i SLURM_JOB_ID=$n sh "$script" "$@" >"$o" 2>&1
+        i=$((i + 1))
+    done
+else
+    o=$(printf '%s' "$output" | sed "s/%A/$n/g; s/%j/$n/g")
+    SLURM_JOB_ID=$n sh "$script" "$@" >"$o" 2>&1
+fi
+echo "$n"
+EOF
+    chmod +x "$1/sbatch"
+}
 short_sliding() {
     printf '%s\n' 'MATERIAL         0.1      0.49' 'INDENTER       100.0' \
         'ADHESION         1.0       5.0' 'LOAD         -0.0047' \
