@@ -6,7 +6,9 @@
 #include <string.h>
 
 /* Format 1 (magic "RECIPCK") named no build; format 2 wrote the sliding's
- * bookkeeping as one raw struct; format 3 writes every field by name. */
+ * bookkeeping as one raw struct; format 3 writes every field by name;
+ * format 4 adds the cycle map's memory (its books, q and the packed state
+ * at the cycle's start, Anderson's pairs). */
 static const char ckpt_magic[8] = { 'R', 'E', 'C', 'I', 'P', 'C', 'K', 'V' };
 static const char ckpt_magic1[8] = "RECIPCK";
 
@@ -200,6 +202,24 @@ static void ck_books(ckpt_file *c, slide_books *b)
     CK(c, b->w_change);
     CK(c, b->cycles_done);
     CK(c, b->periodic);
+    CK(c, b->dq);
+    CK(c, b->fnorm);
+    CK(c, b->fprev);
+    CK(c, b->fmax);
+    CK(c, b->acc_used);
+    CK(c, b->acc_starts);
+    CK(c, b->acc_fails);
+    CK(c, b->acc_restarts);
+    CK(c, b->acc_capped);
+}
+
+/* The cycle map's memory: q and the packed state at the cycle's start,
+ * Anderson's pairs. */
+static void ck_cycle_map(ckpt_file *c, cycle_map *cm)
+{
+    if (cm->q0) ck_io(c, cm->q0, (size_t)cm->nx * sizeof(double));
+    if (cm->x0) ck_io(c, cm->x0, (size_t)cm->nfull * sizeof(double));
+    if (cm->acc && !c->bad) c->bad |= accel_io(cm->acc, c->f, c->save);
 }
 
 /* The energy books, the counters and the predictor ([nh] unknowns). */
@@ -275,6 +295,7 @@ static int ck_body(ckpt_file *c, run_state *st)
     ck_books_of_steps(c, st, nh);
     ck_solution(c, st);
     ck_memory(c, st);
+    ck_cycle_map(c, &st->cmap);
     if (!c->bad) c->bad |= newton_state_io(st->w, c->f, c->save);
     ck_table(c, &st->hist);
     ck_table(c, &st->cycles);

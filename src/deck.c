@@ -40,7 +40,7 @@
 /* The cards, in the order the "unknown card" message lists them. */
 enum card_id {
     C_TITLE, C_MATERIAL, C_INDENTER, C_ADHESION, C_LOAD, C_APPROACH,
-    C_SLIDING, C_MESH, C_SOLVER, C_OUTPUT, C_PRONY, C_SWEEP, C_RUNIN, C_END, NCARD
+    C_SLIDING, C_MESH, C_SOLVER, C_OUTPUT, C_PRONY, C_SWEEP, C_RUNIN, C_CYCLE, C_END, NCARD
 };
 
 typedef struct reader reader;
@@ -61,6 +61,7 @@ static const char *const w_path[] = { "SURFACE", "FULL" };  /* enum deck_path */
 static const char *const w_mode[] = { "LIST", "LOG", "LIN" }; /* enum deck_sweepmode */
 static const char *const w_prof[] = { "STEP", "SINE" };     /* enum deck_velprof */
 static const char *const w_runin[] = { "AUTO", "FULL" };     /* runin_full 0, 1 */
+static const char *const w_accel[] = { "OFF", "ANDERSON", "ON" }; /* enum deck_accel */
 static const char *const w_bbar[] = { "OFF", "ON" };        /* 0, 1 */
 static const char *const w_what[] = { "SNAP", "EVERY", "VTK", "SNAPX" };
 
@@ -121,6 +122,16 @@ static const deck_field schema[] = {
     NOOFF,              NOWORDS,         "longest run-in travel", "eps" },
 { "RUNIN",      2, "MODE",       DECK_WORD, OFF(runin_full), 0,      ANY,            0,
     NOOFF,              WORDS(w_runin),  "when the run-in stops", "" },
+{ "CYCLE",      1, "ACCEL",      DECK_WORD, OFF(cyc_accel),  DECK_ACC_ANDERSON, ANY, 0,
+    NOOFF,              WORDS(w_accel),  "acceleration of the cycle map", "" },
+{ "CYCLE",      2, "DEPTH",      DECK_INT,  OFF(cyc_depth),  5,      IN_CC(1, 10),   0,
+    NOOFF,              NOWORDS,         "Anderson depth (pairs mixed: DEPTH + 1)", "" },
+{ "CYCLE",      3, "TOL",        DECK_REAL, OFF(cyc_tol),    1e-4,   GT(0),          0,
+    NOOFF,              NOWORDS,         "accelerated: stop when the state's estimated error is below this (relative)", "" },
+{ "CYCLE",      4, "BETA",       DECK_REAL, OFF(cyc_beta),   0.0,    GE(0),          AUTO,
+    NOOFF,              NOWORDS,         "Anderson mixing parameter", "" },
+{ "CYCLE",      5, "WFLOOR",     DECK_REAL, OFF(cyc_wfloor), 1e-6,   GE(0),          0,
+    NOOFF,              NOWORDS,         "floor of the energy balance's scale, relative to the compressive force", "" },
 { "MESH",       1, "H/EPS",      DECK_REAL, OFF(h),          0.0,    GE(0),          AUTO | SWEPT,
     NOOFF,              NOWORDS,         "element size in the fine zone", "eps" },
 { "MESH",       2, "WIDTH/EPS",  DECK_REAL, OFF(width),      0.0,    GE(0),          AUTO,
@@ -205,6 +216,7 @@ static const struct {
     { "PRONY",    1, NOOFF,         NOOFF,         card_prony,  NULL },
     { "SWEEP",    1, NOOFF,         NOOFF,         card_sweep,  NULL },
     { "RUNIN",    0, NOOFF,         OFF(sliding),  NULL,        NULL },
+    { "CYCLE",    0, NOOFF,         OFF(sliding),  NULL,        NULL },
     { "END",      0, NOOFF,         NOOFF,         NULL,        NULL },
 };
 
@@ -1351,6 +1363,9 @@ static void finish(reader *r, deck_t *d)
         rd_err(r, r->first[C_SLIDING], "SLIDING", "field 7 (DELTA/EPS) is given "
                "together with LOAD (line %d), expected one of them (LOAD: force "
                "control, DELTA/EPS: fixed approach)", r->first[C_LOAD]);
+    if (r->first[C_CYCLE] && !seen(r, C_SLIDING))
+        rd_err(r, r->first[C_CYCLE], "CYCLE", "given without SLIDING, expected "
+               "a SLIDING card (CYCLE sets how a sliding run's cycles settle)");
     if (r->first[C_RUNIN] && !seen(r, C_SLIDING))
         rd_err(r, r->first[C_RUNIN], "RUNIN", "given without SLIDING, expected "
                "a SLIDING card (RUNIN sets the run-in of a sliding run)");

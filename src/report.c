@@ -34,7 +34,16 @@ const report_keydef report_keys[REPORT_NKEY] = {
     { "h_eps", 0, "element size of the fine zone, eps" },
     { "unknowns", 1, "degrees of freedom of the mesh" },
     { "G_columns", 1, "columns of the surface compliance computed by this run" },
-    { "G_cached", 1, "columns of the surface compliance read from the cache" }
+    { "G_cached", 1, "columns of the surface compliance read from the cache" },
+    { "cycle_dq", 0, "SLIDING: the last cycle's state change, max|q_end - q_start|/max|q_end|" },
+    { "cycle_rho", 0, "SLIDING: the slowest viscous mode's contraction a cycle, exp(-t_cycle/T)" },
+    { "cycle_err_est", 0, "SLIDING: the state's estimated distance to the periodic one, cycle_dq/(1 - cycle_rho)" },
+    { "accel_beta", 0, "SLIDING: Anderson's mixing parameter beta of the cycle map" },
+    { "accel_starts", 1, "SLIDING: cycles begun from an accelerated start" },
+    { "accel_fails", 1, "SLIDING: accelerated starts (or cycles from them) that failed: the plain map went on" },
+    { "accel_restarts", 1, "SLIDING: Anderson restarts on a residual that grew" },
+    { "accel_capped", 1, "SLIDING: accelerated starts shortened to the cap" },
+    { "accel_drops", 1, "SLIDING: Anderson pairs dropped as ill-conditioned" }
 };
 
 void report_put(report_sum *sum, enum report_key key, double v)
@@ -83,6 +92,19 @@ void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
     report_put(sum, KEY_RELAX_LEN, relax_len);
     report_put(sum, KEY_STEPS, (double)st->steps);
     report_put(sum, KEY_STEP_CUTS, st->cuts);
+    if (d->ncycles > 0 && st->cmap.q0) {
+        report_put(sum, KEY_CYCLE_DQ, b->dq);
+        report_put(sum, KEY_CYCLE_RHO, st->cmap.rho[0]);
+        report_put(sum, KEY_CYCLE_ERR_EST, b->dq / (1 - st->cmap.rho[0]));
+    }
+    if (st->cmap.acc) {
+        report_put(sum, KEY_ACCEL_BETA, st->cmap.acc->beta);
+        report_put(sum, KEY_ACCEL_STARTS, b->acc_starts);
+        report_put(sum, KEY_ACCEL_FAILS, b->acc_fails);
+        report_put(sum, KEY_ACCEL_RESTARTS, b->acc_restarts);
+        report_put(sum, KEY_ACCEL_CAPPED, b->acc_capped);
+        report_put(sum, KEY_ACCEL_DROPS, (double)st->cmap.acc->drops);
+    }
 }
 
 int report_summary(const char *dir, const char *what, const report_sum *sum)
@@ -198,15 +220,19 @@ void report_cycles_head(out_t *o)
         "W_hat_bulk the same from the bulk dissipation, -",
         "reldiff (W_hat_bulk - W_hat)/W_hat, -",
         "change relative change of W_hat from the previous cycle, -",
-        "L0/eps contact length before the cycle's last reversal, eps"};
-    out_header(o, "energy dissipated per reciprocating cycle", 6, lab);
+        "L0/eps contact length before the cycle's last reversal, eps",
+        "dq state change over the cycle, max |q_end - q_start| / max |q_end|, q_k = u - "
+        "w_k/dE_k the viscous displacement (nan: elastic), -",
+        "accel pairs mixed into the cycle's start: 0 not accelerated (CYCLE ACCEL OFF), "
+        "1 the plain map, 2.. Anderson, -"};
+    out_header(o, "energy dissipated per reciprocating cycle", 8, lab);
 }
 
 void report_cycles_row(FILE *f, const slide_books *b)
 {
-    fprintf(f, "%4d %16.9e %16.9e %16.9e %16.9e %16.9e\n", b->cycle, b->w_hat,
+    fprintf(f, "%4d %16.9e %16.9e %16.9e %16.9e %16.9e %16.9e %2d\n", b->cycle, b->w_hat,
             b->w_bulk, b->w_hat != 0 ? (b->w_bulk - b->w_hat) / b->w_hat : 0.0,
-            b->w_change, b->len0);
+            b->w_change, b->len0, b->dq, b->acc_used);
 }
 
 int report_snapshots(const model_t *m, const sol_t *s, const run_snap *snap, int n,
@@ -280,8 +306,9 @@ void report_cycle(const slide_books *b)
         fprintf(stderr, "recip: cycle %d: W_hat = %.6g (bulk %.6g), change - "
                         "(first cycle)\n", b->cycle, b->w_hat, b->w_bulk);
     else
-        fprintf(stderr, "recip: cycle %d: W_hat = %.6g (bulk %.6g), change %.3g\n",
-                b->cycle, b->w_hat, b->w_bulk, b->w_change);
+        fprintf(stderr, "recip: cycle %d: W_hat = %.6g (bulk %.6g), change %.3g%s\n",
+                b->cycle, b->w_hat, b->w_bulk, b->w_change,
+                b->acc_used > 1 ? " (accelerated start)" : "");
 }
 
 void report_clock_start(report_clock *ck, long steps)

@@ -12,6 +12,7 @@
  * tables and the lines on stderr are written by report.h.
  */
 #include "run.h"
+#include "accel.h"
 #include "ckpt.h"
 #include "model.h"
 #include "newton.h"
@@ -29,6 +30,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* The machinery of one run, and its state.  run_ctx_init allocates every
  * object here (and the arrays the run_state points to) once, before the
@@ -49,6 +51,11 @@ typedef struct {
     int sliding;          /* sliding has begun: a step is not stopped halfway
                              (a bisected step stopped between its halves would
                              leave the checkpoint between two positions) */
+    /* the cycle map's workspaces (sliding, CYCLE ACCEL on) */
+    double *acc_f;        /* [nx] q_end - q_start of the last cycle */
+    double *acc_x;        /* [nfull] the next start, mixed */
+    double *acc_end;      /* [nfull] the state at the cycle's end, to go back to */
+    sol_t *acc_bak;       /*   its solution */
     run_state st;         /* all that a restart needs */
 } run_ctx;
 
@@ -94,6 +101,13 @@ static void run_ctx_free(run_ctx *r)
     free(st->ring_ft);
     free(st->ring_len);
     free(st->pred.u);
+    free(st->cmap.q0);
+    free(st->cmap.x0);
+    accel_free(st->cmap.acc);
+    free(r->acc_f);
+    free(r->acc_x);
+    free(r->acc_end);
+    sol_free(r->acc_bak);
     visco_free(st->vis);
     free(r->hist);
     free(r->fsurf);
@@ -718,7 +732,300 @@ typedef struct {
     double total;         /* the travel the progress lines count towards */
     report_clock clock;
     char msg[NEWTON_MSG]; /* why the last step failed */
+    /* to go back to the plain map when a cycle from an accelerated start
+     * fails (not across a restart: can_roll 0) */
+    int can_roll;         /* this cycle began from an accelerated start */
+    slide_books books_back;
+    double ft_back, diss_back, work_ft_back, work_bulk_back;
+    long steps_back, hist_back;
+    int cuts_back;
 } slide_run;
+
+/* Internal to the cycle driver: a cycle from an accelerated start failed
+ * and the state went back to the plain map's; the cycle begins again. */
+#define SLIDE_ROLLED (-1)
+
+/* ---------------------------------------------------------------------- */
+/* The cycle map and its acceleration (doc/theory.md sec. 7)               */
+/*
+ * The state at a reversal is the history (visco_t: w_k and u_old, and on
+ * the surface path their force-space twins z_k and zeta), plus what the
+ * Newton solve at the reversal starts from (uy, the FULL path's u, delta).
+ * Its physical content is the viscous displacement of each arm,
+ *
+ *     q_k = u_old - w_k / dE_k    (zeta - z_k / dE_k in force space),
+ *
+ * which a step of no duration (dt = 0: the glassy modulus) leaves as it
+ * is.  So the cycle map is a map of q alone (delta and uy follow from q
+ * and the load by equilibrium); Anderson measures its residual on q and
+ * mixes the whole packed state with the same coefficients (q is linear in
+ * it), and the mixed state is brought back to equilibrium by one dt = 0
+ * step at the reversal, which keeps the mixed q exactly.
+ */
+#define CMAP_NSEG 8
+/* a mixed start is at most this many times the slowest mode's distance to
+ * the fixed point, |f|/(1 - rho), from the plain map's state */
+#define CMAP_CAP 10.0
+
+/* The arrays of the packed state at a reversal: their number, each its
+ * start and length. */
+static int cmap_segs(run_ctx *r, double *seg[CMAP_NSEG], size_t len[CMAP_NSEG])
+{
+    visco_t *v = r->st.vis;
+    sol_t *s = r->st.s;
+    size_t n = (size_t)v->n, na = (size_t)v->narm;
+    int k = 0;
+    seg[k] = v->w; len[k++] = na * n;
+    seg[k] = v->uold; len[k++] = n;
+    if (v->surface) {
+        seg[k] = v->z; len[k++] = na * n;
+        seg[k] = v->zeta; len[k++] = n;
+    }
+    seg[k] = s->uy; len[k++] = (size_t)s->ns;
+    if (s->u) { seg[k] = s->u; len[k++] = (size_t)r->st.ndof; }
+    seg[k] = &s->delta; len[k++] = 1;
+    return k;
+}
+
+static int cmap_nfull(run_ctx *r)
+{
+    double *seg[CMAP_NSEG];
+    size_t len[CMAP_NSEG], n = 0;
+    int k, ns = cmap_segs(r, seg, len);
+    for (k = 0; k < ns; k++) n += len[k];
+    return (int)n;
+}
+
+/* buf <-> the state (save = 1: the state into buf) */
+static void cmap_pack(run_ctx *r, double *buf, int save)
+{
+    double *seg[CMAP_NSEG];
+    size_t len[CMAP_NSEG], off = 0;
+    int k, ns = cmap_segs(r, seg, len);
+    for (k = 0; k < ns; k++) {
+        if (save) memcpy(buf + off, seg[k], len[k] * sizeof(double));
+        else memcpy(seg[k], buf + off, len[k] * sizeof(double));
+        off += len[k];
+    }
+}
+
+/* q_k = u_old - w_k / dE_k of the state, [narm n] */
+static void cmap_q(const run_ctx *r, double *q)
+{
+    const visco_t *v = r->st.vis;
+    size_t n = (size_t)v->n, i;
+    int k;
+    for (k = 0; k < v->narm; k++)
+        for (i = 0; i < n; i++)
+            q[(size_t)k * n + i] = v->uold[i] - v->w[(size_t)k * n + i] / v->de[k];
+}
+
+/* max |q(a) - q(b)| of two packed states (w first, then u_old) */
+static double cmap_qdist(const run_ctx *r, const double *a, const double *b)
+{
+    const visco_t *v = r->st.vis;
+    size_t n = (size_t)v->n, na = (size_t)v->narm, i;
+    double dmax = 0;
+    int k;
+    for (k = 0; k < v->narm; k++)
+        for (i = 0; i < n; i++) {
+            double qa = a[na * n + i] - a[(size_t)k * n + i] / v->de[k];
+            double qb = b[na * n + i] - b[(size_t)k * n + i] / v->de[k];
+            dmax = fmax(dmax, fabs(qa - qb));
+        }
+    return dmax;
+}
+
+/* The cycle's time, and the contraction a cycle of its slowest and
+ * fastest viscous modes: creep under a fixed load (the slowest
+ * retardation time) and relaxation at a fixed displacement (the fastest
+ * arm). */
+static void cmap_rho(const slide_run *sr, double rho[2])
+{
+    const visco_t *v = sr->r->st.vis;
+    double tcyc = (sr->r->d->velprof == DECK_SINE ? M_PI : 2.0) * sr->stroke / sr->v;
+    double tmin = HUGE_VAL;
+    int k;
+    for (k = 0; k < v->narm; k++) tmin = fmin(tmin, v->tau[k]);
+    rho[0] = exp(-tcyc / visco_retardation(v));
+    rho[1] = exp(-tcyc / tmin);
+}
+
+/* The cycle map's workspaces, once before the first step: q at a cycle's
+ * start (every viscoelastic run with cycles: cycles.dat's state change),
+ * and with CYCLE ACCEL on the pairs of the map, beta automatic or the
+ * deck's.  0, or -1 out of memory. */
+static int cmap_alloc(slide_run *sr)
+{
+    run_ctx *r = sr->r;
+    cycle_map *cm = &r->st.cmap;
+    const visco_t *v = r->st.vis;
+    double beta;
+    if (v->narm == 0 || r->d->ncycles == 0) return 0;
+    cm->nx = v->narm * v->n;
+    cmap_rho(sr, cm->rho);
+    cm->q0 = calloc((size_t)cm->nx, sizeof(double));
+    r->acc_f = calloc((size_t)cm->nx, sizeof(double));
+    if (!cm->q0 || !r->acc_f) return -1;
+    if (r->d->cyc_accel == DECK_ACC_OFF) return 0;
+    cm->nfull = cmap_nfull(r);
+    beta = r->d->cyc_beta > 0 ? r->d->cyc_beta : 2 / (2 - cm->rho[0] - cm->rho[1]);
+    cm->acc = accel_alloc(r->d->cyc_depth, cm->nx, cm->nfull, beta);
+    cm->x0 = calloc((size_t)cm->nfull, sizeof(double));
+    r->acc_x = calloc((size_t)cm->nfull, sizeof(double));
+    r->acc_end = calloc((size_t)cm->nfull, sizeof(double));
+    r->acc_bak = sol_alloc(r->m, !r->path->surface);
+    return cm->acc && cm->x0 && r->acc_x && r->acc_end && r->acc_bak ? 0 : -1;
+}
+
+/* At a cycle's end: the state change of the cycle into the books (dq
+ * relative, over the surface nodes' vertical displacement on either path,
+ * so that the paths agree; fmax and fnorm over all the history's
+ * unknowns), q_end - q_start into r->acc_f. */
+static void cmap_change(run_ctx *r)
+{
+    const cycle_map *cm = &r->st.cmap;
+    const visco_t *v = r->st.vis;
+    const mesh_t *me = r->m->mesh;
+    slide_books *b = &r->st.sl;
+    double dall = 0, dmax = 0, qmax = 0, s2 = 0;
+    int i, k;
+    cmap_q(r, r->acc_f);
+    for (i = 0; i < cm->nx; i++) {
+        double dv = r->acc_f[i] - cm->q0[i];
+        if (v->surface) qmax = fmax(qmax, fabs(r->acc_f[i]));
+        r->acc_f[i] = dv;
+        dall = fmax(dall, fabs(dv));
+        s2 += dv * dv;
+    }
+    if (v->surface) dmax = dall;
+    else
+        for (k = 0; k < v->narm; k++)
+            for (i = 0; i < r->st.s->ns; i++) {
+                size_t j = (size_t)k * (size_t)v->n + (size_t)mesh_sdof(me, me->if0 + i, 1);
+                dmax = fmax(dmax, fabs(r->acc_f[j]));
+                qmax = fmax(qmax, fabs(r->acc_f[j] + cm->q0[j]));
+            }
+    b->dq = qmax > 0 ? dmax / qmax : dmax;
+    b->fmax = dall;
+    b->fnorm = sqrt(s2);
+}
+
+/* Back to the plain map's state at the end of the last cycle, after the
+ * mixed start would not solve or a step of the cycle from it failed. */
+static void cmap_back(run_ctx *r)
+{
+    cmap_pack(r, r->acc_end, 0);
+    sol_copy(r->st.s, r->acc_bak, r->st.ndof);
+    r->st.pred.have = 0;
+    accel_reset(r->st.cmap.acc);
+}
+
+/* What a cycle from an accelerated start needs to go back to the plain
+ * map's state: the books, the energy, the counters, history.dat's end. */
+static void cmap_keep(slide_run *sr)
+{
+    run_state *st = &sr->r->st;
+    sr->books_back = st->sl;
+    sr->ft_back = st->ft_prime;
+    sr->diss_back = st->diss;
+    sr->work_ft_back = st->work_ft;
+    sr->work_bulk_back = st->work_bulk;
+    sr->steps_back = st->steps;
+    sr->cuts_back = st->cuts;
+    fflush(st->hist.f);
+    sr->hist_back = ftell(st->hist.f);
+}
+
+/* A step of a cycle from an accelerated start failed: back to the plain
+ * map's state at the cycle's start (history.dat cut back to it), and on
+ * with the plain map.  SLIDE_ROLLED, or RUN_NUMFAIL if history.dat cannot
+ * be cut. */
+static int cmap_rollback(slide_run *sr)
+{
+    run_ctx *r = sr->r;
+    run_state *st = &r->st;
+    if (!r->quiet)
+        fprintf(stderr, "recip: cycle %d: a step from the accelerated start failed "
+                "(c/eps = %g: %s); back to the plain map\n", st->sl.cycle, st->s->c, sr->msg);
+    int starts = st->sl.acc_starts;
+    cmap_back(r);
+    st->sl = sr->books_back;
+    st->sl.acc_starts = starts;
+    st->sl.acc_used = 1;
+    st->sl.acc_fails++;
+    st->ft_prime = sr->ft_back;
+    st->diss = sr->diss_back;
+    st->work_ft = sr->work_ft_back;
+    st->work_bulk = sr->work_bulk_back;
+    st->steps = sr->steps_back;
+    st->cuts = sr->cuts_back;
+    sr->can_roll = 0;
+    fflush(st->hist.f);
+    if (ftruncate(fileno(st->hist.f), (off_t)sr->hist_back) ||
+        fseek(st->hist.f, sr->hist_back, SEEK_SET))
+        return run_cannot_write(r, sr->dir);
+    return SLIDE_ROLLED;
+}
+
+/* A step from the plain map's state longer than CMAP_CAP times the
+ * slowest mode's distance to the fixed point, |f| / (1 - rho), is
+ * shortened to it (a mixed state far out may not solve, or its cycle
+ * fail). */
+static void cmap_cap(run_ctx *r)
+{
+    cycle_map *cm = &r->st.cmap;
+    double dist = cmap_qdist(r, r->acc_x, r->acc_end);
+    double cap = CMAP_CAP * r->st.sl.fmax / (1 - cm->rho[0]);
+    int t;
+    if (!(dist > cap)) return;
+    for (t = 0; t < cm->nfull; t++)
+        r->acc_x[t] = r->acc_end[t] + cap / dist * (r->acc_x[t] - r->acc_end[t]);
+    r->st.sl.acc_capped++;
+}
+
+/* After a cycle that does not end the run: the pair (x, P(x)) to
+ * Anderson, and the next start mixed from the last pairs, brought to
+ * equilibrium by a step of no duration at the reversal.  A residual more
+ * than twice the last one's after an accelerated start restarts Anderson
+ * (the pairs but the newest dropped); a mixed start that does not solve
+ * goes back to the plain map's (the cycle's end) and restarts too.
+ * sl.acc_used says what the next cycle starts from. */
+static void cmap_next(slide_run *sr)
+{
+    run_ctx *r = sr->r;
+    run_state *st = &r->st;
+    slide_books *b = &st->sl;
+    cycle_map *cm = &st->cmap;
+    int n;
+    cmap_pack(r, r->acc_end, 1);
+    sol_copy(r->acc_bak, st->s, st->ndof);
+    sr->can_roll = 0;
+    accel_push(cm->acc, r->acc_f, cm->x0, r->acc_end);
+    if (b->acc_used > 1 && b->fnorm > 2 * b->fprev) {
+        accel_reset(cm->acc);
+        b->acc_restarts++;
+    }
+    b->fprev = b->fnorm;
+    n = accel_next(cm->acc, r->acc_x);
+    b->acc_used = n;
+    if (n <= 1) return;                 /* the plain map: go on from here */
+    cmap_keep(sr);                      /* the plain map's books */
+    cmap_cap(r);
+    cmap_pack(r, r->acc_x, 0);
+    if (!run_step(r, st->s->c, st->s->delta, 0.0, sr->force_ctl, sr->target, r->d->ncut,
+                  sr->msg)) {
+        b->acc_starts++;
+        sr->can_roll = 1;
+        return;
+    }
+    cmap_back(r);
+    b->acc_fails++;
+    b->acc_used = 1;
+    if (!r->quiet)
+        fprintf(stderr, "recip: cycle %d: the accelerated start did not solve (%s); "
+                        "the plain map goes on\n", b->cycle, sr->msg);
+}
 
 /* A step failed after NCUT bisections: the last converged state goes into
  * the checkpoint (to look at, or to go on from with other SOLVER
@@ -782,7 +1089,7 @@ static int slide_begin(slide_run *sr, run_ctx *r, const char *dir)
     if (st->snap) st->nsnap = nsnap;
     for (k = 0; k < st->nsnap; k++)
         if (!(st->snap[k].p = calloc((size_t)st->s->ns, sizeof(double)))) break;
-    if (!st->ring_ft || !st->ring_len || !st->snap || k < st->nsnap) {
+    if (!st->ring_ft || !st->ring_len || !st->snap || k < st->nsnap || cmap_alloc(sr)) {
         fprintf(stderr, "%s: out of memory\n", d->path);
         return RUN_NUMFAIL;
     }
@@ -816,6 +1123,8 @@ static int slide_load_track(slide_run *sr)
     st->work_ft = st->work_bulk = 0;
     st->sl.phase = SLIDE_RUNIN;
     st->sl.w_prev = st->sl.w_change = NAN;
+    st->sl.dq = st->sl.fnorm = st->sl.fprev = st->sl.fmax = NAN;
+    st->sl.acc_used = st->cmap.acc ? 1 : 0;
     return RUN_OK;
 }
 
@@ -934,6 +1243,8 @@ static void slide_begin_cycle(slide_run *sr)
     st->sl.bulk_cycle0 = st->work_bulk;
     st->sl.c_cycle = st->s->c;
     for (k = 0; k < st->nsnap; k++) st->snap[k].taken = 0;
+    if (st->cmap.q0) cmap_q(sr->r, st->cmap.q0);     /* x of the cycle map */
+    if (st->cmap.x0) cmap_pack(sr->r, st->cmap.x0, 1);
 }
 
 /* A reversal: the leg's direction (-x first), and when and where it
@@ -1000,9 +1311,11 @@ static int slide_leg_step(slide_run *sr)
     run_state *st = &r->st;
     slide_books *b = &st->sl;
     double c, ddx, dt;
+    int rc;
     slide_leg_position(sr, &c, &ddx, &dt);
-    if (run_step(r, c, st->s->delta, dt, sr->force_ctl, sr->target, 0, sr->msg))
-        return slide_step_failed(sr);
+    rc = run_step(r, c, st->s->delta, dt, sr->force_ctl, sr->target, 0, sr->msg);
+    if (rc && rc != NEWTON_INTERRUPTED && sr->can_roll) return cmap_rollback(sr);
+    if (rc) return slide_step_failed(sr);
     b->t += dt;
     b->travel += ddx;
     if (st->steps % r->d->every == 0 || b->leg_step == sr->nleg)
@@ -1038,10 +1351,39 @@ static int slide_leg(slide_run *sr)
 /* The cycles may stop: W_hat changed by less than WTOL and the cycle is
  * periodic, its work balancing the bulk dissipation to 1% (at high speed
  * W_hat settles long before the stored energy does). */
-static int slide_settled(const slide_run *sr)
+static int slide_settled(const slide_run *sr, double dw, double floor)
 {
     const slide_books *b = &sr->r->st.sl;
-    return !isnan(b->w_change) && fabs(b->w_change) <= sr->r->d->wtol && b->periodic;
+    const cycle_map *cm = &sr->r->st.cmap;
+    int small = fabs(b->w_hat) < floor;
+    if (isnan(b->w_change) || !b->periodic) return 0;
+    if (small ? fabs(dw) > sr->r->d->wtol * floor : fabs(b->w_change) > sr->r->d->wtol)
+        return 0;
+    /* accelerated: the state too has come back, its error estimated as its
+     * change over 1 - rho (rho the slowest mode's contraction) within
+     * CYCLE TOL; the cycle reported is a real one, from the last start */
+    return !cm->acc || b->dq <= sr->r->d->cyc_tol * (1 - cm->rho[0]);
+}
+
+/* The floor of the energy balance's scale: CYCLE WFLOOR times the
+ * compressive force of the contact over R (W_hat's unit: the work of that
+ * force over the stroke, over E0* R l0), so that a cycle whose W_hat and
+ * W_hat_bulk are both round-off (an elastic substrate) is balanced. */
+static double slide_wfloor(const slide_run *sr)
+{
+    const sol_t *s = sr->r->st.s;
+    double fc = 0;
+    int i;
+    for (i = 0; i < s->ns; i++) fc += s->trib[i] * fmax(s->p[i], 0.0);
+    return sr->r->d->cyc_wfloor * fc / sr->r->m->r;
+}
+
+/* The cycle balanced its bulk dissipation to 1%, of |W_hat| or of the
+ * floor when W_hat is smaller. */
+static int slide_balanced(const slide_books *b, double floor)
+{
+    if (fabs(b->w_hat) < floor) return fabs(b->w_bulk - b->w_hat) <= 0.01 * floor;
+    return b->w_hat != 0 && fabs((b->w_bulk - b->w_hat) / b->w_hat) <= 0.01;
 }
 
 /* Close the cycle: W_hat from the work of -F_t' over it and its bulk
@@ -1052,21 +1394,26 @@ static void slide_close_cycle(slide_run *sr)
     run_ctx *r = sr->r;
     run_state *st = &r->st;
     slide_books *b = &st->sl;
-    const double norm = r->m->r * sr->stroke;
+    const double norm = r->m->r * sr->stroke, floor = slide_wfloor(sr);
+    double dw;
     b->leg = 0;
     b->w_hat = (st->work_ft - b->work_cycle0) / norm;
     b->w_bulk = (st->work_bulk - b->bulk_cycle0) / norm;
     b->w_change = isnan(b->w_prev) ? NAN :
         (b->w_hat - b->w_prev) / (fabs(b->w_hat) > 0 ? fabs(b->w_hat) : 1.0);
+    dw = b->w_hat - b->w_prev;
+    if (st->cmap.q0) cmap_change(r);
     report_cycles_row(st->cycles.f, b);
     if (!r->quiet) report_cycle(b);
     b->w_prev = b->w_hat;
     b->cycles_done = b->cycle;
-    b->periodic = b->w_hat != 0 && fabs((b->w_bulk - b->w_hat) / b->w_hat) <= 0.01;
-    if (slide_settled(sr) || ++b->cycle > r->d->ncycles) {
+    b->periodic = slide_balanced(b, floor);
+    sr->can_roll = 0;
+    if (slide_settled(sr, dw, floor) || ++b->cycle > r->d->ncycles) {
         b->phase = SLIDE_DONE;
         if (!b->periodic && b->w_hat > 1e-12) report_warn_not_periodic(b);
-    }
+    } else if (st->cmap.acc)
+        cmap_next(sr);
 }
 
 /* One reciprocating cycle of stroke l0 from where it stands: a leg
@@ -1079,6 +1426,10 @@ static int slide_cycle(slide_run *sr)
     if (b->leg == 0 && b->leg_step == 0) slide_begin_cycle(sr);
     while (b->leg < 2) {
         int rc = slide_leg(sr);
+        if (rc == SLIDE_ROLLED) {         /* the cycle again, from the plain map */
+            slide_begin_cycle(sr);
+            continue;
+        }
         if (rc != RUN_OK) return rc;
     }
     slide_close_cycle(sr);

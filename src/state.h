@@ -12,6 +12,7 @@
 #ifndef RECIP_STATE_H
 #define RECIP_STATE_H
 
+#include "accel.h"
 #include "newton.h"
 #include "out.h"
 #include "sol.h"
@@ -46,7 +47,31 @@ typedef struct {
     double w_change;      /* W_hat's relative change (nan after one cycle) */
     int cycles_done;      /* cycles closed */
     int periodic;         /* the last cycle balanced its bulk dissipation */
+    /* the cycle map (doc/theory.md sec. 7, the cycle map) */
+    double dq;            /* the last cycle's state change, max |q_end - q_start|
+                             / max |q_end| (nan: elastic) */
+    double fnorm;         /* its 2-norm, and that of the cycle before */
+    double fprev;
+    double fmax;          /* its max norm, unscaled */
+    int acc_used;         /* pairs mixed into this cycle's start (0: no
+                             acceleration, 1: the plain map) */
+    int acc_starts;       /* accelerated starts taken */
+    int acc_fails;        /* starts, or cycles from them, that failed: the
+                             plain map taken instead */
+    int acc_restarts;     /* restarts on a residual that grew */
+    int acc_capped;       /* mixed starts shortened to the cap */
 } slide_books;
+
+/* The cycle map's memory: the state at the cycle's start, and Anderson's
+ * pairs (NULL with CYCLE ACCEL OFF or on an elastic substrate). */
+typedef struct {
+    int nx;               /* narm n: the viscous displacements q */
+    int nfull;            /* the packed state at a reversal */
+    double *q0;           /* [nx] q at the cycle's start (NULL: elastic) */
+    double *x0;           /* [nfull] the cycle's start, packed (NULL: no acc) */
+    accel_t *acc;         /* Anderson's pairs, or NULL */
+    double rho[2];        /* the slowest and fastest modes' contraction a cycle */
+} cycle_map;
 
 /* A pressure snapshot after the last cycle's second reversal, held until
  * the run ends (snapshots.dat). */
@@ -88,6 +113,7 @@ typedef struct {
     double *ring_len;
     int nsnap;
     run_snap *snap;       /* [nsnap] */
+    cycle_map cmap;       /* the cycle map's memory */
     out_t hist, cycles;   /* history.dat and cycles.dat being written:
                              their bytes so far go into the checkpoint */
 } run_state;
