@@ -1,0 +1,88 @@
+#!/bin/sh
+# check_cycle.sh BIN -- the cycle map's acceleration against brute force,
+# and the paper's claim that adhesion alone gives no hysteresis (issue 15,
+# item 7; doc/theory.md sec. 7, the cycle map; doc/verification.md sec. 7).
+# Measured values when written (recip fdf71cc, one BLAS thread) in brackets.
+#
+# (a) The accelerated cycle against brute force at V_hat = 100.  Scene: SLS
+#     E0/Einf 0.1, nu 0.49, R 100 eps, mu_T 1 (cutoff 5 eps), F_hat
+#     -0.0047, stroke 20 eps, 0.5 eps a step, run-in 20 eps, MESH 0.5 on
+#     300 x 60 eps (the coarse scene of tests/regress/slide-sls-step at
+#     V_hat 100).  The relaxation length V T = 1000 eps is 50 strokes: the
+#     plain map contracts by rho = 0.961 a cycle (summary key cycle_rho).
+#     Accelerated (the default CYCLE card): it must stop periodic in at most
+#     20 cycles [15 cycles, 0.3 s], with the energy balance within 1%
+#     [0.22%].  Brute force: CYCLE OFF, NCYCLES 400, WTOL 1e-6 [stops after
+#     238 cycles, 3.4 s, W_hat 3.697893e-5, still rising by 1.0e-6 of W a
+#     cycle: its distance to the periodic value is about 1e-6 rho/(1 - rho)
+#     = 2.5e-5].  |W_acc - W_brute|/W_brute <= 1e-3 (the issue's bound)
+#     [3.0e-5, the brute force's own distance to the periodic value].
+#
+# (b) Adhesion alone gives no hysteresis: an elastic substrate (E0/Einf 1)
+#     at mu_T = 6.08 (short range), F_hat 0.012, V_hat 1, stroke 60 eps,
+#     one cycle, 0.5 eps a step, the automatic mesh (h 0.123 eps, half the
+#     cohesive zone): |W_hat| < 1e-8 (round-off: a cycle of the
+#     viscoelastic substrate at V_hat 0.01 loses 1e-2) [-5.8e-12] and the
+#     cycle periodic (its balance is judged against the floor CYCLE WFLOOR
+#     times the compressive force, both W's being round-off) [periodic 1].
+#     About 20 s of CPU.  On MESH 0.25 (twice the automatic size, two
+#     elements a cohesive zone) the same run loses W_hat = 5.0e-4 with no
+#     bulk dissipation at all: lattice trapping of the contact's edges on
+#     the nodes, the numerical loss that the automatic size removes; not
+#     run here (doc/verification.md sec. 7).
+. tests/lib.sh
+OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS
+
+scene() {   # scene NAME NCYCLES WTOL [CARD-LINE...]
+    _n=$1 _c=$2 _w=$3; shift 3
+    { card TITLE "cycle: $_n"
+      card MATERIAL 0.1 0.49
+      card INDENTER 100.0
+      card ADHESION 1.0 5.0
+      card LOAD -0.0047
+      card SLIDING 100.0 20.0 "$_c" 0.5 "$_w"
+      card RUNIN 20.0
+      card MESH 0.5 300.0 60.0
+      for _l in "$@"; do echo "$_l"; done
+      echo END; } >"$tmp/$_n.deck"
+}
+scene acc 40 1E-3
+scene brute 400 1E-6 "$(card CYCLE OFF)"
+{ card TITLE "cycle: elastic, mu_T 6.08"
+  card MATERIAL 1.0 0.49
+  card INDENTER 100.0
+  card ADHESION 6.08
+  card LOAD 0.012
+  card SLIDING 1.0 60.0 1 0.5
+  echo END; } >"$tmp/elastic.deck"
+
+one elastic &
+lane=$!
+one acc
+one brute
+wait $lane
+for n in acc brute elastic; do
+    if [ "$(cat "$tmp/$n.rc")" != 0 ]; then
+        fail "$n: recip exited with $(cat "$tmp/$n.rc")"; sed 's/^/    /' "$tmp/$n.err"
+    fi
+done
+
+# ---------------------------------------------------------------- (a)
+awk -v wa="$(key "$tmp/acc" W_hat)" -v ba="$(key "$tmp/acc" W_hat_bulk)" \
+    -v na="$(key "$tmp/acc" cycles_run)" -v pa="$(key "$tmp/acc" periodic)" \
+    -v st="$(key "$tmp/acc" accel_starts)" \
+    -v wb="$(key "$tmp/brute" W_hat)" -v nb="$(key "$tmp/brute" cycles_run)" 'BEGIN {
+    e = (wa - wb) / wb; ae = e < 0 ? -e : e; bal = (ba - wa) / wa; abal = bal < 0 ? -bal : bal
+    ok = (ae <= 1e-3 && na <= 20 && pa == 1 && abal <= 0.01 && st > 0 && nb > 100)
+    printf "%s (a) V_hat 100: accelerated W_hat %.9e in %d cycles (%d accelerated starts, periodic %d, balance %+.2e), brute force %.9e in %d cycles: error %+.2e (<= 1e-3)\n",
+        ok ? "ok  " : "FAIL", wa, na, st, pa, bal, wb, nb, e
+    exit !ok }' || bad=1
+
+# ---------------------------------------------------------------- (b)
+awk -v w="$(key "$tmp/elastic" W_hat)" -v p="$(key "$tmp/elastic" periodic)" \
+    -v h="$(key "$tmp/elastic" h_eps)" 'BEGIN {
+    aw = w < 0 ? -w : w; ok = (w == w && aw < 1e-8 && p == 1)
+    printf "%s (b) elastic, mu_T 6.08, F_hat 0.012, stroke 60, h %.4g eps: W_hat %.3e (|W_hat| < 1e-8), periodic %d (1)\n",
+        ok ? "ok  " : "FAIL", h, w, p
+    exit !ok }' || bad=1
+exit $bad
