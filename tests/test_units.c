@@ -47,6 +47,12 @@
  *    solution), started with every node active, finds the active set,
  *    pressures, gaps and delta to 1e-12 (a dense Cholesky; measured
  *    9e-17).
+ *  - accel (Anderson, the cycle map's accelerator): on a linear map with a
+ *    cycle map's spectrum at V_hat = 1e4, depth 3 with the automatic beta
+ *    takes the error to 1e-5 of the first in 40 maps (measured 2.4e-6)
+ *    where the plain map leaves 0.69 of it; the secant step is exact on
+ *    one eigenvalue; a repeated pair is dropped; a save and load of the
+ *    pairs gives the same next iterate bit for bit (test_accel).
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -60,6 +66,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "accel.h"
 #include "band.h"
 #include "deck.h"
 #include "lj.h"
@@ -553,6 +560,114 @@ static void newton_unilateral_case(int force_ctl)
 static void test_newton_unil_disp(void **state) { (void)state; newton_unilateral_case(0); }
 static void test_newton_unil_force(void **state) { (void)state; newton_unilateral_case(1); }
 
+/* accel: Anderson on a linear map x -> x* + J (x - x*), J diagonal with
+ * the spectrum of a cycle map at high speed (rho = exp(-eps mu), eps =
+ * 0.0012, mu from 1 to 10: creep to relaxation, V_hat = 1e4 on the Fig. 6a
+ * scene; 40 modes spread evenly, a harder spectrum than the scene's),
+ * the full state carrying a twin 3 x of the norm vector that the map
+ * evolves by itself, as it does w_k and its force-space twin z_k.  Depth 3
+ * with beta = 2 / (2 - rho_s - rho_f) reduces the error to 1e-5 of the
+ * first in 40 maps (measured 2.4e-6; depth 6: 7e-9) where the plain map
+ * leaves 0.69 of it; the twin follows to rounding.  Depth 1, beta 1 on J = rho I
+ * is the secant step: exact after 2 maps (1e-10: rounding over 1 - rho).  The same pair twice
+ * drops the ill-posed column and still gives a finite iterate; a save and
+ * load of the pairs gives the same next iterate bit for bit. */
+#define AN 40
+static void accel_map(const double *rho, const double *x, double *g)
+{
+    int i;
+    for (i = 0; i < AN; i++) {
+        double xs = 1.0 + 0.01 * i;              /* the fixed point */
+        g[i] = xs + rho[i] * (x[i] - xs);
+        g[AN + i] = 3 * xs + rho[i] * (x[AN + i] - 3 * xs);   /* its own copy */
+    }
+}
+static double accel_err(const double *x)
+{
+    double e = 0;
+    int i;
+    for (i = 0; i < AN; i++) e = fmax(e, fabs(x[i] - (1.0 + 0.01 * i)));
+    return e;
+}
+static int accel_run(const double *rho, int m, double beta, int nmap, double *x, accel_t **keep)
+{
+    accel_t *a = accel_alloc(m, AN, 2 * AN, beta);
+    double g[2 * AN], f[AN];
+    int k, i;
+    assert_non_null(a);
+    for (k = 0; k < nmap; k++) {
+        accel_map(rho, x, g);
+        for (i = 0; i < AN; i++) f[i] = g[i] - x[i];
+        accel_push(a, f, x, g);
+        accel_next(a, x);
+    }
+    if (keep) *keep = a;
+    else accel_free(a);
+    return k;
+}
+static void test_accel(void **state)
+{
+    double rho[AN], x[2 * AN], y[2 * AN], e0, eps = 0.0012, rs, rf;
+    int i;
+    accel_t *a, *b;
+    FILE *f;
+    (void)state;
+    for (i = 0; i < AN; i++) rho[i] = exp(-eps * (1 + 9.0 * i / (AN - 1)));
+    rs = rho[0];
+    rf = rho[AN - 1];
+    for (i = 0; i < AN; i++) { x[i] = 0; x[AN + i] = 0; }
+    e0 = accel_err(x);
+    accel_run(rho, 3, 2 / (2 - rs - rf), 40, x, NULL);
+    assert_true(accel_err(x) <= 1e-5 * e0);
+    for (i = 0; i < AN; i++) assert_true(fabs(x[AN + i] - 3 * x[i]) <= 1e-10);
+    /* the plain map */
+    for (i = 0; i < 2 * AN; i++) x[i] = 0;
+    {
+        double g[2 * AN];
+        int k;
+        for (k = 0; k < 40; k++) { accel_map(rho, x, g); memcpy(x, g, sizeof g); }
+    }
+    assert_true(accel_err(x) >= 0.5 * e0);
+    /* one eigenvalue: the secant step is exact */
+    for (i = 0; i < AN; i++) rho[i] = 0.999;
+    for (i = 0; i < 2 * AN; i++) x[i] = 0;
+    accel_run(rho, 1, 1.0, 2, x, NULL);
+    assert_true(accel_err(x) <= 1e-10);
+    /* the same pair twice: the column dropped, the iterate finite */
+    for (i = 0; i < 2 * AN; i++) x[i] = 0;
+    a = accel_alloc(2, AN, 2 * AN, 1.0);
+    assert_non_null(a);
+    {
+        double g[2 * AN], fv[AN];
+        accel_map(rho, x, g);
+        for (i = 0; i < AN; i++) fv[i] = g[i] - x[i];
+        accel_push(a, fv, x, g);
+        accel_push(a, fv, x, g);
+        assert_int_equal(accel_next(a, y), 1);
+        assert_true(a->drops >= 1);
+        for (i = 0; i < 2 * AN; i++) assert_true(isfinite(y[i]) && y[i] == g[i]);
+    }
+    accel_free(a);
+    /* checkpoint: save, load into a fresh workspace, the same next iterate */
+    for (i = 0; i < AN; i++) rho[i] = exp(-eps * (1 + 9.0 * i / (AN - 1)));
+    for (i = 0; i < 2 * AN; i++) x[i] = 0;
+    accel_run(rho, 3, 2.0, 5, x, &a);
+    b = accel_alloc(3, AN, 2 * AN, 2.0);
+    assert_non_null(b);
+    f = tmpfile();
+    assert_non_null(f);
+    assert_int_equal(accel_io(a, f, 1), 0);
+    rewind(f);
+    assert_int_equal(accel_io(b, f, 0), 0);
+    fclose(f);
+    accel_next(a, x);
+    accel_next(b, y);
+    assert_memory_equal(x, y, sizeof x);
+    accel_free(a);
+    accel_free(b);
+}
+
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -568,6 +683,7 @@ int main(void)
         cmocka_unit_test(test_newton_lj_force),
         cmocka_unit_test(test_newton_unil_disp),
         cmocka_unit_test(test_newton_unil_force),
+        cmocka_unit_test(test_accel),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
