@@ -29,25 +29,35 @@
 #     elements a cohesive zone) the same run loses W_hat = 5.0e-4 with no
 #     bulk dissipation at all: lattice trapping of the contact's edges on
 #     the nodes, the numerical loss that the automatic size removes; not
-#     run here (doc/verification.md sec. 7).
+#     run here (doc/verification.md sec. 8).
+#
+# (c) A restart in the accelerated cycles repeats the uninterrupted run:
+#     scene (a) at 0.1 eps a step (about 1 s), SIGTERM once history.dat
+#     has 2000 rows (200 of the run-in, 400 a cycle: cycle 5 under way, its
+#     start mixed from four pairs; the table is buffered, so a few rows
+#     later), then
+#     --restart: every table identical to the uninterrupted run's but for
+#     the solver counters (the checkpoint carries q and the packed state at
+#     the cycle's start and Anderson's pairs, format 4).
 . tests/lib.sh
 OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS
 
-scene() {   # scene NAME NCYCLES WTOL [CARD-LINE...]
-    _n=$1 _c=$2 _w=$3; shift 3
+scene() {   # scene NAME NCYCLES WTOL DSTEP [CARD-LINE...]
+    _n=$1 _c=$2 _w=$3 _d=$4; shift 4
     { card TITLE "cycle: $_n"
       card MATERIAL 0.1 0.49
       card INDENTER 100.0
       card ADHESION 1.0 5.0
       card LOAD -0.0047
-      card SLIDING 100.0 20.0 "$_c" 0.5 "$_w"
+      card SLIDING 100.0 20.0 "$_c" "$_d" "$_w"
       card RUNIN 20.0
       card MESH 0.5 300.0 60.0
       for _l in "$@"; do echo "$_l"; done
       echo END; } >"$tmp/$_n.deck"
 }
-scene acc 40 1E-3
-scene brute 400 1E-6 "$(card CYCLE OFF)"
+scene acc 40 1E-3 0.5
+scene fine 40 1E-3 0.1
+scene brute 400 1E-6 0.5 "$(card CYCLE OFF)"
 { card TITLE "cycle: elastic, mu_T 6.08"
   card MATERIAL 1.0 0.49
   card INDENTER 100.0
@@ -85,4 +95,29 @@ awk -v w="$(key "$tmp/elastic" W_hat)" -v p="$(key "$tmp/elastic" periodic)" \
     printf "%s (b) elastic, mu_T 6.08, F_hat 0.012, stroke 60, h %.4g eps: W_hat %.3e (|W_hat| < 1e-8), periodic %d (1)\n",
         ok ? "ok  " : "FAIL", h, w, p
     exit !ok }' || bad=1
+
+# ---------------------------------------------------------------- (c)
+counters='^(#|steps|dense_lu|gmres_solves|gmres_iters|G_columns|G_cached|newton_iters)'
+"$bin" -q -o "$tmp/full" "$tmp/fine.deck" 2>/dev/null || fail "(c) uninterrupted run"
+"$bin" -q -o "$tmp/int" "$tmp/fine.deck" 2>/dev/null & pid=$!
+k=0
+while [ $k -lt 400 ] && kill -0 $pid 2>/dev/null &&
+      [ "$(cat "$tmp"/int/.history.dat.*.tmp 2>/dev/null | grep -vc '^#')" -lt 2000 ]; do
+    sleep 0.02; k=$((k + 1))
+done
+kill -TERM $pid 2>/dev/null
+wait $pid; rc=$?
+if [ $rc -ne 4 ]; then
+    fail "(c) SIGTERM in the accelerated cycles: exit $rc (expected 4; the run ended first?)"
+else
+    "$bin" -q -o "$tmp/int" --restart "$tmp/fine.deck" 2>/dev/null || fail "(c) --restart failed"
+    same=1
+    for t in history.dat cycles.dat profile.dat summary.dat; do
+        grep -Ev "$counters" "$tmp/full/$t" >"$tmp/a"
+        grep -Ev "$counters" "$tmp/int/$t" >"$tmp/b" 2>/dev/null
+        cmp -s "$tmp/a" "$tmp/b" || { fail "(c) --restart: $t differs from the uninterrupted run"; same=0; }
+    done
+    st=$(key "$tmp/full" accel_starts)
+    [ $same = 1 ] && ok "(c) SIGTERM in cycle 5-6 of an accelerated run ($st accelerated starts) + --restart: history, cycles, profile, summary identical"
+fi
 exit $bad
