@@ -83,7 +83,7 @@ for n in sls prony sine nonadh; do
     # after a sudden run-in need not be periodic: with a true SINE profile
     # it starts from steady sliding at V and ends at rest)
     awk -v n=$n -v w="$w" -v wb="$wb" -v tol=$tol '
-        !/^#/ && NF == 6 {
+        !/^#/ && NF >= 6 {
             k++; c[k] = $1; a2[k] = $2; a3[k] = $3; r4[k] = $4
             d = ($3 - $2) / $2 - $4; if (d < 0) d = -d; if (d > dmax) dmax = d
         }
