@@ -352,14 +352,17 @@ void report_warn_deck(const deck_t *d, const model_t *m)
                 "the contact length (about %.3g eps): the pressure cannot invert at a "
                 "reversal and W_hat may even come out negative; set SLIDING STROKE/EPS "
                 "to at least %.3g\n", d->path, d->stroke, l, l);
-    if (m->relax_len > d->stroke && d->ncycles > 0) {
+    /* with the cycle map accelerated (CYCLE ACCEL, the default) the cycles
+     * needed do not grow with lambda/stroke: only the plain map warns */
+    if (m->relax_len > d->stroke && d->ncycles > 0 && d->cyc_accel == DECK_ACC_OFF) {
         /* the cycle map contracts by about exp(-2 stroke / lambda) a cycle */
         double q = exp(-2 * d->stroke / m->relax_len);
         double n = ceil(log(fmax(d->wtol, 1e-12)) / log(q));
         fprintf(stderr, "recip: warning: %s: SLIDING STROKE/EPS %g is shorter than the "
                 "relaxation length V tau Einf/E0 = %.4g eps: each cycle removes only "
                 "%.2g of the start-up transient, so about %.0f cycles are needed to settle "
-                "to WTOL %g (NCYCLES is %d); raise SLIDING NCYCLES, or lengthen STROKE/EPS\n",
+                "to WTOL %g (NCYCLES is %d); raise SLIDING NCYCLES, lengthen STROKE/EPS, or "
+                "accelerate the cycles (CYCLE ACCEL ANDERSON)\n",
                 d->path, d->stroke, m->relax_len, 1 - q, n, d->wtol, d->ncycles);
     }
     if (d->sstep > 0 && m->relax_len > 0 && d->sstep > m->relax_len)

@@ -7,7 +7,9 @@
 #   mesh     ADHESION 1.0 with MESH 5.0 (15x the automatic size eps/3)
 #   stroke   STROKE/EPS 1 against a contact about 25 eps long
 #   memory   V_hat 10 (relaxation length 100 eps) over a 10 eps stroke:
-#            about exp(-0.2) a cycle, 35 cycles to settle to WTOL 1e-3
+#            about exp(-0.2) a cycle, 35 cycles to settle to WTOL 1e-3,
+#            with CYCLE OFF (the plain map); accelerated (the default,
+#            memacc) it does not warn of that: the cycles needed do not grow
 #   dstep    DSTEP/EPS 0.5 at V_hat 0.01 (relaxation length 0.1 eps)
 #   runin    RUNIN TRAVEL/EPS 20 at V_hat 10 (relaxation length 100 eps)
 . tests/lib.sh
@@ -17,7 +19,8 @@ base() {   # base LOAD: the cards of a small adhesive scene
 }
 { base 0.012; card MESH 5.0; echo END; } >"$tmp/mesh.deck"
 { base 0.005; card SLIDING 1.0 1.0 1 0.5; card MESH 0.5 300.0 60.0; echo END; } >"$tmp/stroke.deck"
-{ base 0.005; card SLIDING 10.0 10.0 1 0.5; card MESH 1.0 0 0; echo END; } >"$tmp/memory.deck"
+{ base 0.005; card SLIDING 10.0 10.0 1 0.5; card CYCLE OFF; card MESH 1.0 0 0; echo END; } >"$tmp/memory.deck"
+{ base 0.005; card SLIDING 10.0 10.0 1 0.5; card MESH 1.0 0 0; echo END; } >"$tmp/memacc.deck"
 { base 0.005; card SLIDING 0.01 40.0 1 0.5; card MESH 0.5 300.0 60.0; echo END; } >"$tmp/dstep.deck"
 { base 0.005; card SLIDING 10.0 20.0 0 0.5; card RUNIN 20.0; card MESH 0.5 300.0 60.0; echo END; } >"$tmp/runin.deck"
 { base 0.012; echo END; } >"$tmp/sound.deck"
@@ -27,7 +30,7 @@ expect() {
     if grep -q "warning: .*$2" "$tmp/$1.err"; then ok "$1: warns of $3"
     else fail "$1: no warning of $3 (pattern '$2'); stderr was:"; sed 's/^/    /' "$tmp/$1.err"; fi
 }
-for n in mesh stroke memory dstep runin sound; do one "$n"; done
+for n in mesh stroke memory memacc dstep runin sound; do one "$n"; done
 expect mesh 'MESH H/EPS 5 is .* set MESH H/EPS to at most 0.33' "a coarse adhesive mesh, with the bound"
 expect stroke 'SLIDING STROKE/EPS 1 is shorter than half the contact length.*set SLIDING STROKE/EPS to at least' "a stroke shorter than the contact"
 expect memory 'STROKE/EPS 10 is shorter than the relaxation length .* = 100 eps.*about 35 cycles.*raise SLIDING NCYCLES' "a stroke shorter than the material's memory, and how many cycles"
@@ -36,6 +39,9 @@ expect runin 'steady sliding not reached.*raise RUNIN TRAVEL/EPS' "an unsteady r
 for n in mesh stroke memory dstep runin sound; do
     [ "$(cat "$tmp/$n.rc")" = 0 ] || fail "$n: exit $(cat "$tmp/$n.rc") (a warning must not stop the run)"
 done
+if grep -q 'shorter than the relaxation length' "$tmp/memacc.err"; then
+    fail "memacc: an accelerated cycle map still warns of the memory:"; sed 's/^/    /' "$tmp/memacc.err"
+else ok "memacc: accelerated (CYCLE ACCEL ANDERSON, the default), no warning of the memory"; fi
 # sound decks: not a word of warning
 "$bin" -q -o "$tmp/default" input/default.deck 2>"$tmp/default.err"
 for n in sound default; do
