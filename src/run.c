@@ -1027,6 +1027,15 @@ static void cmap_next(slide_run *sr)
                         "the plain map goes on\n", b->cycle, sr->msg);
 }
 
+/* Write the checkpoint of the run's state; 0, or 1 having said why. */
+static int slide_checkpoint(slide_run *sr)
+{
+    char why[CKPT_MSG];
+    if (!ckpt_save(&sr->r->st, sr->r->d, sr->dir, why)) return 0;
+    fprintf(stderr, "%s: %s\n", sr->r->d->path, why);
+    return 1;
+}
+
 /* A step failed after NCUT bisections: the last converged state goes into
  * the checkpoint (to look at, or to go on from with other SOLVER
  * settings), and the message names the step.  RUN_NUMFAIL. */
@@ -1034,9 +1043,7 @@ static int slide_step_failed(slide_run *sr)
 {
     const run_state *st = &sr->r->st;
     const deck_t *d = sr->r->d;
-    char why[CKPT_MSG];
-    int bad = ckpt_save(&sr->r->st, d, sr->dir, why);
-    if (bad) fprintf(stderr, "%s: %s\n", d->path, why);
+    int bad = slide_checkpoint(sr);
     fprintf(stderr, "%s: SLIDING: the step from c/eps = %g (t_hat = %g, step %ld) "
                     "failed after %d bisections: %s%s\n", d->path, st->s->c, st->sl.t,
             st->steps, d->ncut, sr->msg, bad ? "; no checkpoint written" :
@@ -1050,9 +1057,7 @@ static int slide_interrupted(slide_run *sr)
 {
     const run_state *st = &sr->r->st;
     const deck_t *d = sr->r->d;
-    char why[CKPT_MSG];
-    int bad = ckpt_save(&sr->r->st, d, sr->dir, why);
-    if (bad) fprintf(stderr, "%s: %s\n", d->path, why);
+    int bad = slide_checkpoint(sr);
     fprintf(stderr, "%s: interrupted at t_hat = %g, c/eps = %g; %s\n", d->path, st->sl.t,
             st->s->c, bad ? "the checkpoint could not be written" :
             "checkpoint written: continue with --restart");
