@@ -474,8 +474,7 @@ static const deck_field *swept_field(const char *name)
     return NULL;
 }
 
-/* Whether v lies between f's ends (0 counts for a DECK_F_AUTO field). */
-static int in_range(const deck_field *f, double v)
+int deck_field_in_range(const deck_field *f, double v)
 {
     if ((f->flags & DECK_F_AUTO) && v == 0)
         return 1;
@@ -511,7 +510,7 @@ static void range_text(const deck_field *f, const char *name, char *buf, size_t 
     if ((f->flags & DECK_F_AUTO) && f->lo_end != DECK_NONE) {
         deck_field z = *f;
         z.flags &= ~DECK_F_AUTO;
-        if (!in_range(&z, 0))      /* "0 (auto) or" only where 0 is not in range */
+        if (!deck_field_in_range(&z, 0))      /* "0 (auto) or" only where 0 is not in range */
             snprintf(pre, sizeof pre, "%s = 0 (auto) or ", name);
     }
     if (f->lo_end != DECK_NONE && f->hi_end != DECK_NONE)
@@ -547,7 +546,7 @@ static int get_real(reader *r, const cardline *c, int i, const char *label,
         fld_err(r, c, i, label, why);
         return 0;
     }
-    if (!in_range(rf, x)) {
+    if (!deck_field_in_range(rf, x)) {
         range_text(rf, rf->name, need, sizeof need);
         fld_err(r, c, i, label, need);
         return 0;
@@ -573,7 +572,7 @@ static int get_int(reader *r, const cardline *c, int i, const deck_field *f,
         return 1;
     }
     range_text(f, f->name, need, sizeof need);
-    if (parse_num(c->f[i], &x) != NULL || x != floor(x) || !in_range(f, x)) {
+    if (parse_num(c->f[i], &x) != NULL || x != floor(x) || !deck_field_in_range(f, x)) {
         fld_err(r, c, i, f->name, need);
         return 0;
     }

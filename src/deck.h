@@ -176,6 +176,9 @@ void deck_field_label(const deck_field *f, char *buf, size_t n);
  * "an integer NCYCLES >= 0", "STEP or SINE", "a finite number". */
 void deck_field_range(const deck_field *f, char *buf, size_t n);
 
+/* Whether v lies between f's ends (0 counts for a 0 = auto field). */
+int deck_field_in_range(const deck_field *f, double v);
+
 /* Index of the SWEEP of name in d->sweep, or -1. */
 int deck_sweep_find(const deck_t *d, const char *name);
 

@@ -1046,18 +1046,6 @@ static void test_swept_blank(void **state)
     }
 }
 
-/* Whether v lies in f's range (0 counts for a 0 = auto field). */
-static int in_range(const deck_field *f, double v)
-{
-    if ((f->flags & DECK_F_AUTO) && v == 0)
-        return 1;
-    if ((f->lo_end == DECK_OPEN && !(v > f->lo)) ||
-        (f->lo_end == DECK_CLOSED && !(v >= f->lo)))
-        return 0;
-    return !((f->hi_end == DECK_OPEN && !(v < f->hi)) ||
-             (f->hi_end == DECK_CLOSED && !(v <= f->hi)));
-}
-
 /* The schema is well formed: a card's fields together and in order, each
  * (card, name) once, a default inside its range, words for a word field,
  * the fields a SWEEP name may set sharing one range, deck_defaults
@@ -1091,7 +1079,7 @@ static void test_schema_table(void **state)
             assert_true(f[k].def >= 0 && f[k].def < f[k].nwords);
         }
         if (f[k].type != DECK_WORD && f[k].off >= 0 && !(f[k].flags & DECK_F_REQ) &&
-            !in_range(&f[k], f[k].def))
+            !deck_field_in_range(&f[k], f[k].def))
             fail_msg("%s %s: default %g outside its range", f[k].card, f[k].name, f[k].def);
         if (f[k].off >= 0)
             EQ(deck_field_get(&d, &f[k]), f[k].def);
