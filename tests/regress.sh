@@ -16,22 +16,11 @@ RECIP_GCACHE=off; export RECIP_GCACHE
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 bad=0
-run() {   # run DECK DIR
-    if grep -qi '^sweep ' "$1"; then
-        _n=$("$bin" --list "$1") && _k=0 || return 1
-        while [ "$_k" -lt "$_n" ]; do
-            "$bin" -q -o "$2" --task "$_k" "$1" || return 1
-            _k=$((_k + 1))
-        done
-        "$bin" -q -o "$2" --collect "$1"
-    else
-        "$bin" -q -o "$2" "$1"
-    fi
-}
+. tests/run_deck.sh
 for deck in tests/regress/*.deck; do
     name=$(basename "$deck" .deck)
     ref="tests/regress/$name"
-    if ! run "$deck" "$tmp/$name"; then
+    if ! run_deck "$bin" "$deck" "$tmp/$name"; then
         echo "FAIL $name: run failed"; bad=1; continue
     fi
     while read -r file opts; do

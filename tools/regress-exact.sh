@@ -29,18 +29,7 @@ usage() { echo "usage: $0 record BIN DIR | compare DIR1 DIR2" >&2; exit 2; }
 OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS
 RECIP_GCACHE=off; export RECIP_GCACHE
 
-run() {   # run BIN DECK DIR: one run, or a sweep's tasks then its collect
-    if grep -qi '^sweep ' "$2"; then
-        _n=$("$1" --list "$2") && _k=0 || return 1
-        while [ "$_k" -lt "$_n" ]; do
-            "$1" -q -o "$3" --task "$_k" "$2" || return 1
-            _k=$((_k + 1))
-        done
-        "$1" -q -o "$3" --collect "$2"
-    else
-        "$1" -q -o "$3" "$2"
-    fi
-}
+. tests/run_deck.sh
 
 case $1 in
 record)
@@ -51,7 +40,7 @@ record)
     mkdir -p "$out" || exit 2
     for deck in tests/regress/*.deck; do
         name=$(basename "$deck" .deck)
-        if run "$bin" "$deck" "$out/$name" 2>"$out/$name.log"; then
+        if run_deck "$bin" "$deck" "$out/$name" 2>"$out/$name.log"; then
             echo "recorded $name"
         else
             echo "FAIL $name: run failed (see $out/$name.log)"; bad=1
