@@ -58,6 +58,10 @@ struct newton_work {
                          stale factor costs more iterations than a fresh
                          one costs to make: doc/theory.md sec. 8) */
 #define NPASS 3       /* LJ: node selections (passes) per solve */
+#ifndef NEWTON_DDELTA
+#define NEWTON_DDELTA 0.5 /* LJ, force control: the largest change of delta in one
+                             Newton iteration, in cutoffs (doc/theory.md sec. 8) */
+#endif
 
 /* Doubles of GMRES work for a system of order nn. */
 static size_t newton_gmres_size(int nn)
@@ -458,7 +462,8 @@ static int newton_grown(newton_work *w, const sol_t *s, int n)
 }
 
 /* Largest step fraction that keeps every gap g[k] above keep times its
- * value along the change dg[k]. */
+ * value along the change dg[k]; every g[k] > 0 (newton_lj_iterate), so
+ * the fraction is in (0, 1]. */
 static double newton_limit(const double *g, const double *dg, int n, double keep)
 {
     double a = 1.0;
@@ -529,6 +534,47 @@ typedef struct {
     int empty_solved;     /* no interacting node: finish solves the (linear) equations */
 } lj_path;
 
+/* Force control on a window whose every gap (lj->gap, as the last
+ * direction computed them) is beyond the cutoff: nothing holds the
+ * indenter, the contact came apart.  1 then, with msg; else 0. */
+static int newton_apart(const newton_work *w, const newton_lj *lj, const sol_t *s, char *msg)
+{
+    int k;
+    if (!lj->force_ctl) return 0;
+    for (k = 0; k < lj->n; k++)
+        if (lj->gap[k] < w->m->cutoff) return 0;
+    snprintf(msg, NEWTON_MSG, "the contact came apart under force control (pull-off?): "
+             "no surface node within the cutoff (c/eps = %g, delta/eps = %g)", s->c, s->delta);
+    return 1;
+}
+
+/* Force control: an equilibrium is stable only if the energy grows with
+ * a rigid move of the indenter, d2E/ddelta2 = -sum l dp/dg > 0 (the
+ * diagonal entry of the energy's Hessian; in the rigid limit it is
+ * dF/ddelta, which changes sign at pull-off).  A state with every gap
+ * past the traction's peak (L = 0) fails it: there Newton has found the
+ * unstable branch of a contact that came apart.  0, or NEWTON_NOCONTACT
+ * with msg. */
+static int newton_stable(const newton_work *w, const newton_lj *lj, const sol_t *s, char *msg)
+{
+    const model_t *m = w->m;
+    double sdp = 0, gmin = HUGE_VAL;
+    int k;
+    if (!lj->force_ctl) return 0;
+    for (k = 0; k < lj->n; k++) {
+        int ik = w->idx[k];
+        double dp;
+        lj_p(m->dgamma, s->g[ik], m->cutoff, &dp);
+        sdp += s->trib[ik] * dp;
+        gmin = fmin(gmin, s->g[ik]);
+    }
+    if (sdp < 0) return 0;
+    snprintf(msg, NEWTON_MSG, "the contact came apart under force control (pull-off?): "
+             "the equilibrium found is unstable (sum of l dp/dg = %.3g >= 0, least "
+             "gap/eps = %.4g; c/eps = %g, delta/eps = %g)", sdp, gmin, s->c, s->delta);
+    return NEWTON_NOCONTACT;
+}
+
 /* The damped Newton of one pass on the window: 0 converged, > 0 with msg. */
 static int newton_lj_iterate(newton_work *w, const lj_path *path, newton_lj *lj, sol_t *s,
                              char *msg)
@@ -540,7 +586,20 @@ static int newton_lj_iterate(newton_work *w, const lj_path *path, newton_lj *lj,
     for (it = 1; it <= o->maxit; it++) {
         double a, umax = 0;
         if (newton_stopped(w)) return newton_interrupted(s, msg);
-        if ((rc = path->direction(w, lj, s, it, msg))) return rc;
+        rc = path->direction(w, lj, s, it, msg);
+        /* a gap not positive (a start that overlaps the indenter: the
+         * predictor's extrapolation at a moving edge) has no meaning in the
+         * law, and the step limit below would turn negative: fail, and the
+         * driver starts again from its last equilibrium */
+        for (k = 0; k < lj->n; k++)
+            if (lj->gap[k] <= 0) break;
+        if (k < lj->n) {
+            snprintf(msg, NEWTON_MSG, "gap/eps = %.3g not positive at x/eps = %g at "
+                     "iteration %d: the iterate overlaps the indenter (c/eps = %g, "
+                     "delta/eps = %g)", lj->gap[k], s->xs[w->idx[k]], it, s->c, s->delta);
+            return NEWTON_OVERLAP;
+        }
+        if (rc) return newton_apart(w, lj, s, msg) ? NEWTON_NOCONTACT : rc;
         /* a non-finite direction (a blown-up tangent) must fail here: fmax
          * drops a NaN, so the test below would call the NaN state converged */
         for (k = 0; k < lj->n; k++)
@@ -552,6 +611,10 @@ static int newton_lj_iterate(newton_work *w, const lj_path *path, newton_lj *lj,
         }
         for (k = 0; k < lj->n; k++) lj->dgap[k] = -lj->dir[k] - lj->ddelta;
         a = newton_limit(lj->gap, lj->dgap, lj->n, o->step_gap);
+        /* force control: delta moves at most NEWTON_DDELTA cutoffs an
+         * iteration (the gap limit above only guards closing gaps) */
+        if (lj->force_ctl && fabs(a * lj->ddelta) > NEWTON_DDELTA * w->m->cutoff)
+            a = NEWTON_DDELTA * w->m->cutoff / fabs(lj->ddelta);
         du = 0;
         path->step(w, lj, s, a, &du, &umax);
         s->iters = it;
@@ -573,8 +636,9 @@ static int newton_lj_solve(newton_work *w, const lj_path *path, newton_lj *lj, s
     for (pass = 0; pass < NPASS; pass++) {
         lj->n = newton_select(w, s);
         if (lj->n == 0 && lj->force_ctl) {
-            snprintf(msg, NEWTON_MSG, "no surface node within the cutoff "
-                     "(c/eps = %g, delta/eps = %g)", s->c, s->delta);
+            snprintf(msg, NEWTON_MSG, "the contact came apart under force control (pull-off?): "
+                     "no surface node within the cutoff (c/eps = %g, delta/eps = %g)",
+                     s->c, s->delta);
             return NEWTON_NOCONTACT;
         }
         if (path->begin && (rc = path->begin(w, lj, msg))) return rc;
@@ -590,7 +654,7 @@ static int newton_lj_solve(newton_work *w, const lj_path *path, newton_lj *lj, s
         newton_lj_state(w, s, lj->n);
         if (!newton_grown(w, s, lj->n)) break;
     }
-    return 0;
+    return newton_stable(w, lj, s, msg);
 }
 
 /* The solve's data; the dense vectors in w->vec. */

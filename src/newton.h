@@ -42,7 +42,8 @@ enum newton_status {
     NEWTON_NOCONTACT = 3, /* force control lost every contact node */
     NEWTON_NOMEM = 4,     /* out of memory */
     NEWTON_NAN = 5,       /* a NaN or Inf arose */
-    NEWTON_INTERRUPTED = 6 /* opts.stop said so, before an iteration */
+    NEWTON_INTERRUPTED = 6, /* opts.stop said so, before an iteration */
+    NEWTON_OVERLAP = 7    /* an iterate with a gap <= 0 (a start through the indenter) */
 };
 
 /* How the solvers iterate: filled once by the caller and copied into the
