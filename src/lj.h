@@ -19,4 +19,8 @@ double lj_p(double dg, double g, double gc, double *dp);
 /* Interface energy per area phi(g) of the untapered law. */
 double lj_phi(double dg, double g);
 
+/* Interface energy per area of the code's law, the integral of p from g
+ * to the cutoff gc (0 beyond it): -dU/dg = lj_p.  g > 0. */
+double lj_energy(double dg, double g, double gc);
+
 #endif

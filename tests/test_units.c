@@ -177,6 +177,37 @@ static void test_lj_continuity(void **state)
     assert_true(lj_p(dg, gc + 1.0, gc, &dr) == 0.0 && dr == 0.0);
 }
 
+/* lj_energy: the integral of p to the cutoff.  Against a composite
+ * Simpson rule of 20000 panels over the taper (its error ~1e-16 relative:
+ * h^4 p''''/180 with h = 4e-5 gc), against phi below the taper (exact
+ * there but round-off), -dU/dg = p by central differences (H = 1e-5:
+ * truncation H^2 p''/6, round-off 4 eps U/H), and U = 0 from the cutoff. */
+static void test_lj_energy(void **state)
+{
+    const double dg = 0.3, c = 8.0 * dg / 3.0, gcs[2] = { 4.0, 10.0 }, H = 1e-5;
+    int j, k;
+    (void)state;
+    for (j = 0; j < 2; j++) {
+        const double gc = gcs[j], g1 = 0.8 * gc;
+        const int np = 20000;
+        double simpson = 0, hs = (gc - g1) / np;
+        for (k = 0; k <= np; k++)
+            simpson += (k == 0 || k == np ? 1 : k % 2 ? 4 : 2) * lj_p(dg, g1 + k * hs, gc, NULL);
+        simpson *= hs / 3;
+        assert_near(lj_energy(dg, g1, gc), simpson, 1e-13 * fabs(simpson) + 1e-18);
+        assert_near(lj_energy(dg, 1.0, gc) - lj_energy(dg, 2.0, gc),
+                    lj_phi(dg, 1.0) - lj_phi(dg, 2.0), 1e-14 * dg);
+        assert_true(lj_energy(dg, gc, gc) == 0.0 && lj_energy(dg, gc + 1, gc) == 0.0);
+        for (k = 0; k < 40; k++) {
+            double g = 0.9 + (gc - 0.9) * (k + 0.5) / 40;
+            double fd = -(lj_energy(dg, g + H, gc) - lj_energy(dg, g - H, gc)) / (2 * H);
+            double tol = H * H / 6 * lj_bound_taper(c, g - H, gc, 2) +
+                         4 * DBL_EPSILON * (fabs(lj_energy(dg, g - H, gc)) + c) / H;
+            assert_near(fd, lj_p(dg, g, gc, NULL), tol);
+        }
+    }
+}
+
 /* ---------------------------------------------------------------------- */
 /* visco                                                                   */
 
@@ -674,6 +705,7 @@ int main(void)
         cmocka_unit_test(test_lj_identities),
         cmocka_unit_test(test_lj_derivatives),
         cmocka_unit_test(test_lj_continuity),
+        cmocka_unit_test(test_lj_energy),
         cmocka_unit_test(test_visco_sls),
         cmocka_unit_test(test_visco_prony),
         cmocka_unit_test(test_visco_elastic),
