@@ -8,7 +8,8 @@
 /* Format 1 (magic "RECIPCK") named no build; format 2 wrote the sliding's
  * bookkeeping as one raw struct; format 3 writes every field by name;
  * format 4 adds the cycle map's memory (its books, q and the packed state
- * at the cycle's start, Anderson's pairs). */
+ * at the cycle's start, Anderson's pairs); format 5 the legs' step
+ * control (ADAPT). */
 static const char ckpt_magic[8] = { 'R', 'E', 'C', 'I', 'P', 'C', 'K', 'V' };
 static const char ckpt_magic1[8] = "RECIPCK";
 
@@ -211,6 +212,15 @@ static void ck_books(ckpt_file *c, slide_books *b)
     CK(c, b->acc_fails);
     CK(c, b->acc_restarts);
     CK(c, b->acc_capped);
+    CK(c, b->leg_x);
+    CK(c, b->ds_level);
+    CK(c, b->ds_good);
+    CK(c, b->lvl_min);
+    CK(c, b->lvl_max);
+    CK(c, b->rejects);
+    CK(c, b->dsum);
+    CK(c, b->defect);
+    CK(c, b->w_check);
 }
 
 /* The cycle map's memory: q and the packed state at the cycle's start,

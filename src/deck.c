@@ -40,7 +40,8 @@
 /* The cards, in the order the "unknown card" message lists them. */
 enum card_id {
     C_TITLE, C_MATERIAL, C_INDENTER, C_ADHESION, C_LOAD, C_APPROACH,
-    C_SLIDING, C_MESH, C_SOLVER, C_OUTPUT, C_PRONY, C_SWEEP, C_RUNIN, C_CYCLE, C_END, NCARD
+    C_SLIDING, C_MESH, C_SOLVER, C_OUTPUT, C_PRONY, C_SWEEP, C_RUNIN, C_CYCLE, C_ADAPT, C_END,
+    NCARD
 };
 
 typedef struct reader reader;
@@ -63,6 +64,8 @@ static const char *const w_prof[] = { "STEP", "SINE" };     /* enum deck_velprof
 static const char *const w_runin[] = { "AUTO", "FULL" };     /* runin_full 0, 1 */
 static const char *const w_accel[] = { "OFF", "ANDERSON", "ON" }; /* enum deck_accel */
 static const char *const w_bbar[] = { "OFF", "ON" };        /* 0, 1 */
+static const char *const w_adapt[] = { "OFF", "BALANCE" };  /* enum deck_adapt */
+static const char *const w_check[] = { "OFF", "STEP" };     /* cyc_check 0, 1 */
 static const char *const w_what[] = { "SNAP", "EVERY", "VTK", "SNAPX" };
 
 #define OFF(m)       ((int)offsetof(deck_t, m))
@@ -132,6 +135,16 @@ static const deck_field schema[] = {
     NOOFF,              NOWORDS,         "Anderson mixing parameter", "" },
 { "CYCLE",      5, "WFLOOR",     DECK_REAL, OFF(cyc_wfloor), 1e-6,   GE(0),          0,
     NOOFF,              NOWORDS,         "floor of the energy balance's scale, relative to the compressive force", "" },
+{ "CYCLE",      6, "CHECK",      DECK_WORD, OFF(cyc_check),  0,      ANY,            0,
+    NOOFF,              WORDS(w_check),  "an estimate of the step's error in W_hat", "" },
+{ "ADAPT",      1, "MODE",       DECK_WORD, OFF(adapt),      DECK_ADAPT_OFF, ANY,    0,
+    NOOFF,              WORDS(w_adapt),  "step control of the sliding legs", "" },
+{ "ADAPT",      2, "TOL",        DECK_REAL, OFF(adapt_tol),  5e-3,   IN_OO(0, 1),    0,
+    NOOFF,              NOWORDS,         "a step's energy defect at most TOL times its work", "" },
+{ "ADAPT",      3, "REFINE",     DECK_INT,  OFF(adapt_refine), 4,    IN_CC(0, 10),   0,
+    NOOFF,              NOWORDS,         "the step halved at most this many times", "" },
+{ "ADAPT",      4, "COARSEN",    DECK_INT,  OFF(adapt_coarsen), 2,   IN_CC(0, 6),    0,
+    NOOFF,              NOWORDS,         "the step doubled at most this many times", "" },
 { "MESH",       1, "H/EPS",      DECK_REAL, OFF(h),          0.0,    GE(0),          AUTO | SWEPT,
     NOOFF,              NOWORDS,         "element size in the fine zone", "eps" },
 { "MESH",       2, "WIDTH/EPS",  DECK_REAL, OFF(width),      0.0,    GE(0),          AUTO,
@@ -217,6 +230,7 @@ static const struct {
     { "SWEEP",    1, NOOFF,         NOOFF,         card_sweep,  NULL },
     { "RUNIN",    0, NOOFF,         OFF(sliding),  NULL,        NULL },
     { "CYCLE",    0, NOOFF,         OFF(sliding),  NULL,        NULL },
+    { "ADAPT",    0, NOOFF,         OFF(sliding),  NULL,        NULL },
     { "END",      0, NOOFF,         NOOFF,         NULL,        NULL },
 };
 
@@ -1362,6 +1376,12 @@ static void finish(reader *r, deck_t *d)
         rd_err(r, r->first[C_SLIDING], "SLIDING", "field 7 (DELTA/EPS) is given "
                "together with LOAD (line %d), expected one of them (LOAD: force "
                "control, DELTA/EPS: fixed approach)", r->first[C_LOAD]);
+    if (r->first[C_ADAPT] && !seen(r, C_SLIDING))
+        rd_err(r, r->first[C_ADAPT], "ADAPT", "given without SLIDING, expected "
+               "a SLIDING card (ADAPT controls a sliding run's steps)");
+    if (r->first[C_ADAPT] && d->adapt == DECK_ADAPT_BALANCE && d->velprof == DECK_SINE)
+        rd_err(r, r->first[C_ADAPT], "ADAPT", "MODE BALANCE with SLIDING PROFILE SINE, "
+               "expected PROFILE STEP (a sine leg's steps are equal in time) or MODE OFF");
     if (r->first[C_CYCLE] && !seen(r, C_SLIDING))
         rd_err(r, r->first[C_CYCLE], "CYCLE", "given without SLIDING, expected "
                "a SLIDING card (CYCLE sets how a sliding run's cycles settle)");

@@ -16,6 +16,8 @@
 enum deck_path { DECK_SURFACE = 0, DECK_FULL = 1 };
 enum deck_sweepmode { DECK_LIST = 0, DECK_LOG = 1, DECK_LIN = 2 };
 enum deck_velprof { DECK_STEP = 0, DECK_SINE = 1 };
+/* ADAPT MODE: the sliding legs' step control */
+enum deck_adapt { DECK_ADAPT_OFF = 0, DECK_ADAPT_BALANCE = 1 };
 /* CYCLE ACCEL: ON is a synonym of ANDERSON */
 enum deck_accel { DECK_ACC_OFF = 0, DECK_ACC_ANDERSON = 1, DECK_ACC_ON = 2 };
 
@@ -69,7 +71,13 @@ typedef struct {
     double runin;              /* longest run-in travel; 0 = auto */
     int runin_full;            /* MODE FULL: run the whole travel (AUTO: stop once steady) */
 
-    /* CYCLE  ACCEL  DEPTH  TOL  BETA  WFLOOR */
+    /* ADAPT  MODE  TOL  REFINE  COARSEN */
+    int adapt;                 /* enum deck_adapt */
+    double adapt_tol;          /* a step's energy defect within TOL of its work */
+    int adapt_refine;          /* the step halved at most this many times */
+    int adapt_coarsen;         /* and doubled at most this many times */
+
+    /* CYCLE  ACCEL  DEPTH  TOL  BETA  WFLOOR  CHECK */
     int cyc_accel;             /* enum deck_accel: how the cycles reach the periodic one */
     int cyc_depth;             /* Anderson depth m (pairs mixed: m+1) */
     double cyc_tol;            /* accelerated: stop when the state's estimated error
@@ -77,6 +85,7 @@ typedef struct {
     double cyc_beta;           /* Anderson mixing; 0 = auto (the Richardson optimum) */
     double cyc_wfloor;         /* the energy balance's scale is at least this times the
                                   compressive force over R (W_hat's unit) */
+    int cyc_check;             /* 1: a check cycle at twice the step (W_hat_err) */
 
     /* MESH  H/EPS  WIDTH/EPS  DEPTH/EPS  GROWTH  FINE/EPS  BBAR */
     double h;                  /* fine element size; 0 = auto */

@@ -43,7 +43,13 @@ const report_keydef report_keys[REPORT_NKEY] = {
     { "accel_fails", 1, "SLIDING: accelerated starts (or cycles from them) that failed: the plain map went on" },
     { "accel_restarts", 1, "SLIDING: Anderson restarts on a residual that grew" },
     { "accel_capped", 1, "SLIDING: accelerated starts shortened to the cap" },
-    { "accel_drops", 1, "SLIDING: Anderson pairs dropped as ill-conditioned" }
+    { "accel_drops", 1, "SLIDING: Anderson pairs dropped as ill-conditioned" },
+    { "cycle_defect", 0, "SLIDING, ADAPT BALANCE: the last cycle's steps' energy defects, sum of abs, W/(E0* R l0)" },
+    { "adapt_rejects", 1, "SLIDING, ADAPT BALANCE: steps taken again at half the length" },
+    { "dstep_min_eps", 0, "SLIDING, ADAPT BALANCE: the shortest travel per step of the legs, eps" },
+    { "dstep_max_eps", 0, "SLIDING, ADAPT BALANCE: the longest, eps" },
+    { "W_hat_err", 0, "SLIDING: estimated error of W_hat from the cycles, the balance and (CYCLE CHECK STEP) the step, W/(E0* R l0)" },
+    { "W_hat_check", 0, "SLIDING, CYCLE CHECK STEP: W_hat of a check cycle at twice the step (nan: it failed)" }
 };
 
 void report_put(report_sum *sum, enum report_key key, double v)
@@ -79,8 +85,15 @@ void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
 {
     const slide_books *b = &st->sl;
     if (d->ncycles > 0) {
+        /* the cycles' part: the state's estimated distance to the periodic
+         * one, taken as W_hat's relative error */
+        double err = fabs(b->w_bulk - b->w_hat);
+        if (st->cmap.q0) err += fabs(b->w_hat) * b->dq / (1 - st->cmap.rho[0]);
+        if (d->cyc_check && !isnan(b->w_check)) err += fabs(b->w_hat - b->w_check);
         report_put(sum, KEY_W_HAT, b->w_hat);
         report_put(sum, KEY_W_HAT_BULK, b->w_bulk);
+        report_put(sum, KEY_W_HAT_ERR, err);
+        if (d->cyc_check) report_put(sum, KEY_W_HAT_CHECK, b->w_check);
     }
     report_put(sum, KEY_L0, b->len0);
     report_put(sum, KEY_FT_STEADY, b->ft_steady / m->r);
@@ -104,6 +117,13 @@ void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
         report_put(sum, KEY_ACCEL_RESTARTS, b->acc_restarts);
         report_put(sum, KEY_ACCEL_CAPPED, b->acc_capped);
         report_put(sum, KEY_ACCEL_DROPS, (double)st->cmap.acc->drops);
+    }
+    if (d->adapt && st->vis->narm > 0) {
+        double dx = d->sstep > 0 ? d->sstep : m->mesh->h;
+        if (d->ncycles > 0) report_put(sum, KEY_CYCLE_DEFECT, b->defect);
+        report_put(sum, KEY_ADAPT_REJECTS, (double)b->rejects);
+        report_put(sum, KEY_DSTEP_MIN, ldexp(dx, b->lvl_min));
+        report_put(sum, KEY_DSTEP_MAX, ldexp(dx, b->lvl_max));
     }
 }
 
@@ -365,11 +385,13 @@ void report_warn_deck(const deck_t *d, const model_t *m)
                 "accelerate the cycles (CYCLE ACCEL ANDERSON)\n",
                 d->path, d->stroke, m->relax_len, 1 - q, n, d->wtol, d->ncycles);
     }
-    if (d->sstep > 0 && m->relax_len > 0 && d->sstep > m->relax_len)
+    /* under ADAPT BALANCE the legs' steps shorten where they must */
+    if (d->sstep > 0 && m->relax_len > 0 && d->sstep > m->relax_len && !d->adapt)
         fprintf(stderr, "recip: warning: %s: SLIDING DSTEP/EPS %g is longer than the "
                 "relaxation length V tau Einf/E0 = %.4g eps: a step outlasts the "
                 "material's memory; set SLIDING DSTEP/EPS to at most %.3g, or 0 for "
-                "one element\n", d->path, d->sstep, m->relax_len, m->relax_len);
+                "one element, or let ADAPT BALANCE shorten the steps\n", d->path, d->sstep,
+                m->relax_len, m->relax_len);
 }
 
 void report_warn_unsteady(const slide_books *b, double relax_len)

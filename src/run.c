@@ -14,6 +14,7 @@
 #include "run.h"
 #include "accel.h"
 #include "ckpt.h"
+#include "lj.h"
 #include "model.h"
 #include "newton.h"
 #include "out.h"
@@ -56,6 +57,10 @@ typedef struct {
     double *acc_x;        /* [nfull] the next start, mixed */
     double *acc_end;      /* [nfull] the state at the cycle's end, to go back to */
     sol_t *acc_bak;       /*   its solution */
+    /* ADAPT BALANCE: the state before a step, to take it again halved */
+    sol_t *ctl_sol;
+    double *ctl_x;        /* [nfull] the history, packed as at a reversal */
+    double *ctl_pred;     /* [nh] the predictor's memory */
     run_state st;         /* all that a restart needs */
 } run_ctx;
 
@@ -108,6 +113,9 @@ static void run_ctx_free(run_ctx *r)
     free(r->acc_x);
     free(r->acc_end);
     sol_free(r->acc_bak);
+    sol_free(r->ctl_sol);
+    free(r->ctl_x);
+    free(r->ctl_pred);
     visco_free(st->vis);
     free(r->hist);
     free(r->fsurf);
@@ -273,7 +281,7 @@ static void run_ramp_failed(const run_ctx *r, double target, double fgood, char 
  * An increment that moves the contact's edges by more than RUN_RAMP_DL
  * elements in all is taken again at half the size: in one large increment
  * Newton can land on a state with the edges pinned short of where the
- * quasi-static path puts them (doc/theory.md sec. 8). */
+ * quasi-static path puts them (doc/theory.md sec. 7, step control). */
 #define RUN_RAMP_DL 8
 static int run_force_ramp(run_ctx *r, double target, char *msg)
 {
@@ -377,6 +385,15 @@ static double run_ftp(const model_t *m, const sol_t *s)
     return f;
 }
 
+/* The compressive force of the contact per length, E0* eps. */
+static double run_fc(const sol_t *s)
+{
+    double fc = 0;
+    int i;
+    for (i = 0; i < s->ns; i++) fc += s->trib[i] * fmax(s->p[i], 0.0);
+    return fc;
+}
+
 /* Surface nodal forces f = -l p of the state, for the history. */
 static void run_forces(run_ctx *r)
 {
@@ -408,24 +425,32 @@ static int run_interp(const double *xs, const double *u, int n, double x, double
     return 1;
 }
 
-/* A move like the last one: start Newton from the linear extrapolation of
- * the last two states in the indenter's frame, u(x) = 2 u_n(x - dc) -
- * u_n-1(x - 2 dc) (exact for steady sliding but for the interpolation
- * between nodes; at a fixed node it would miss by dc^2 u''). */
-static void run_predict(run_ctx *r, int force_ctl)
+/* A move like the last one, q times as long (q = 1 but under ADAPT):
+ * start Newton from the linear extrapolation of the last two states in
+ * the indenter's frame, u(x) = u_n(x - dc) + q (u_n(x - dc) - u_n-1(x - dc
+ * - dc_n-1)), dc = q dc_n-1 (exact for steady sliding but for the
+ * interpolation between nodes; at a fixed node it would miss by dc^2 u''). */
+static void run_predict(run_ctx *r, int force_ctl, double q)
 {
     sol_t *s = r->st.s;
     const run_pred *p = &r->st.pred;
+    double dc = q * p->dc;
     int i;
     for (i = 0; i < s->ns; i++) {
         double a, b;
-        if (run_interp(s->xs, r->step_start->uy, s->ns, s->xs[i] - p->dc, &a) &&
-            run_interp(s->xs, p->u, s->ns, s->xs[i] - 2 * p->dc, &b))
-            s->uy[i] = 2 * a - b;
+        if (q == 1) {
+            if (run_interp(s->xs, r->step_start->uy, s->ns, s->xs[i] - p->dc, &a) &&
+                run_interp(s->xs, p->u, s->ns, s->xs[i] - 2 * p->dc, &b))
+                s->uy[i] = 2 * a - b;
+            else
+                s->uy[i] = 2 * s->uy[i] - p->u[i];
+        } else if (run_interp(s->xs, r->step_start->uy, s->ns, s->xs[i] - dc, &a) &&
+                   run_interp(s->xs, p->u, s->ns, s->xs[i] - dc - p->dc, &b))
+            s->uy[i] = a + q * (a - b);
         else
-            s->uy[i] = 2 * s->uy[i] - p->u[i];
+            s->uy[i] += q * (s->uy[i] - p->u[i]);
     }
-    if (force_ctl) s->delta = 2 * s->delta - p->delta;
+    if (force_ctl) s->delta = q == 1 ? 2 * s->delta - p->delta : s->delta + q * (s->delta - p->delta);
 }
 
 /* The solve of a time step: force control at target, or a displacement
@@ -484,7 +509,10 @@ static int run_step(run_ctx *r, double c1, double d1, double dt, int force_ctl,
     sol_copy(r->step_start, s, nd);
     s->c = c1;
     if (st->pred.have && fabs(c1 - c0 - st->pred.dc) <= 1e-12 * fabs(st->pred.dc))
-        run_predict(r, force_ctl);
+        run_predict(r, force_ctl, 1.0);
+    else if (st->pred.have && r->d->adapt && (c1 - c0) / st->pred.dc >= 0.2 &&
+             (c1 - c0) / st->pred.dc <= 5)
+        run_predict(r, force_ctl, (c1 - c0) / st->pred.dc);
     rc = run_step_solve(r, d1, force_ctl, target, msg);
     if (rc && rc != NEWTON_INTERRUPTED && st->pred.have) {  /* the predictor may have overshot */
         sol_copy(s, r->step_start, nd);
@@ -503,6 +531,42 @@ static int run_step(run_ctx *r, double c1, double d1, double dt, int force_ctl,
     }
     run_step_commit(r, c1 - c0, dt);
     return 0;
+}
+
+/* The energy stored in the state: the substrate's elastic energy
+ * 1/2 E0 u'K1 u, each arm's 1/2 w_k'K1 w_k / dE_k, and the interface's
+ * (lj_energy) (doc/theory.md sec. 7, step control).  On the surface path the products
+ * are those of the surface vectors and their force-space twins (visco.h);
+ * elastic, 1/2 u'K u = 1/2 uy . f, the loads all on the surface. */
+static double run_energy(run_ctx *r)
+{
+    const model_t *m = r->m;
+    const sol_t *s = r->st.s;
+    const visco_t *v = r->st.vis;
+    size_t n = (size_t)v->n, i;
+    double e = 0;
+    int k;
+    if (m->adhesion)
+        for (i = 0; i < (size_t)s->ns; i++)
+            e += s->trib[i] * lj_energy(m->dgamma, s->g[i], m->cutoff);
+    if (v->narm == 0) {
+        for (i = 0; i < (size_t)s->ns; i++) e -= 0.5 * s->uy[i] * s->trib[i] * s->p[i];
+        return e;
+    }
+    if (v->surface) {
+        for (i = 0; i < n; i++) e += 0.5 * m->e0 * v->uold[i] * v->zeta[i];
+        for (k = 0; k < v->narm; k++)
+            for (i = 0; i < n; i++) e += 0.5 * v->z[(size_t)k * n + i] * v->w[(size_t)k * n + i] / v->de[k];
+        return e;
+    }
+    band_mv(m->k1, 1.0, s->u, 0.0, r->scratch);
+    for (i = 0; i < n; i++) e += 0.5 * m->e0 * s->u[i] * r->scratch[i];
+    for (k = 0; k < v->narm; k++) {
+        const double *wk = v->w + (size_t)k * n;
+        band_mv(m->k1, 1.0, wk, 0.0, r->scratch);
+        for (i = 0; i < n; i++) e += 0.5 * wk[i] * r->scratch[i] / v->de[k];
+    }
+    return e;
 }
 
 /* DIR/field-NNNNNN.vtk for step number step when OUTPUT VTK asks for it.
@@ -739,6 +803,12 @@ typedef struct {
     double ft_back, diss_back, work_ft_back, work_bulk_back;
     long steps_back, hist_back;
     int cuts_back;
+    int checking;         /* CYCLE CHECK STEP: the check cycle is under way */
+    /* ADAPT BALANCE */
+    run_pred ctl_pred;    /* the state before the step: the predictor, */
+    double ctl_books[4];  /*   F_t', the dissipation rate, the works, */
+    long ctl_steps;       /*   the counters */
+    int ctl_cuts;
 } slide_run;
 
 /* Internal to the cycle driver: a cycle from an accelerated start failed
@@ -1044,10 +1114,15 @@ static int slide_step_failed(slide_run *sr)
     const run_state *st = &sr->r->st;
     const deck_t *d = sr->r->d;
     int bad = slide_checkpoint(sr);
+    /* a tensile load the sliding contact cannot hold: Newton circles the
+     * fold, and its own message does not say so */
+    int apart = sr->force_ctl && sr->target < 0 && !strstr(sr->msg, "came apart");
     fprintf(stderr, "%s: SLIDING: the step from c/eps = %g (t_hat = %g, step %ld) "
-                    "failed after %d bisections: %s%s\n", d->path, st->s->c, st->sl.t,
-            st->steps, d->ncut, sr->msg, bad ? "; no checkpoint written" :
-            "; the last converged state is in the checkpoint");
+                    "failed after %d bisections: %s%s%s\n", d->path, st->s->c, st->sl.t,
+            st->steps, d->ncut, sr->msg,
+            apart ? "; at a tensile LOAD this is likely no equilibrium: past the pull-off of "
+                    "the sliding contact (the contact came apart)?" : "",
+            bad ? "; no checkpoint written" : "; the last converged state is in the checkpoint");
     return RUN_NUMFAIL;
 }
 
@@ -1094,7 +1169,13 @@ static int slide_begin(slide_run *sr, run_ctx *r, const char *dir)
     if (st->snap) st->nsnap = nsnap;
     for (k = 0; k < st->nsnap; k++)
         if (!(st->snap[k].p = calloc((size_t)st->s->ns, sizeof(double)))) break;
-    if (!st->ring_ft || !st->ring_len || !st->snap || k < st->nsnap || cmap_alloc(sr)) {
+    if (d->adapt) {
+        r->ctl_sol = sol_alloc(m, !r->path->surface);
+        r->ctl_x = calloc((size_t)cmap_nfull(r), sizeof(double));
+        r->ctl_pred = calloc((size_t)r->path->nunknowns(m), sizeof(double));
+    }
+    if (!st->ring_ft || !st->ring_len || !st->snap || k < st->nsnap || cmap_alloc(sr) ||
+        (d->adapt && (!r->ctl_sol || !r->ctl_x || !r->ctl_pred))) {
         fprintf(stderr, "%s: out of memory\n", d->path);
         return RUN_NUMFAIL;
     }
@@ -1127,7 +1208,7 @@ static int slide_load_track(slide_run *sr)
     run_history_start(r);
     st->work_ft = st->work_bulk = 0;
     st->sl.phase = SLIDE_RUNIN;
-    st->sl.w_prev = st->sl.w_change = NAN;
+    st->sl.w_prev = st->sl.w_change = st->sl.w_check = NAN;
     st->sl.dq = st->sl.fnorm = st->sl.fprev = st->sl.fmax = NAN;
     st->sl.acc_used = st->cmap.acc ? 1 : 0;
     return RUN_OK;
@@ -1263,6 +1344,7 @@ static void slide_reverse(slide_run *sr)
     b->t_reversal = b->t;
     b->c_leg = st->s->c;
     b->leg_step = 1;
+    b->leg_x = 0;
 }
 
 /* Snapshots after the cycle's second reversal (-x to +x), by time (SNAP)
@@ -1308,6 +1390,98 @@ static void slide_leg_position(const slide_run *sr, double *c, double *ddx, doub
     }
 }
 
+/* ADAPT BALANCE (doc/theory.md sec. 7, step control): the state before a step, to take
+ * it again (save 1), or back to it (save 0). */
+static void slide_ctl_keep(slide_run *sr, int save)
+{
+    run_ctx *r = sr->r;
+    run_state *st = &r->st;
+    size_t nh = (size_t)r->path->nunknowns(r->m);
+    if (save) {
+        sol_copy(r->ctl_sol, st->s, st->ndof);
+        if (st->vis->narm > 0) cmap_pack(r, r->ctl_x, 1);
+        memcpy(r->ctl_pred, st->pred.u, nh * sizeof(double));
+        sr->ctl_pred = st->pred;
+        sr->ctl_books[0] = st->ft_prime;
+        sr->ctl_books[1] = st->diss;
+        sr->ctl_books[2] = st->work_ft;
+        sr->ctl_books[3] = st->work_bulk;
+        sr->ctl_steps = st->steps;
+        sr->ctl_cuts = st->cuts;
+        return;
+    }
+    sol_copy(st->s, r->ctl_sol, st->ndof);
+    if (st->vis->narm > 0) cmap_pack(r, r->ctl_x, 0);
+    st->pred = sr->ctl_pred;
+    memcpy(st->pred.u, r->ctl_pred, nh * sizeof(double));
+    st->ft_prime = sr->ctl_books[0];
+    st->diss = sr->ctl_books[1];
+    st->work_ft = sr->ctl_books[2];
+    st->work_bulk = sr->ctl_books[3];
+    st->steps = sr->ctl_steps;
+    st->cuts = sr->ctl_cuts;
+}
+
+/* ADAPT BALANCE: one step of the leg, DSTEP 2^level long (the leg's last
+ * one shorter), taken again at half the length while its energy defect
+ * -- the work put in over it less the change of the stored energy and the
+ * bulk dissipation -- exceeds TOL times the work and the dissipation (or
+ * the floor: CYCLE WFLOOR of the compressive force over the step); the
+ * level doubles after two steps in a row within a quarter of that.  The
+ * step's travel and time into *ddx, *dt.  0, or the failed step's code. */
+static int slide_leg_step_adapt(slide_run *sr, double *ddx, double *dt)
+{
+    run_ctx *r = sr->r;
+    run_state *st = &r->st;
+    slide_books *b = &st->sl;
+    const deck_t *d = r->d;
+    for (;;) {
+        double left = sr->stroke - b->leg_x, step = ldexp(sr->dx, b->ds_level);
+        double e0 = run_energy(r), fn0 = st->s->fn, d0 = st->s->delta;
+        double wft0 = st->work_ft, wb0 = st->work_bulk, dwf, dwb, defect, tol;
+        int last = step >= left * (1 - 1e-9), rc;
+        if (last) step = left;
+        slide_ctl_keep(sr, 1);
+        rc = run_step(r, b->c_leg + b->dir * (b->leg_x + step), st->s->delta, step / sr->v,
+                      sr->force_ctl, sr->target, 0, sr->msg);
+        if (rc) return rc;
+        dwf = st->work_ft - wft0;
+        dwb = st->work_bulk - wb0;
+        defect = dwf + 0.5 * (fn0 + st->s->fn) * (st->s->delta - d0) - (run_energy(r) - e0) - dwb;
+        /* the check cycle's steps twice as long: twice the base, twice TOL */
+        tol = (sr->checking ? 2 : 1) * d->adapt_tol * (fabs(dwf) + fabs(dwb)) +
+              d->cyc_wfloor * run_fc(st->s) * step;
+        if (fabs(defect) > tol && b->ds_level > -d->adapt_refine) {
+            slide_ctl_keep(sr, 0);
+            b->ds_level--;
+            b->ds_good = 0;
+            b->rejects++;
+            continue;
+        }
+        b->lvl_min = b->ds_level < b->lvl_min ? b->ds_level : b->lvl_min;
+        b->lvl_max = b->ds_level > b->lvl_max ? b->ds_level : b->lvl_max;
+        b->dsum += fabs(defect);
+        b->leg_x = last ? sr->stroke : b->leg_x + step;
+        b->ds_good = fabs(defect) <= 0.25 * tol ? b->ds_good + 1 : 0;
+        if (b->ds_good >= 2 && b->ds_level < d->adapt_coarsen) {
+            b->ds_level++;
+            b->ds_good = 0;
+        }
+        *ddx = step;
+        *dt = step / sr->v;
+        return 0;
+    }
+}
+
+/* The leg is over (after its last step: next 1), or the step just taken
+ * was its last (next 0). */
+static int slide_leg_done(const slide_run *sr, int next)
+{
+    const slide_books *b = &sr->r->st.sl;
+    if (sr->r->d->adapt && sr->r->st.vis->narm > 0) return b->leg_x >= sr->stroke;
+    return next ? b->leg_step > sr->nleg : b->leg_step == sr->nleg;
+}
+
 /* One step of a leg: the step, its row (every EVERY steps and the leg's
  * last) and field. */
 static int slide_leg_step(slide_run *sr)
@@ -1316,17 +1490,24 @@ static int slide_leg_step(slide_run *sr)
     run_state *st = &r->st;
     slide_books *b = &st->sl;
     double c, ddx, dt;
-    int rc;
-    slide_leg_position(sr, &c, &ddx, &dt);
-    rc = run_step(r, c, st->s->delta, dt, sr->force_ctl, sr->target, 0, sr->msg);
+    int rc, last;
+    if (r->d->adapt && st->vis->narm > 0) {
+        rc = slide_leg_step_adapt(sr, &ddx, &dt);
+    } else {
+        slide_leg_position(sr, &c, &ddx, &dt);
+        rc = run_step(r, c, st->s->delta, dt, sr->force_ctl, sr->target, 0, sr->msg);
+    }
+    if (rc && sr->checking) return rc;
     if (rc && rc != NEWTON_INTERRUPTED && sr->can_roll) return cmap_rollback(sr);
     if (rc) return slide_step_failed(sr);
     b->t += dt;
     b->travel += ddx;
-    if (st->steps % r->d->every == 0 || b->leg_step == sr->nleg)
+    last = slide_leg_done(sr, 0);
+    b->leg_step++;
+    if (sr->checking) return RUN_OK;     /* outside the tables */
+    if (st->steps % r->d->every == 0 || last)
         report_history_row(st->hist.f, r->m, st, b->dir, b->len0);
     if (run_vtk(r, sr->dir, st->steps, b->t)) return RUN_NUMFAIL;
-    b->leg_step++;
     if (!r->quiet)
         report_progress(&sr->clock, "cycles", b->travel, sr->total, st->steps,
                         st->s->iters, 0);
@@ -1342,10 +1523,10 @@ static int slide_leg(slide_run *sr)
     if (b->leg_step == 0) slide_reverse(sr);
     for (;;) {
         int rc;
-        if (b->leg == 1) slide_snapshots(sr);
-        if (b->leg_step > sr->nleg) break;
+        if (b->leg == 1 && !sr->checking) slide_snapshots(sr);
+        if (slide_leg_done(sr, 1)) break;
         if ((rc = slide_leg_step(sr)) != RUN_OK) return rc;
-        if (run_stop_flag) return slide_interrupted(sr);
+        if (run_stop_flag) return sr->checking ? RUN_INTERRUPTED : slide_interrupted(sr);
     }
     b->len0 = sol_contact_length(st->s, sr->r->m->adhesion);
     b->leg_step = 0;
@@ -1376,11 +1557,7 @@ static int slide_settled(const slide_run *sr, double dw, double floor)
  * W_hat_bulk are both round-off (an elastic substrate) is balanced. */
 static double slide_wfloor(const slide_run *sr)
 {
-    const sol_t *s = sr->r->st.s;
-    double fc = 0;
-    int i;
-    for (i = 0; i < s->ns; i++) fc += s->trib[i] * fmax(s->p[i], 0.0);
-    return sr->r->d->cyc_wfloor * fc / sr->r->m->r;
+    return sr->r->d->cyc_wfloor * run_fc(sr->r->st.s) / sr->r->m->r;
 }
 
 /* The cycle balanced its bulk dissipation to 1%, of |W_hat| or of the
@@ -1404,6 +1581,8 @@ static void slide_close_cycle(slide_run *sr)
     b->leg = 0;
     b->w_hat = (st->work_ft - b->work_cycle0) / norm;
     b->w_bulk = (st->work_bulk - b->bulk_cycle0) / norm;
+    b->defect = b->dsum / norm;
+    b->dsum = 0;
     b->w_change = isnan(b->w_prev) ? NAN :
         (b->w_hat - b->w_prev) / (fabs(b->w_hat) > 0 ? fabs(b->w_hat) : 1.0);
     dw = b->w_hat - b->w_prev;
@@ -1439,6 +1618,70 @@ static int slide_cycle(slide_run *sr)
     }
     slide_close_cycle(sr);
     return RUN_OK;
+}
+
+/* CYCLE CHECK STEP: one cycle more from the last one's end, every leg
+ * step twice as long, outside the tables; its W_hat into sl.w_check
+ * (W_hat_err's step part, doc/theory.md sec. 7, the error estimate), and
+ * the state back as the last cycle left it.  A step of it that fails, or
+ * a signal, leaves w_check nan (said on stderr); the run ends as it
+ * would have.  RUN_OK, or RUN_NUMFAIL out of memory. */
+static int slide_check_cycle(slide_run *sr)
+{
+    run_ctx *r = sr->r;
+    run_state *st = &r->st;
+    const size_t nh = (size_t)r->path->nunknowns(r->m);
+    const slide_books keep = st->sl;
+    const run_pred pred = st->pred;
+    const double books[4] = { st->ft_prime, st->diss, st->work_ft, st->work_bulk };
+    const long steps = st->steps;
+    const int cuts = st->cuts;
+    sol_t *s0 = sol_alloc(r->m, !r->path->surface);
+    double *x0 = calloc((size_t)cmap_nfull(r), sizeof(double));
+    double *p0 = calloc(nh > 0 ? nh : 1, sizeof(double));
+    double w = NAN;
+    int rc = RUN_OK;
+    if (!s0 || !x0 || !p0) {
+        fprintf(stderr, "%s: out of memory\n", r->d->path);
+        rc = RUN_NUMFAIL;
+        goto done;
+    }
+    sol_copy(s0, st->s, st->ndof);
+    if (st->vis->narm > 0) cmap_pack(r, x0, 1);
+    memcpy(p0, st->pred.u, nh * sizeof(double));
+    sr->checking = 1;
+    sr->dx *= 2;
+    sr->nleg = (int)ceil(sr->stroke / sr->dx - 1e-9);
+    st->sl.leg = st->sl.leg_step = 0;
+    st->sl.work_cycle0 = st->work_ft;
+    st->sl.c_cycle = st->s->c;
+    while (rc == RUN_OK && st->sl.leg < 2) rc = slide_leg(sr);
+    if (rc == RUN_OK) w = (st->work_ft - st->sl.work_cycle0) / (r->m->r * sr->stroke);
+    else if (!r->quiet)
+        fprintf(stderr, "recip: the check cycle at twice the step %s at c/eps = %g: "
+                "W_hat_err without its step part\n",
+                rc == RUN_INTERRUPTED ? "was interrupted" : "failed", st->s->c);
+    rc = RUN_OK;
+    sr->checking = 0;
+    sr->dx /= 2;
+    sr->nleg = (int)ceil(sr->stroke / sr->dx - 1e-9);
+    sol_copy(st->s, s0, st->ndof);
+    if (st->vis->narm > 0) cmap_pack(r, x0, 0);
+    st->pred = pred;
+    memcpy(st->pred.u, p0, nh * sizeof(double));
+    st->ft_prime = books[0];
+    st->diss = books[1];
+    st->work_ft = books[2];
+    st->work_bulk = books[3];
+    st->steps = steps;
+    st->cuts = cuts;
+    st->sl = keep;
+    st->sl.w_check = w;
+done:
+    sol_free(s0);
+    free(x0);
+    free(p0);
+    return rc;
 }
 
 /* The end of the run: the tables closed, the snapshots, the profile and
@@ -1482,6 +1725,7 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
         rc = slide_run_in(&sr);
     }
     while (rc == RUN_OK && r->st.sl.phase == SLIDE_CYCLES) rc = slide_cycle(&sr);
+    if (rc == RUN_OK && r->d->cyc_check && r->d->ncycles > 0) rc = slide_check_cycle(&sr);
     if (rc == RUN_OK) rc = slide_summary(&sr);
     if (r->st.hist.f) out_abort(&r->st.hist);
     if (r->st.cycles.f) out_abort(&r->st.cycles);

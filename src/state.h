@@ -60,6 +60,16 @@ typedef struct {
                              plain map taken instead */
     int acc_restarts;     /* restarts on a residual that grew */
     int acc_capped;       /* mixed starts shortened to the cap */
+    /* ADAPT BALANCE: the legs' step control (doc/theory.md sec. 7, step control) */
+    double leg_x;         /* the leg's travel so far, eps */
+    int ds_level;         /* the step is DSTEP 2^ds_level */
+    int ds_good;          /* steps in a row well within the tolerance */
+    int lvl_min, lvl_max; /* the levels taken */
+    long rejects;         /* steps taken again, halved */
+    double dsum;          /* sum of abs(energy defect) over the cycle so far */
+    double defect;        /* that sum of the last cycle closed, in W_hat's units */
+    double w_check;       /* CYCLE CHECK STEP: W_hat of the check cycle at twice
+                             the step (nan: none, or it failed) */
 } slide_books;
 
 /* The cycle map's memory: the state at the cycle's start, and Anderson's

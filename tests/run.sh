@@ -14,7 +14,7 @@
 # under SANITIZE=1) fail the suite even where a check ignored the crash.
 build=${1:-build/opt}
 bin=${2:-bin/recip}
-slow="check_claims check_cycle check_elastic check_extremes check_hunter check_loadpath check_paths check_restart check_slurm check_valgrind"
+slow="check_adapt check_claims check_cycle check_elastic check_extremes check_hunter check_loadpath check_paths check_restart check_slurm check_valgrind"
 rm -f "$build"/sanitizer.*
 pass=0
 fail=0

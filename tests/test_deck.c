@@ -698,7 +698,7 @@ static void test_error_counts(void **state)
         { MAT IND LOAD "SLIDNG             1        20\nRUNIN\nEND\n", 1,
           "did you mean SLIDING?" },
         { "FOO\n" MIN_DECK, 1, "expected one of TITLE, MATERIAL, INDENTER, ADHESION, "
-          "LOAD, APPROACH, SLIDING, MESH, SOLVER, OUTPUT, PRONY, SWEEP, RUNIN, CYCLE or END" },
+          "LOAD, APPROACH, SLIDING, MESH, SOLVER, OUTPUT, PRONY, SWEEP, RUNIN, CYCLE, ADAPT or END" },
         /* commas: one error a line, the card known */
         { MAT IND "LOAD      0,012\nEND\n", 1, "t.deck:3: LOAD: comma in column 12" },
         { MAT "INDENTER, 100\n" LOAD "END\n", 1,
