@@ -143,7 +143,7 @@ static const deck_field schema[] = {
     NOOFF,              NOWORDS,         "a step's energy defect at most TOL times its work", "" },
 { "ADAPT",      3, "REFINE",     DECK_INT,  OFF(adapt_refine), 4,    IN_CC(0, 10),   0,
     NOOFF,              NOWORDS,         "the step halved at most this many times", "" },
-{ "ADAPT",      4, "COARSEN",    DECK_INT,  OFF(adapt_coarsen), 2,   IN_CC(0, 6),    0,
+{ "ADAPT",      4, "COARSEN",    DECK_INT,  OFF(adapt_coarsen), 0,   IN_CC(0, 6),    0,
     NOOFF,              NOWORDS,         "the step doubled at most this many times", "" },
 { "MESH",       1, "H/EPS",      DECK_REAL, OFF(h),          0.0,    GE(0),          AUTO | SWEPT,
     NOOFF,              NOWORDS,         "element size in the fine zone", "eps" },
