@@ -103,28 +103,8 @@ awk -v wf="$(key "$tmp/full" W_hat)" -v ws="$(key "$tmp/surf" W_hat)" \
 # ---------------------------------------------------------------- (c)
 { base restart; card ADHESION 1.0; card LOAD -0.0047; card SLIDING 0.1 20.0 2
   card MESH 0.5; card ADAPT BALANCE 1E-3; echo END; } >"$tmp/rs.deck"
-counters='^(#|steps|dense_lu|gmres_solves|gmres_iters|G_columns|G_cached|newton_iters)'
-"$bin" -q -o "$tmp/rsfull" "$tmp/rs.deck" 2>/dev/null || fail "(c) uninterrupted run"
-"$bin" -q -o "$tmp/rsint" "$tmp/rs.deck" 2>/dev/null & pid=$!
-k=0
-while [ $k -lt 400 ] && kill -0 $pid 2>/dev/null &&
-      [ "$(cat "$tmp"/rsint/.history.dat.*.tmp 2>/dev/null | grep -vc '^#')" -lt 300 ]; do
-    sleep 0.01; k=$((k + 1))
-done
-kill -TERM $pid 2>/dev/null
-wait $pid; rc=$?
-if [ $rc -ne 4 ]; then
-    fail "(c) SIGTERM in an adaptive leg: exit $rc (expected 4; the run ended first?)"
-else
-    "$bin" -q -o "$tmp/rsint" --restart "$tmp/rs.deck" 2>/dev/null || fail "(c) --restart failed"
-    same=1
-    for t in history.dat cycles.dat profile.dat summary.dat; do
-        grep -Ev "$counters" "$tmp/rsfull/$t" >"$tmp/a"
-        grep -Ev "$counters" "$tmp/rsint/$t" >"$tmp/b" 2>/dev/null
-        cmp -s "$tmp/a" "$tmp/b" || { fail "(c) --restart: $t differs from the uninterrupted run"; same=0; }
-    done
-    [ $same = 1 ] && ok "(c) SIGTERM in an adaptive leg ($(key "$tmp/rsfull" adapt_rejects) rejects in the run) + --restart: history, cycles, profile, summary identical"
-fi
+interrupt_same "$tmp/rs.deck" 300 "(c)" &&
+    ok "(c) SIGTERM in an adaptive leg ($(key "$tmp/whole" adapt_rejects) rejects in the run) + --restart: history, cycles, profile, summary identical"
 
 # ---------------------------------------------------------------- (d)
 for v in 0.1 1.0; do

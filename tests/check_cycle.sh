@@ -97,27 +97,6 @@ awk -v w="$(key "$tmp/elastic" W_hat)" -v p="$(key "$tmp/elastic" periodic)" \
     exit !ok }' || bad=1
 
 # ---------------------------------------------------------------- (c)
-counters='^(#|steps|dense_lu|gmres_solves|gmres_iters|G_columns|G_cached|newton_iters)'
-"$bin" -q -o "$tmp/full" "$tmp/fine.deck" 2>/dev/null || fail "(c) uninterrupted run"
-"$bin" -q -o "$tmp/int" "$tmp/fine.deck" 2>/dev/null & pid=$!
-k=0
-while [ $k -lt 400 ] && kill -0 $pid 2>/dev/null &&
-      [ "$(cat "$tmp"/int/.history.dat.*.tmp 2>/dev/null | grep -vc '^#')" -lt 2000 ]; do
-    sleep 0.02; k=$((k + 1))
-done
-kill -TERM $pid 2>/dev/null
-wait $pid; rc=$?
-if [ $rc -ne 4 ]; then
-    fail "(c) SIGTERM in the accelerated cycles: exit $rc (expected 4; the run ended first?)"
-else
-    "$bin" -q -o "$tmp/int" --restart "$tmp/fine.deck" 2>/dev/null || fail "(c) --restart failed"
-    same=1
-    for t in history.dat cycles.dat profile.dat summary.dat; do
-        grep -Ev "$counters" "$tmp/full/$t" >"$tmp/a"
-        grep -Ev "$counters" "$tmp/int/$t" >"$tmp/b" 2>/dev/null
-        cmp -s "$tmp/a" "$tmp/b" || { fail "(c) --restart: $t differs from the uninterrupted run"; same=0; }
-    done
-    st=$(key "$tmp/full" accel_starts)
-    [ $same = 1 ] && ok "(c) SIGTERM in cycle 5-6 of an accelerated run ($st accelerated starts) + --restart: history, cycles, profile, summary identical"
-fi
+interrupt_same "$tmp/fine.deck" 2000 "(c)" &&
+    ok "(c) SIGTERM in cycle 5-6 of an accelerated run ($(key "$tmp/whole" accel_starts) accelerated starts) + --restart: history, cycles, profile, summary identical"
 exit $bad

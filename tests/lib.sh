@@ -16,6 +16,12 @@
 #                     at once, in the foreground, an array's tasks one after
 #                     the other, job ids from N+1; logs each submission as
 #                     "SCRIPT ARGS..." into DIR/sbatch.log
+#   interrupt_same DECK ROWS LABEL
+#                     run DECK whole into $tmp/whole; run it again into
+#                     $tmp/int, SIGTERM once its history.dat has ROWS rows,
+#                     then --restart: 0 if it exited 4 and every table but
+#                     the solver's counters is identical to the whole run's,
+#                     else 1 with a FAIL line naming LABEL
 #   short_sliding     the cards of a short adhesive sliding scene (mu_T 1,
 #                     F_hat -0.0047, one cycle of 10 eps, coarse mesh), a
 #                     second or two of CPU
@@ -62,4 +68,25 @@ short_sliding() {
     printf '%s\n' 'MATERIAL         0.1      0.49' 'INDENTER       100.0' \
         'ADHESION         1.0       5.0' 'LOAD         -0.0047' \
         'SLIDING          1.0      10.0         1       0.5' 'MESH             0.5     300.0      60.0'
+}
+interrupt_same() {
+    _counters='^(#|steps|dense_lu|gmres_solves|gmres_iters|G_columns|G_cached|newton_iters)'
+    "$bin" -q -o "$tmp/whole" "$1" 2>/dev/null || { fail "$3: the uninterrupted run"; return 1; }
+    "$bin" -q -o "$tmp/int" "$1" 2>/dev/null & _pid=$!
+    _k=0
+    while [ $_k -lt 400 ] && kill -0 $_pid 2>/dev/null &&
+          [ "$(cat "$tmp"/int/.history.dat.*.tmp 2>/dev/null | grep -vc '^#')" -lt "$2" ]; do
+        sleep 0.02; _k=$((_k + 1))
+    done
+    kill -TERM $_pid 2>/dev/null
+    wait $_pid; _rc=$?
+    [ $_rc -eq 4 ] || { fail "$3: SIGTERM: exit $_rc (expected 4; the run ended first?)"; return 1; }
+    "$bin" -q -o "$tmp/int" --restart "$1" 2>/dev/null || { fail "$3: --restart failed"; return 1; }
+    _same=0
+    for _t in history.dat cycles.dat profile.dat summary.dat; do
+        grep -Ev "$_counters" "$tmp/whole/$_t" >"$tmp/a"
+        grep -Ev "$_counters" "$tmp/int/$_t" >"$tmp/b" 2>/dev/null
+        cmp -s "$tmp/a" "$tmp/b" || { fail "$3: --restart: $_t differs from the uninterrupted run"; _same=1; }
+    done
+    return $_same
 }
