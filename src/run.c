@@ -781,6 +781,33 @@ static int run_approach(run_ctx *r, const char *dir)
 /* A sliding run under way: the scene's fixed numbers, computed once, and
  * where it writes.  Each step below returns an exit status (RUN_OK: go
  * on), having said why when it is not RUN_OK. */
+/* The energy books and counters of the time steps, kept to go back to. */
+typedef struct {
+    double ft_prime, diss, work_ft, work_bulk;
+    long steps;
+    int cuts;
+} step_books;
+
+static void step_books_keep(const run_state *st, step_books *b)
+{
+    b->ft_prime = st->ft_prime;
+    b->diss = st->diss;
+    b->work_ft = st->work_ft;
+    b->work_bulk = st->work_bulk;
+    b->steps = st->steps;
+    b->cuts = st->cuts;
+}
+
+static void step_books_back(run_state *st, const step_books *b)
+{
+    st->ft_prime = b->ft_prime;
+    st->diss = b->diss;
+    st->work_ft = b->work_ft;
+    st->work_bulk = b->work_bulk;
+    st->steps = b->steps;
+    st->cuts = b->cuts;
+}
+
 typedef struct {
     run_ctx *r;
     const char *dir;
@@ -800,15 +827,12 @@ typedef struct {
      * fails (not across a restart: can_roll 0) */
     int can_roll;         /* this cycle began from an accelerated start */
     slide_books books_back;
-    double ft_back, diss_back, work_ft_back, work_bulk_back;
-    long steps_back, hist_back;
-    int cuts_back;
+    step_books steps_back;
+    long hist_back;
     int checking;         /* CYCLE CHECK STEP: the check cycle is under way */
     /* ADAPT BALANCE */
     run_pred ctl_pred;    /* the state before the step: the predictor, */
-    double ctl_books[4];  /*   F_t', the dissipation rate, the works, */
-    long ctl_steps;       /*   the counters */
-    int ctl_cuts;
+    step_books ctl_books; /*   the energy books and counters */
 } slide_run;
 
 /* Internal to the cycle driver: a cycle from an accelerated start failed
@@ -997,12 +1021,7 @@ static void cmap_keep(slide_run *sr)
 {
     run_state *st = &sr->r->st;
     sr->books_back = st->sl;
-    sr->ft_back = st->ft_prime;
-    sr->diss_back = st->diss;
-    sr->work_ft_back = st->work_ft;
-    sr->work_bulk_back = st->work_bulk;
-    sr->steps_back = st->steps;
-    sr->cuts_back = st->cuts;
+    step_books_keep(st, &sr->steps_back);
     fflush(st->hist.f);
     sr->hist_back = ftell(st->hist.f);
 }
@@ -1024,12 +1043,7 @@ static int cmap_rollback(slide_run *sr)
     st->sl.acc_starts = starts;
     st->sl.acc_used = 1;
     st->sl.acc_fails++;
-    st->ft_prime = sr->ft_back;
-    st->diss = sr->diss_back;
-    st->work_ft = sr->work_ft_back;
-    st->work_bulk = sr->work_bulk_back;
-    st->steps = sr->steps_back;
-    st->cuts = sr->cuts_back;
+    step_books_back(st, &sr->steps_back);
     sr->can_roll = 0;
     fflush(st->hist.f);
     if (ftruncate(fileno(st->hist.f), (off_t)sr->hist_back) ||
@@ -1402,24 +1416,14 @@ static void slide_ctl_keep(slide_run *sr, int save)
         if (st->vis->narm > 0) cmap_pack(r, r->ctl_x, 1);
         memcpy(r->ctl_pred, st->pred.u, nh * sizeof(double));
         sr->ctl_pred = st->pred;
-        sr->ctl_books[0] = st->ft_prime;
-        sr->ctl_books[1] = st->diss;
-        sr->ctl_books[2] = st->work_ft;
-        sr->ctl_books[3] = st->work_bulk;
-        sr->ctl_steps = st->steps;
-        sr->ctl_cuts = st->cuts;
+        step_books_keep(st, &sr->ctl_books);
         return;
     }
     sol_copy(st->s, r->ctl_sol, st->ndof);
     if (st->vis->narm > 0) cmap_pack(r, r->ctl_x, 0);
     st->pred = sr->ctl_pred;
     memcpy(st->pred.u, r->ctl_pred, nh * sizeof(double));
-    st->ft_prime = sr->ctl_books[0];
-    st->diss = sr->ctl_books[1];
-    st->work_ft = sr->ctl_books[2];
-    st->work_bulk = sr->ctl_books[3];
-    st->steps = sr->ctl_steps;
-    st->cuts = sr->ctl_cuts;
+    step_books_back(st, &sr->ctl_books);
 }
 
 /* ADAPT BALANCE: one step of the leg, DSTEP 2^level long (the leg's last
@@ -1633,9 +1637,7 @@ static int slide_check_cycle(slide_run *sr)
     const size_t nh = (size_t)r->path->nunknowns(r->m);
     const slide_books keep = st->sl;
     const run_pred pred = st->pred;
-    const double books[4] = { st->ft_prime, st->diss, st->work_ft, st->work_bulk };
-    const long steps = st->steps;
-    const int cuts = st->cuts;
+    step_books books;
     sol_t *s0 = sol_alloc(r->m, !r->path->surface);
     double *x0 = calloc((size_t)cmap_nfull(r), sizeof(double));
     double *p0 = calloc(nh > 0 ? nh : 1, sizeof(double));
@@ -1649,6 +1651,7 @@ static int slide_check_cycle(slide_run *sr)
     sol_copy(s0, st->s, st->ndof);
     if (st->vis->narm > 0) cmap_pack(r, x0, 1);
     memcpy(p0, st->pred.u, nh * sizeof(double));
+    step_books_keep(st, &books);
     sr->checking = 1;
     sr->dx *= 2;
     sr->nleg = (int)ceil(sr->stroke / sr->dx - 1e-9);
@@ -1669,12 +1672,7 @@ static int slide_check_cycle(slide_run *sr)
     if (st->vis->narm > 0) cmap_pack(r, x0, 0);
     st->pred = pred;
     memcpy(st->pred.u, p0, nh * sizeof(double));
-    st->ft_prime = books[0];
-    st->diss = books[1];
-    st->work_ft = books[2];
-    st->work_bulk = books[3];
-    st->steps = steps;
-    st->cuts = cuts;
+    step_books_back(st, &books);
     st->sl = keep;
     st->sl.w_check = w;
 done:
