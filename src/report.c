@@ -81,7 +81,7 @@ void report_put_solver(report_sum *sum, const model_t *m, const newton_work *w,
 }
 
 void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
-                      const deck_t *d, double relax_len)
+                      const deck_t *d, double relax_len, double dstep)
 {
     const slide_books *b = &st->sl;
     if (d->ncycles > 0) {
@@ -118,12 +118,11 @@ void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
         report_put(sum, KEY_ACCEL_CAPPED, b->acc_capped);
         report_put(sum, KEY_ACCEL_DROPS, (double)st->cmap.acc->drops);
     }
-    if (d->adapt && st->vis->narm > 0) {
-        double dx = d->sstep > 0 ? d->sstep : m->mesh->h;
+    if (dstep > 0) {
         if (d->ncycles > 0) report_put(sum, KEY_CYCLE_DEFECT, b->defect);
         report_put(sum, KEY_ADAPT_REJECTS, (double)b->rejects);
-        report_put(sum, KEY_DSTEP_MIN, ldexp(dx, b->lvl_min));
-        report_put(sum, KEY_DSTEP_MAX, ldexp(dx, b->lvl_max));
+        report_put(sum, KEY_DSTEP_MIN, ldexp(dstep, b->lvl_min));
+        report_put(sum, KEY_DSTEP_MAX, ldexp(dstep, b->lvl_max));
     }
 }
 

@@ -66,9 +66,10 @@ void report_put_solver(report_sum *sum, const model_t *m, const newton_work *w,
                        const surf_t *sf);
 
 /* The keys of a sliding run of deck d from its state, relax_len the
- * relaxation length (eps). */
+ * relaxation length (eps), dstep the legs' base step under ADAPT BALANCE
+ * (eps; 0: the legs were not controlled, no step-control keys). */
 void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
-                      const deck_t *d, double relax_len);
+                      const deck_t *d, double relax_len, double dstep);
 
 /* Write DIR/summary.dat: a header naming the run (what), then the keys set,
  * in table order.  0 or -1. */

@@ -33,6 +33,24 @@
 #include <string.h>
 #include <unistd.h>
 
+/* The energy books and counters of the time steps, kept to go back to. */
+typedef struct {
+    double ft_prime, diss, work_ft, work_bulk;
+    long steps;
+    int cuts;
+} step_books;
+
+/* The state of a run between two time steps, kept to go back to: the
+ * solution, the history packed as at a reversal, the predictor's memory,
+ * the books (run_keep_io). */
+typedef struct {
+    sol_t *s;
+    double *x;            /* [nfull] (cmap_pack) */
+    double *pred_u;       /* [nh] */
+    run_pred pred;
+    step_books books;
+} run_keep;
+
 /* The machinery of one run, and its state.  run_ctx_init allocates every
  * object here (and the arrays the run_state points to) once, before the
  * first step; run_ctx_free frees them all. */
@@ -57,10 +75,8 @@ typedef struct {
     double *acc_x;        /* [nfull] the next start, mixed */
     double *acc_end;      /* [nfull] the state at the cycle's end, to go back to */
     sol_t *acc_bak;       /*   its solution */
-    /* ADAPT BALANCE: the state before a step, to take it again halved */
-    sol_t *ctl_sol;
-    double *ctl_x;        /* [nfull] the history, packed as at a reversal */
-    double *ctl_pred;     /* [nh] the predictor's memory */
+    run_keep ctl;         /* ADAPT BALANCE: the state before a step, to take
+                             it again halved */
     run_state st;         /* all that a restart needs */
 } run_ctx;
 
@@ -97,6 +113,8 @@ void run_signals(void)
 /* The run's machinery                                                     */
 
 /* Free everything run_ctx_init (and the sliding driver) allocated. */
+static void run_keep_free(run_keep *k);
+
 static void run_ctx_free(run_ctx *r)
 {
     run_state *st = &r->st;
@@ -113,9 +131,7 @@ static void run_ctx_free(run_ctx *r)
     free(r->acc_x);
     free(r->acc_end);
     sol_free(r->acc_bak);
-    sol_free(r->ctl_sol);
-    free(r->ctl_x);
-    free(r->ctl_pred);
+    run_keep_free(&r->ctl);
     visco_free(st->vis);
     free(r->hist);
     free(r->fsurf);
@@ -281,7 +297,7 @@ static void run_ramp_failed(const run_ctx *r, double target, double fgood, char 
  * An increment that moves the contact's edges by more than RUN_RAMP_DL
  * elements in all is taken again at half the size: in one large increment
  * Newton can land on a state with the edges pinned short of where the
- * quasi-static path puts them (doc/theory.md sec. 7, step control). */
+ * quasi-static path puts them (doc/theory.md sec. 8). */
 #define RUN_RAMP_DL 8
 static int run_force_ramp(run_ctx *r, double target, char *msg)
 {
@@ -425,6 +441,12 @@ static int run_interp(const double *xs, const double *u, int n, double x, double
     return 1;
 }
 
+/* a + q (a - b), the extrapolation q steps on from b, a */
+static double run_extrap(double a, double b, double q)
+{
+    return q == 1 ? 2 * a - b : a + q * (a - b);
+}
+
 /* A move like the last one, q times as long (q = 1 but under ADAPT):
  * start Newton from the linear extrapolation of the last two states in
  * the indenter's frame, u(x) = u_n(x - dc) + q (u_n(x - dc) - u_n-1(x - dc
@@ -434,23 +456,20 @@ static void run_predict(run_ctx *r, int force_ctl, double q)
 {
     sol_t *s = r->st.s;
     const run_pred *p = &r->st.pred;
-    double dc = q * p->dc;
+    const double dc = q * p->dc;
     int i;
     for (i = 0; i < s->ns; i++) {
-        double a, b;
-        if (q == 1) {
-            if (run_interp(s->xs, r->step_start->uy, s->ns, s->xs[i] - p->dc, &a) &&
-                run_interp(s->xs, p->u, s->ns, s->xs[i] - 2 * p->dc, &b))
-                s->uy[i] = 2 * a - b;
-            else
-                s->uy[i] = 2 * s->uy[i] - p->u[i];
-        } else if (run_interp(s->xs, r->step_start->uy, s->ns, s->xs[i] - dc, &a) &&
-                   run_interp(s->xs, p->u, s->ns, s->xs[i] - dc - p->dc, &b))
-            s->uy[i] = a + q * (a - b);
-        else
-            s->uy[i] += q * (s->uy[i] - p->u[i]);
+        /* q = 1 bit for bit the equal steps' predictor */
+        double xb = q == 1 ? s->xs[i] - 2 * p->dc : s->xs[i] - dc - p->dc;
+        double a = s->uy[i], b = p->u[i];
+        if (!run_interp(s->xs, r->step_start->uy, s->ns, s->xs[i] - dc, &a) ||
+            !run_interp(s->xs, p->u, s->ns, xb, &b)) {
+            a = s->uy[i];
+            b = p->u[i];
+        }
+        s->uy[i] = run_extrap(a, b, q);
     }
-    if (force_ctl) s->delta = q == 1 ? 2 * s->delta - p->delta : s->delta + q * (s->delta - p->delta);
+    if (force_ctl) s->delta = run_extrap(s->delta, p->delta, q);
 }
 
 /* The solve of a time step: force control at target, or a displacement
@@ -781,33 +800,6 @@ static int run_approach(run_ctx *r, const char *dir)
 /* A sliding run under way: the scene's fixed numbers, computed once, and
  * where it writes.  Each step below returns an exit status (RUN_OK: go
  * on), having said why when it is not RUN_OK. */
-/* The energy books and counters of the time steps, kept to go back to. */
-typedef struct {
-    double ft_prime, diss, work_ft, work_bulk;
-    long steps;
-    int cuts;
-} step_books;
-
-static void step_books_keep(const run_state *st, step_books *b)
-{
-    b->ft_prime = st->ft_prime;
-    b->diss = st->diss;
-    b->work_ft = st->work_ft;
-    b->work_bulk = st->work_bulk;
-    b->steps = st->steps;
-    b->cuts = st->cuts;
-}
-
-static void step_books_back(run_state *st, const step_books *b)
-{
-    st->ft_prime = b->ft_prime;
-    st->diss = b->diss;
-    st->work_ft = b->work_ft;
-    st->work_bulk = b->work_bulk;
-    st->steps = b->steps;
-    st->cuts = b->cuts;
-}
-
 typedef struct {
     run_ctx *r;
     const char *dir;
@@ -830,9 +822,6 @@ typedef struct {
     step_books steps_back;
     long hist_back;
     int checking;         /* CYCLE CHECK STEP: the check cycle is under way */
-    /* ADAPT BALANCE */
-    run_pred ctl_pred;    /* the state before the step: the predictor, */
-    step_books ctl_books; /*   the energy books and counters */
 } slide_run;
 
 /* Internal to the cycle driver: a cycle from an accelerated start failed
@@ -901,6 +890,64 @@ static void cmap_pack(run_ctx *r, double *buf, int save)
         else memcpy(seg[k], buf + off, len[k] * sizeof(double));
         off += len[k];
     }
+}
+
+static void step_books_keep(const run_state *st, step_books *b)
+{
+    b->ft_prime = st->ft_prime;
+    b->diss = st->diss;
+    b->work_ft = st->work_ft;
+    b->work_bulk = st->work_bulk;
+    b->steps = st->steps;
+    b->cuts = st->cuts;
+}
+
+static void step_books_back(run_state *st, const step_books *b)
+{
+    st->ft_prime = b->ft_prime;
+    st->diss = b->diss;
+    st->work_ft = b->work_ft;
+    st->work_bulk = b->work_bulk;
+    st->steps = b->steps;
+    st->cuts = b->cuts;
+}
+
+/* The buffers of k for the state of run r.  0, or -1 out of memory
+ * (run_keep_free frees what was made). */
+static int run_keep_alloc(run_ctx *r, run_keep *k)
+{
+    k->s = sol_alloc(r->m, !r->path->surface);
+    k->x = calloc((size_t)cmap_nfull(r), sizeof(double));
+    k->pred_u = calloc((size_t)r->path->nunknowns(r->m) + 1, sizeof(double));
+    return k->s && k->x && k->pred_u ? 0 : -1;
+}
+
+static void run_keep_free(run_keep *k)
+{
+    k->s = sol_free(k->s);
+    free(k->x);
+    free(k->pred_u);
+    k->x = k->pred_u = NULL;
+}
+
+/* The state of the run into k (save 1), or back from it (save 0). */
+static void run_keep_io(run_ctx *r, run_keep *k, int save)
+{
+    run_state *st = &r->st;
+    size_t nh = (size_t)r->path->nunknowns(r->m);
+    if (save) {
+        sol_copy(k->s, st->s, st->ndof);
+        if (st->vis->narm > 0) cmap_pack(r, k->x, 1);
+        memcpy(k->pred_u, st->pred.u, nh * sizeof(double));
+        k->pred = st->pred;
+        step_books_keep(st, &k->books);
+        return;
+    }
+    sol_copy(st->s, k->s, st->ndof);
+    if (st->vis->narm > 0) cmap_pack(r, k->x, 0);
+    st->pred = k->pred;
+    memcpy(st->pred.u, k->pred_u, nh * sizeof(double));
+    step_books_back(st, &k->books);
 }
 
 /* q_k = u_old - w_k / dE_k of the state, [narm n] */
@@ -1183,13 +1230,8 @@ static int slide_begin(slide_run *sr, run_ctx *r, const char *dir)
     if (st->snap) st->nsnap = nsnap;
     for (k = 0; k < st->nsnap; k++)
         if (!(st->snap[k].p = calloc((size_t)st->s->ns, sizeof(double)))) break;
-    if (d->adapt) {
-        r->ctl_sol = sol_alloc(m, !r->path->surface);
-        r->ctl_x = calloc((size_t)cmap_nfull(r), sizeof(double));
-        r->ctl_pred = calloc((size_t)r->path->nunknowns(m), sizeof(double));
-    }
     if (!st->ring_ft || !st->ring_len || !st->snap || k < st->nsnap || cmap_alloc(sr) ||
-        (d->adapt && (!r->ctl_sol || !r->ctl_x || !r->ctl_pred))) {
+        (d->adapt && run_keep_alloc(r, &r->ctl))) {
         fprintf(stderr, "%s: out of memory\n", d->path);
         return RUN_NUMFAIL;
     }
@@ -1404,26 +1446,11 @@ static void slide_leg_position(const slide_run *sr, double *c, double *ddx, doub
     }
 }
 
-/* ADAPT BALANCE (doc/theory.md sec. 7, step control): the state before a step, to take
- * it again (save 1), or back to it (save 0). */
-static void slide_ctl_keep(slide_run *sr, int save)
+/* The legs' steps are under ADAPT BALANCE: asked for, and a history to
+ * resolve (an elastic run keeps DSTEP: doc/theory.md sec. 7). */
+static int slide_adaptive(const slide_run *sr)
 {
-    run_ctx *r = sr->r;
-    run_state *st = &r->st;
-    size_t nh = (size_t)r->path->nunknowns(r->m);
-    if (save) {
-        sol_copy(r->ctl_sol, st->s, st->ndof);
-        if (st->vis->narm > 0) cmap_pack(r, r->ctl_x, 1);
-        memcpy(r->ctl_pred, st->pred.u, nh * sizeof(double));
-        sr->ctl_pred = st->pred;
-        step_books_keep(st, &sr->ctl_books);
-        return;
-    }
-    sol_copy(st->s, r->ctl_sol, st->ndof);
-    if (st->vis->narm > 0) cmap_pack(r, r->ctl_x, 0);
-    st->pred = sr->ctl_pred;
-    memcpy(st->pred.u, r->ctl_pred, nh * sizeof(double));
-    step_books_back(st, &sr->ctl_books);
+    return sr->r->d->adapt && sr->r->st.vis->narm > 0;
 }
 
 /* ADAPT BALANCE: one step of the leg, DSTEP 2^level long (the leg's last
@@ -1439,13 +1466,15 @@ static int slide_leg_step_adapt(slide_run *sr, double *ddx, double *dt)
     run_state *st = &r->st;
     slide_books *b = &st->sl;
     const deck_t *d = r->d;
+    /* the state before the step: a step taken again starts from it */
+    const double e0 = run_energy(r), fn0 = st->s->fn, d0 = st->s->delta;
+    const double wft0 = st->work_ft, wb0 = st->work_bulk;
     for (;;) {
         double left = sr->stroke - b->leg_x, step = ldexp(sr->dx, b->ds_level);
-        double e0 = run_energy(r), fn0 = st->s->fn, d0 = st->s->delta;
-        double wft0 = st->work_ft, wb0 = st->work_bulk, dwf, dwb, defect, tol;
+        double dwf, dwb, defect, tol;
         int last = step >= left * (1 - 1e-9), rc;
         if (last) step = left;
-        slide_ctl_keep(sr, 1);
+        run_keep_io(r, &r->ctl, 1);
         rc = run_step(r, b->c_leg + b->dir * (b->leg_x + step), st->s->delta, step / sr->v,
                       sr->force_ctl, sr->target, 0, sr->msg);
         if (rc) return rc;
@@ -1456,7 +1485,7 @@ static int slide_leg_step_adapt(slide_run *sr, double *ddx, double *dt)
         tol = (sr->checking ? 2 : 1) * d->adapt_tol * (fabs(dwf) + fabs(dwb)) +
               d->cyc_wfloor * run_fc(st->s) * step;
         if (fabs(defect) > tol && b->ds_level > -d->adapt_refine) {
-            slide_ctl_keep(sr, 0);
+            run_keep_io(r, &r->ctl, 0);
             b->ds_level--;
             b->ds_good = 0;
             b->rejects++;
@@ -1482,7 +1511,7 @@ static int slide_leg_step_adapt(slide_run *sr, double *ddx, double *dt)
 static int slide_leg_done(const slide_run *sr, int next)
 {
     const slide_books *b = &sr->r->st.sl;
-    if (sr->r->d->adapt && sr->r->st.vis->narm > 0) return b->leg_x >= sr->stroke;
+    if (slide_adaptive(sr)) return b->leg_x >= sr->stroke;
     return next ? b->leg_step > sr->nleg : b->leg_step == sr->nleg;
 }
 
@@ -1495,7 +1524,7 @@ static int slide_leg_step(slide_run *sr)
     slide_books *b = &st->sl;
     double c, ddx, dt;
     int rc, last;
-    if (r->d->adapt && st->vis->narm > 0) {
+    if (slide_adaptive(sr)) {
         rc = slide_leg_step_adapt(sr, &ddx, &dt);
     } else {
         slide_leg_position(sr, &c, &ddx, &dt);
@@ -1634,24 +1663,16 @@ static int slide_check_cycle(slide_run *sr)
 {
     run_ctx *r = sr->r;
     run_state *st = &r->st;
-    const size_t nh = (size_t)r->path->nunknowns(r->m);
     const slide_books keep = st->sl;
-    const run_pred pred = st->pred;
-    step_books books;
-    sol_t *s0 = sol_alloc(r->m, !r->path->surface);
-    double *x0 = calloc((size_t)cmap_nfull(r), sizeof(double));
-    double *p0 = calloc(nh > 0 ? nh : 1, sizeof(double));
+    run_keep k = { 0 };
     double w = NAN;
     int rc = RUN_OK;
-    if (!s0 || !x0 || !p0) {
+    if (run_keep_alloc(r, &k)) {
         fprintf(stderr, "%s: out of memory\n", r->d->path);
-        rc = RUN_NUMFAIL;
-        goto done;
+        run_keep_free(&k);
+        return RUN_NUMFAIL;
     }
-    sol_copy(s0, st->s, st->ndof);
-    if (st->vis->narm > 0) cmap_pack(r, x0, 1);
-    memcpy(p0, st->pred.u, nh * sizeof(double));
-    step_books_keep(st, &books);
+    run_keep_io(r, &k, 1);
     sr->checking = 1;
     sr->dx *= 2;
     sr->nleg = (int)ceil(sr->stroke / sr->dx - 1e-9);
@@ -1668,17 +1689,10 @@ static int slide_check_cycle(slide_run *sr)
     sr->checking = 0;
     sr->dx /= 2;
     sr->nleg = (int)ceil(sr->stroke / sr->dx - 1e-9);
-    sol_copy(st->s, s0, st->ndof);
-    if (st->vis->narm > 0) cmap_pack(r, x0, 0);
-    st->pred = pred;
-    memcpy(st->pred.u, p0, nh * sizeof(double));
-    step_books_back(st, &books);
+    run_keep_io(r, &k, 0);
+    run_keep_free(&k);
     st->sl = keep;
     st->sl.w_check = w;
-done:
-    sol_free(s0);
-    free(x0);
-    free(p0);
     return rc;
 }
 
@@ -1700,7 +1714,7 @@ static int slide_summary(slide_run *sr)
         return run_cannot_write(r, sr->dir);
     memset(&sum, 0, sizeof sum);
     report_put_state(&sum, m, st->s);
-    report_put_slide(&sum, st, m, r->d, sr->relax_len);
+    report_put_slide(&sum, st, m, r->d, sr->relax_len, slide_adaptive(sr) ? sr->dx : 0);
     report_put_solver(&sum, m, st->w, r->sf);
     if (report_summary(sr->dir, "reciprocating sliding", &sum))
         return run_cannot_write(r, sr->dir);
