@@ -65,7 +65,7 @@ static const char *const w_runin[] = { "AUTO", "FULL" };     /* runin_full 0, 1 
 static const char *const w_accel[] = { "OFF", "ANDERSON", "ON" }; /* enum deck_accel */
 static const char *const w_bbar[] = { "OFF", "ON" };        /* 0, 1 */
 static const char *const w_adapt[] = { "OFF", "BALANCE" };  /* enum deck_adapt */
-static const char *const w_check[] = { "OFF", "STEP" };     /* cyc_check 0, 1 */
+static const char *const w_check[] = { "OFF", "STEP", "MESH", "BOTH" }; /* enum deck_check */
 static const char *const w_what[] = { "SNAP", "EVERY", "VTK", "SNAPX" };
 
 #define OFF(m)       ((int)offsetof(deck_t, m))
@@ -136,7 +136,7 @@ static const deck_field schema[] = {
 { "CYCLE",      5, "WFLOOR",     DECK_REAL, OFF(cyc_wfloor), 1e-6,   GE(0),          0,
     NOOFF,              NOWORDS,         "floor of the energy balance's scale, relative to the compressive force", "" },
 { "CYCLE",      6, "CHECK",      DECK_WORD, OFF(cyc_check),  0,      ANY,            0,
-    NOOFF,              WORDS(w_check),  "an estimate of the step's error in W_hat", "" },
+    NOOFF,              WORDS(w_check),  "an estimate of the step's and the mesh's error in W_hat", "" },
 { "ADAPT",      1, "MODE",       DECK_WORD, OFF(adapt),      DECK_ADAPT_OFF, ANY,    0,
     NOOFF,              WORDS(w_adapt),  "step control of the sliding legs", "" },
 { "ADAPT",      2, "TOL",        DECK_REAL, OFF(adapt_tol),  5e-3,   IN_OO(0, 1),    0,

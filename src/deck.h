@@ -18,6 +18,9 @@ enum deck_sweepmode { DECK_LIST = 0, DECK_LOG = 1, DECK_LIN = 2 };
 enum deck_velprof { DECK_STEP = 0, DECK_SINE = 1 };
 /* ADAPT MODE: the sliding legs' step control */
 enum deck_adapt { DECK_ADAPT_OFF = 0, DECK_ADAPT_BALANCE = 1 };
+/* CYCLE CHECK: bits of cyc_check (BOTH = STEP | MESH) */
+enum deck_check { DECK_CHECK_OFF = 0, DECK_CHECK_STEP = 1, DECK_CHECK_MESH = 2,
+                  DECK_CHECK_BOTH = 3 };
 /* CYCLE ACCEL: ON is a synonym of ANDERSON */
 enum deck_accel { DECK_ACC_OFF = 0, DECK_ACC_ANDERSON = 1, DECK_ACC_ON = 2 };
 
@@ -85,7 +88,8 @@ typedef struct {
     double cyc_beta;           /* Anderson mixing; 0 = auto (the Richardson optimum) */
     double cyc_wfloor;         /* the energy balance's scale is at least this times the
                                   compressive force over R (W_hat's unit) */
-    int cyc_check;             /* 1: a check cycle at twice the step (W_hat_err) */
+    int cyc_check;             /* enum deck_check: a check cycle at twice the step,
+                                  a companion run on a mesh twice as coarse (W_hat_err) */
 
     /* MESH  H/EPS  WIDTH/EPS  DEPTH/EPS  GROWTH  FINE/EPS  BBAR */
     double h;                  /* fine element size; 0 = auto */

@@ -48,8 +48,9 @@ const report_keydef report_keys[REPORT_NKEY] = {
     { "adapt_rejects", 1, "SLIDING, ADAPT BALANCE: steps taken again at half the length" },
     { "dstep_min_eps", 0, "SLIDING, ADAPT BALANCE: the shortest travel per step of the legs, eps" },
     { "dstep_max_eps", 0, "SLIDING, ADAPT BALANCE: the longest, eps" },
-    { "W_hat_err", 0, "SLIDING: estimated error of W_hat from the cycles, the balance and (CYCLE CHECK STEP) the step, W/(E0* R l0)" },
-    { "W_hat_check", 0, "SLIDING, CYCLE CHECK STEP: W_hat of a check cycle at twice the step (nan: it failed)" }
+    { "W_hat_err", 0, "SLIDING: estimated error of W_hat from the cycles, the balance and (CYCLE CHECK) the step and the mesh, W/(E0* R l0)" },
+    { "W_hat_check", 0, "SLIDING, CYCLE CHECK STEP or BOTH: W_hat of a check cycle at twice the step (nan: it failed)" },
+    { "W_hat_mesh", 0, "SLIDING, CYCLE CHECK MESH or BOTH: W_hat of the companion run on a mesh twice as coarse (nan: it failed)" }
 };
 
 void report_put(report_sum *sum, enum report_key key, double v)
@@ -89,11 +90,15 @@ void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
          * one, taken as W_hat's relative error */
         double err = fabs(b->w_bulk - b->w_hat);
         if (st->cmap.q0) err += fabs(b->w_hat) * b->dq / (1 - st->cmap.rho[0]);
-        if (d->cyc_check && !isnan(b->w_check)) err += fabs(b->w_hat - b->w_check);
+        if ((d->cyc_check & DECK_CHECK_STEP) && !isnan(b->w_check))
+            err += fabs(b->w_hat - b->w_check);
+        if ((d->cyc_check & DECK_CHECK_MESH) && !isnan(b->w_mesh))
+            err += fabs(b->w_hat - b->w_mesh);
         report_put(sum, KEY_W_HAT, b->w_hat);
         report_put(sum, KEY_W_HAT_BULK, b->w_bulk);
         report_put(sum, KEY_W_HAT_ERR, err);
-        if (d->cyc_check) report_put(sum, KEY_W_HAT_CHECK, b->w_check);
+        if (d->cyc_check & DECK_CHECK_STEP) report_put(sum, KEY_W_HAT_CHECK, b->w_check);
+        if (d->cyc_check & DECK_CHECK_MESH) report_put(sum, KEY_W_HAT_MESH, b->w_mesh);
     }
     report_put(sum, KEY_L0, b->len0);
     report_put(sum, KEY_FT_STEADY, b->ft_steady / m->r);

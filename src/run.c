@@ -1696,6 +1696,51 @@ static int slide_check_cycle(slide_run *sr)
     return rc;
 }
 
+static int run_slide(run_ctx *r, const char *dir, int restart);
+
+/* CYCLE CHECK MESH (or BOTH): the whole run again, quiet, on a mesh twice
+ * as coarse (element size 2h, GROWTH's excess over 1 doubled, at most 2)
+ * at the same step, into DIR/check-mesh/ (a run folder of its own with its
+ * deck.echo); its W_hat into sl.w_mesh.  A companion that fails or is
+ * stopped by a signal, or cannot be set up, leaves w_mesh nan (said on
+ * stderr); the run ends as it would have.  RUN_OK, or RUN_NUMFAIL when
+ * its folder cannot be written. */
+static int slide_check_mesh(slide_run *sr)
+{
+    run_ctx *r = sr->r, c;
+    deck_t dc = *r->d;
+    char dir[4200];
+    double w = NAN;
+    int rc;
+    out_t o;
+    dc.h = 2 * r->m->mesh->h;
+    dc.growth = fmin(2.0, 1 + 2 * (dc.growth - 1));
+    dc.sstep = sr->dx;
+    dc.cyc_check = DECK_CHECK_OFF;
+    dc.nsnap = dc.nsnapx = dc.nvtk = 0;
+    dc.nsweep = 0;           /* its echo: the one run it makes */
+    dc.swept_blank = 0;
+    snprintf(dir, sizeof dir, "%s/check-mesh", sr->dir);
+    if (out_mkdir(dir) || out_open(&o, dir, "deck.echo")) return run_cannot_write(r, dir);
+    deck_echo(&dc, o.f);
+    if (out_close(&o)) return run_cannot_write(r, dir);
+    if (!r->quiet)
+        fprintf(stderr, "recip: check-mesh: the run again on h = %g eps, GROWTH %g into %s\n",
+                dc.h, dc.growth, dir);
+    rc = run_ctx_init(&c, &dc, 1) ? RUN_NUMFAIL : run_slide(&c, dir, 0);
+    if (rc == RUN_OK) w = c.st.sl.w_hat;
+    else if (!r->quiet)
+        fprintf(stderr, "recip: the companion run on the coarser mesh %s: W_hat_err without "
+                "its mesh part\n", rc == RUN_INTERRUPTED ? "was interrupted" : "failed");
+    if (c.sf) {
+        char why[MODEL_MSG];
+        if (surf_save(c.sf, why) && !r->quiet) fprintf(stderr, "recip: warning: %s\n", why);
+    }
+    run_ctx_free(&c);
+    r->st.sl.w_mesh = w;
+    return RUN_OK;
+}
+
 /* The end of the run: the tables closed, the snapshots, the profile and
  * the summary written, the checkpoint removed, the result line. */
 static int slide_summary(slide_run *sr)
@@ -1737,7 +1782,11 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
         rc = slide_run_in(&sr);
     }
     while (rc == RUN_OK && r->st.sl.phase == SLIDE_CYCLES) rc = slide_cycle(&sr);
-    if (rc == RUN_OK && r->d->cyc_check && r->d->ncycles > 0) rc = slide_check_cycle(&sr);
+    r->st.sl.w_mesh = NAN;
+    if (rc == RUN_OK && (r->d->cyc_check & DECK_CHECK_STEP) && r->d->ncycles > 0)
+        rc = slide_check_cycle(&sr);
+    if (rc == RUN_OK && (r->d->cyc_check & DECK_CHECK_MESH) && r->d->ncycles > 0)
+        rc = slide_check_mesh(&sr);
     if (rc == RUN_OK) rc = slide_summary(&sr);
     if (r->st.hist.f) out_abort(&r->st.hist);
     if (r->st.cycles.f) out_abort(&r->st.cycles);

@@ -70,6 +70,9 @@ typedef struct {
     double defect;        /* that sum of the last cycle closed, in W_hat's units */
     double w_check;       /* CYCLE CHECK STEP: W_hat of the check cycle at twice
                              the step (nan: none, or it failed) */
+    double w_mesh;        /* CYCLE CHECK MESH: W_hat of the companion run on the
+                             coarser mesh (nan: it failed); set at the run's end,
+                             not checkpointed */
 } slide_books;
 
 /* The cycle map's memory: the state at the cycle's start, and Anderson's

@@ -39,10 +39,22 @@
 #     error, so that it can stand as the reference).  Asserted: error <=
 #     W_hat_err <= 10 error.  Measured when written: V_hat 0.1 error
 #     2.10e-5, W_hat_err 3.91e-5 (1.9x); V_hat 1 error 9.7e-6, W_hat_err
-#     3.31e-5 (3.4x).  The mesh's error is not in W_hat_err (the same mesh
-#     on both sides here).
+#     3.31e-5 (3.4x).  The mesh's error is not in W_hat_err here (CHECK
+#     STEP only, the same mesh on both sides).
+# (e) W_hat_err with the mesh part (CYCLE CHECK MESH: the companion run
+#     on a mesh twice as coarse, into check-mesh/): the Fig. 5a scene
+#     (mu_T = 1, cutoff 10, F_hat -0.0047, V_hat 1.25, stroke 60) on the
+#     automatic mesh (h = eps/3, GROWTH 1.3) against h = eps/8, GROWTH
+#     1.15 at the same step (one element of the automatic mesh, 905 steps
+#     on both sides, so that the difference is the mesh's; EPSREL 1e-10,
+#     ETA 1e-11; the same cutoff: its truncation is not estimated).
+#     Asserted: error <= W_hat_err <= 10 error, and W_hat_err without its
+#     mesh part below the error (the part is what bounds it); W_hat_mesh
+#     is the companion's W_hat on twice the element size.  Measured when
+#     written: error 2.86e-6 (0.125%), W_hat_err 1.11e-5 (3.9x: the mesh
+#     9.2e-6, the balance 1.9e-6).
 #
-# Run time when written: about 47 s of CPU in all, (a) most of it.
+# Run time when written: about 55 s of CPU in all, (a) most of it.
 . tests/lib.sh
 t0=$(date +%s)
 
@@ -127,6 +139,34 @@ for v in 0.1 1.0; do
             ok ? "ok  " : "FAIL", v, w, t, wr, er, e, (t > 0 ? e / t : 0), wc
         exit !ok }' || bad=1
 done
+
+# ---------------------------------------------------------------- (e)
+fig5a() {
+    base "$1"; card ADHESION 1.0 10; card LOAD -0.0047; card SLIDING 1.25 60.0 5 "$2"
+}
+{ fig5a mesh ""; card CYCLE ANDERSON 5 1E-4 "" "" MESH; echo END; } >"$tmp/mesh.deck"
+{ fig5a mesh-ref 0.3328669; card MESH 0.125 0 0 1.15
+  card SOLVER SURFACE 1e-12 1e-10 "" "" 1e-11; echo END; } >"$tmp/mesh-ref.deck"
+{ one mesh; } &
+lane=$!
+one mesh-ref
+wait $lane
+for n in mesh mesh-ref; do
+    [ "$(cat "$tmp/$n.rc")" = 0 ] || { fail "(e) $n: recip exited with $(cat "$tmp/$n.rc")"
+        sed 's/^/    /' "$tmp/$n.err"; }
+done
+c=$tmp/mesh; f=$tmp/mesh-ref
+awk -v w="$(key "$c" W_hat)" -v e="$(key "$c" W_hat_err)" -v wm="$(key "$c" W_hat_mesh)" \
+    -v h="$(key "$c" h_eps)" -v n="$(key "$c" steps)" -v nr="$(key "$f" steps)" \
+    -v wmc="$(key "$c/check-mesh" W_hat)" -v hc="$(key "$c/check-mesh" h_eps)" \
+    -v wr="$(key "$f" W_hat)" 'BEGIN {
+    t = w - wr; if (t < 0) t = -t
+    pm = w - wm; if (pm < 0) pm = -pm
+    ok = (wr > 1e-4 && n == nr && t <= e && e <= 10 * t && e - pm < t && wm == wmc &&
+          hc > 1.9 * h && hc < 2.1 * h)
+    printf "%s (e) W_hat_err with CHECK MESH, Fig. 5a scene: W_hat %.6e, error %.3e against %.6e (h = eps/8, GROWTH 1.15, the same %d steps), W_hat_err %.3e (%.1f times the error; bound and within 10 times), of it the mesh part %.2e (companion h %.4g eps, W_hat %.6e), the rest %.2e (below the error)\n",
+        ok ? "ok  " : "FAIL", w, t, wr, nr, e, (t > 0 ? e / t : 0), pm, hc, wm, e - pm
+    exit !ok }' || bad=1
 
 echo "check_adapt: $(( $(date +%s) - t0 )) s"
 exit $bad
