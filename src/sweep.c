@@ -35,7 +35,7 @@ enum { T_OK, T_MISSING, T_UNFINISHED, T_FAILED, T_STALE, T_NSTATE };
 typedef struct {
     unsigned char state;   /* T_* */
     int status;            /* exit status read from the status file (T_FAILED) */
-    double w, wb;          /* W_hat, W_hat_bulk (nan when absent) */
+    double w, wb, werr;    /* W_hat, W_hat_bulk, W_hat_err (nan when absent) */
 } sweep_res;
 
 /* ------------------------------------------------------------------ */
@@ -399,21 +399,22 @@ static int sweep_same_cards(const char *a, const char *b)
     }
 }
 
-/* The contract's keys of a summary.dat held in buf into v (nan if absent). */
-static void sweep_parse_summary(const char *buf, double *v)
+/* The values of the n keys key[] in a summary.dat held in buf into v
+ * (nan if absent). */
+static void sweep_parse_summary(const char *buf, const enum report_key *key, int n, double *v)
 {
     int i;
-    for (i = 0; i < NKEY; i++) v[i] = NAN;
+    for (i = 0; i < n; i++) v[i] = NAN;
     while (*buf) {
         const char *e = strchr(buf, '\n');
         size_t len = e ? (size_t)(e - buf) : strlen(buf);
-        char line[256], key[64], val[64];
+        char line[256], name[64], val[64];
         if (buf[0] != '#' && len < sizeof line) {
             memcpy(line, buf, len);
             line[len] = '\0';
-            if (sscanf(line, "%63s %63s", key, val) == 2)
-                for (i = 0; i < NKEY; i++)
-                    if (!strcmp(key, report_keys[sweep_keys[i]].name)) {
+            if (sscanf(line, "%63s %63s", name, val) == 2)
+                for (i = 0; i < n; i++)
+                    if (!strcmp(name, report_keys[key[i]].name)) {
                         char *end;
                         double x = strtod(val, &end);
                         v[i] = *end ? NAN : x;
@@ -456,11 +457,14 @@ static void sweep_read_task(const char *tdir, const char *expect, sweep_res *r,
     else if (!st)
         r->state = T_UNFINISHED;
     else {
+        static const enum report_key err_key = KEY_W_HAT_ERR;
         r->state = T_OK;
-        sweep_parse_summary(sum, v);
+        sweep_parse_summary(sum, sweep_keys, NKEY, v);
+        sweep_parse_summary(sum, &err_key, 1, &r->werr);
     }
     r->w = v[COL_W];
     r->wb = v[COL_WBULK];
+    if (r->state != T_OK) r->werr = NAN;
     free(st);
     free(sum);
     free(echo);
@@ -547,6 +551,8 @@ static int sweep_figure(const deck_t *d, const char *dir, int sx,
     snprintf(lab[ncol++], sizeof lab[0], "task task number, folder task-NNNN");
     for (s = 0; s < d->nsweep; s++)
         if (s != sx) sweep_label(d, d->sweep[s].name, lab[ncol++], sizeof lab[0]);
+    snprintf(lab[ncol++], sizeof lab[0], "%s %s", report_keys[KEY_W_HAT_ERR].name,
+             report_keys[KEY_W_HAT_ERR].meaning);
     for (i = 0; i < ncol; i++) labels[i] = lab[i];
 
     /* the order of the swept values (the same in every block) */
@@ -592,6 +598,8 @@ static int sweep_figure(const deck_t *d, const char *dir, int sx,
             sweep_apply(d, kk, t);
             for (s = 0; s < d->nsweep; s++)
                 if (s != sx) fprintf(o.f, " %16.9e", sweep_get(t, d->sweep[s].name));
+            if (isnan(q->werr)) fprintf(o.f, " %16s", "nan");
+            else fprintf(o.f, " %16.9e", q->werr);
             fputc('\n', o.f);
         }
         blk++;

@@ -204,6 +204,16 @@ if [ -f "$tmp/s/sweep-W_vs_V.dat" ] && [ ! -e "$tmp/s/sweep-W_vs_MU.dat" ] &&
 else
     fail "sweep-W_vs_V.dat"; grep -v "^# col" "$tmp/s/sweep-W_vs_V.dat" 2>/dev/null
 fi
+# its last column: each row's task's W_hat_err, as in the task's summary.dat
+# (there %.12g, here %16.9e: to 1e-8)
+bad_err=0
+for k in 0 1 2 3; do
+    e=$(key "$tmp/s/task-000$k" W_hat_err)
+    awk -v k=$k -v e="$e" '/^#/ || NF == 0 { next } $4 == k { n++; d = $NF - e; if (d < 0) d = -d; if (d > 1e-8 * e) bad = 1 }
+        END { exit bad || n != 1 || !(e > 0) }' "$tmp/s/sweep-W_vs_V.dat" || bad_err=1
+done
+if [ $bad_err = 0 ]; then ok "sweep-W_vs_V.dat's last column: the tasks' W_hat_err"
+else fail "sweep-W_vs_V.dat's last column is not the tasks' W_hat_err"; fi
 # the counts are integers in sweep.dat: cycles_run (column 13) and status
 if rows "$tmp/s/sweep.dat" | awk '{ n++; if ($13 !~ /^[0-9]+$/ || $14 !~ /^-?[0-9]+$/) { print; bad = 1 } }
                                   END { exit bad || n != 4 }'; then
