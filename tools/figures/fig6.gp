@@ -18,4 +18,4 @@ plot for [b = 0:nb - 1] f index b using 1:2 with linespoints lw 2 pt 7 lc b + 1 
      for [b = 0:nb - 1] f index b using 1:3 with points pt 6 ps 1.6 lc b + 1 notitle, \
      for [b = 0:nb - 1] f index b using 1:2:(column(ne)) with yerrorbars pt 0 lw 1.5 lc b + 1 notitle, \
      NaN with points pt 6 ps 1.6 lc rgb "black" title "bulk dissipation", \
-     NaN with yerrorbars pt 0 lw 1.5 lc rgb "black" title "± W_hat_err"
+     keyentry with yerrorbars pt 0 lw 1.5 lc rgb "black" title "± W\\_hat\\_err (estimated error)"

@@ -11,4 +11,4 @@ set title title noenhanced font ",13"
 set key top left
 plot f index 0 using 1:2 with linespoints lw 2 pt 7 lc 1 title "-∮F_t' dc", \
      f index 0 using 1:3 with points pt 6 ps 1.6 lc 1 title "bulk dissipation", \
-     f index 0 using 1:2:(column(ne)) with yerrorbars pt 0 lw 1.5 lc 1 title "± W_hat_err"
+     f index 0 using 1:2:(column(ne)) with yerrorbars pt 0 lw 1.5 lc 1 title "± W\\_hat\\_err (estimated error)"
