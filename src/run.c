@@ -892,24 +892,17 @@ static void cmap_pack(run_ctx *r, double *buf, int save)
     }
 }
 
-static void step_books_keep(const run_state *st, step_books *b)
+/* The time steps' books of st into b (save 1), or back from it (save 0). */
+static void step_books_io(run_state *st, step_books *b, int save)
 {
-    b->ft_prime = st->ft_prime;
-    b->diss = st->diss;
-    b->work_ft = st->work_ft;
-    b->work_bulk = st->work_bulk;
-    b->steps = st->steps;
-    b->cuts = st->cuts;
-}
-
-static void step_books_back(run_state *st, const step_books *b)
-{
-    st->ft_prime = b->ft_prime;
-    st->diss = b->diss;
-    st->work_ft = b->work_ft;
-    st->work_bulk = b->work_bulk;
-    st->steps = b->steps;
-    st->cuts = b->cuts;
+#define STEP_BOOK(f) (save ? (void)(b->f = st->f) : (void)(st->f = b->f))
+    STEP_BOOK(ft_prime);
+    STEP_BOOK(diss);
+    STEP_BOOK(work_ft);
+    STEP_BOOK(work_bulk);
+    STEP_BOOK(steps);
+    STEP_BOOK(cuts);
+#undef STEP_BOOK
 }
 
 /* The buffers of k for the state of run r.  0, or -1 out of memory
@@ -940,14 +933,14 @@ static void run_keep_io(run_ctx *r, run_keep *k, int save)
         if (st->vis->narm > 0) cmap_pack(r, k->x, 1);
         memcpy(k->pred_u, st->pred.u, nh * sizeof(double));
         k->pred = st->pred;
-        step_books_keep(st, &k->books);
+        step_books_io(st, &k->books, 1);
         return;
     }
     sol_copy(st->s, k->s, st->ndof);
     if (st->vis->narm > 0) cmap_pack(r, k->x, 0);
     st->pred = k->pred;
     memcpy(st->pred.u, k->pred_u, nh * sizeof(double));
-    step_books_back(st, &k->books);
+    step_books_io(st, &k->books, 0);
 }
 
 /* q_k = u_old - w_k / dE_k of the state, [narm n] */
@@ -1068,7 +1061,7 @@ static void cmap_keep(slide_run *sr)
 {
     run_state *st = &sr->r->st;
     sr->books_back = st->sl;
-    step_books_keep(st, &sr->steps_back);
+    step_books_io(st, &sr->steps_back, 1);
     fflush(st->hist.f);
     sr->hist_back = ftell(st->hist.f);
 }
@@ -1090,7 +1083,7 @@ static int cmap_rollback(slide_run *sr)
     st->sl.acc_starts = starts;
     st->sl.acc_used = 1;
     st->sl.acc_fails++;
-    step_books_back(st, &sr->steps_back);
+    step_books_io(st, &sr->steps_back, 0);
     sr->can_roll = 0;
     fflush(st->hist.f);
     if (ftruncate(fileno(st->hist.f), (off_t)sr->hist_back) ||
