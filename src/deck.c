@@ -61,7 +61,7 @@ static void check_solver(reader *r, deck_t *d, const cardline *c, unsigned ok);
 static const char *const w_path[] = { "SURFACE", "FULL" };  /* enum deck_path */
 static const char *const w_mode[] = { "LIST", "LOG", "LIN" }; /* enum deck_sweepmode */
 static const char *const w_prof[] = { "STEP", "SINE" };     /* enum deck_velprof */
-static const char *const w_runin[] = { "AUTO", "FULL" };     /* runin_full 0, 1 */
+static const char *const w_runin[] = { "AUTO", "FULL", "STEADY" }; /* enum deck_runin */
 static const char *const w_accel[] = { "OFF", "ANDERSON", "ON" }; /* enum deck_accel */
 static const char *const w_bbar[] = { "OFF", "ON" };        /* 0, 1 */
 static const char *const w_adapt[] = { "OFF", "BALANCE" };  /* enum deck_adapt */
@@ -123,7 +123,7 @@ static const deck_field schema[] = {
     OFF(has_delta_fix), NOWORDS,         "fixed approach (displacement control)", "eps" },
 { "RUNIN",      1, "TRAVEL/EPS", DECK_REAL, OFF(runin),      0.0,    GE(0),          AUTO,
     NOOFF,              NOWORDS,         "longest run-in travel", "eps" },
-{ "RUNIN",      2, "MODE",       DECK_WORD, OFF(runin_full), 0,      ANY,            0,
+{ "RUNIN",      2, "MODE",       DECK_WORD, OFF(runin_mode), DECK_RUNIN_AUTO, ANY,  0,
     NOOFF,              WORDS(w_runin),  "when the run-in stops", "" },
 { "CYCLE",      1, "ACCEL",      DECK_WORD, OFF(cyc_accel),  DECK_ACC_ANDERSON, ANY, 0,
     NOOFF,              WORDS(w_accel),  "acceleration of the cycle map", "" },
@@ -1388,6 +1388,15 @@ static void finish(reader *r, deck_t *d)
     if (r->first[C_RUNIN] && !seen(r, C_SLIDING))
         rd_err(r, r->first[C_RUNIN], "RUNIN", "given without SLIDING, expected "
                "a SLIDING card (RUNIN sets the run-in of a sliding run)");
+    if (r->first[C_RUNIN] && d->runin_mode == DECK_RUNIN_STEADY) {
+        int l = r->first[C_RUNIN];
+        if (seen(r, C_MATERIAL) && !seen(r, C_ADHESION))
+            rd_err(r, l, "RUNIN", "MODE STEADY without ADHESION, expected an ADHESION card "
+                   "(the direct steady state is made for adhesive contact) or MODE AUTO");
+        if (d->solver == DECK_FULL)
+            rd_err(r, l, "RUNIN", "MODE STEADY with SOLVER PATH FULL, expected PATH SURFACE "
+                   "(the direct steady state works on the surface compliance) or MODE AUTO");
+    }
     if (d->sliding && !d->has_delta_fix && !seen(r, C_LOAD))
         rd_err(r, r->first[C_SLIDING], "SLIDING", "neither LOAD nor field 7 "
                "(DELTA/EPS) given, expected a LOAD card (force control) or "

@@ -14,6 +14,7 @@
 #define DECK_MAXERR    100  /* errors reported before giving up */
 
 enum deck_path { DECK_SURFACE = 0, DECK_FULL = 1 };
+enum deck_runin { DECK_RUNIN_AUTO = 0, DECK_RUNIN_FULL = 1, DECK_RUNIN_STEADY = 2 };
 enum deck_sweepmode { DECK_LIST = 0, DECK_LOG = 1, DECK_LIN = 2 };
 enum deck_velprof { DECK_STEP = 0, DECK_SINE = 1 };
 /* ADAPT MODE: the sliding legs' step control */
@@ -72,7 +73,8 @@ typedef struct {
 
     /* RUNIN  TRAVEL/EPS  MODE */
     double runin;              /* longest run-in travel; 0 = auto */
-    int runin_full;            /* MODE FULL: run the whole travel (AUTO: stop once steady) */
+    int runin_mode;            /* enum deck_runin: AUTO stops once steady, FULL runs the
+                                  whole travel, STEADY finds steady sliding directly */
 
     /* ADAPT  MODE  TOL  REFINE  COARSEN */
     int adapt;                 /* enum deck_adapt */

@@ -81,7 +81,8 @@ static void model_setup(model_t *m, const deck_t *d)
         for (k = 0; k < d->nprony; k++) tmax = fmax(tmax, d->prony_tau[k]);
         relax_len = d->e0_einf < 1 ? d->v_hat * tmax / d->e0_einf : 0.0;
         m->relax_len = relax_len;
-        m->runin = d->runin > 0 ? fmax(d->stroke, d->runin)
+        /* STEADY: the travel after steady sliding is found, 0 by default */
+        m->runin = d->runin > 0 || d->runin_mode == DECK_RUNIN_STEADY ? fmax(d->stroke, d->runin)
                                 : fmax(d->stroke, fmin(fmax(4 * m->a_est, 3 * relax_len),
                                                        12 * m->a_est));
         m->track_len = m->runin;
@@ -144,8 +145,13 @@ void model_echo_auto(const deck_t *d, FILE *out)
     if (d->sliding) {
         fprintf(out, "$   SLIDING   DSTEP/EPS %.6g (%s), WTOL %.6g; relaxation length %.6g eps\n",
                 d->sstep > 0 ? d->sstep : h, model_how(d->sstep), d->wtol, m.relax_len);
-        fprintf(out, "$   RUNIN     TRAVEL/EPS %.6g (%s: at most; %s)\n", m.runin,
-                model_how(d->runin), d->runin_full ? "FULL: all of it" : "AUTO: until steady");
+        if (d->runin_mode == DECK_RUNIN_STEADY)
+            fprintf(out, "$   RUNIN     STEADY: steady sliding found directly, then "
+                    "TRAVEL/EPS %.6g of travel (track %.6g)\n", d->runin, m.runin);
+        else
+            fprintf(out, "$   RUNIN     TRAVEL/EPS %.6g (%s: at most; %s)\n", m.runin,
+                    model_how(d->runin), d->runin_mode == DECK_RUNIN_FULL ? "FULL: all of it"
+                                                                          : "AUTO: until steady");
     }
     mesh_free(me);
 }

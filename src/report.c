@@ -404,7 +404,8 @@ void report_warn_unsteady(const slide_books *b, double relax_len)
                     "of %g eps (relaxation length %g eps; summary key steady 0): "
                     "L0 and Ft_steady are not the steady values; raise RUNIN "
                     "TRAVEL/EPS to %.4g or more (3 relaxation lengths), or MODE "
-                    "FULL to run it whole\n", b->travel, relax_len,
+                    "FULL to run it whole, or MODE STEADY to find it without travel "
+                    "(adhesive contact)\n", b->travel, relax_len,
             fmax(3 * relax_len, 2 * b->travel));
 }
 

@@ -22,6 +22,7 @@
 #include "report.h"
 #include "sol.h"
 #include "state.h"
+#include "steady.h"
 #include "surf.h"
 #include "visco.h"
 #include "vtk.h"
@@ -1210,7 +1211,7 @@ static int slide_begin(slide_run *sr, run_ctx *r, const char *dir)
     sr->stroke = d->stroke;
     sr->dx = d->sstep > 0 ? d->sstep : m->mesh->h;
     sr->relax_len = sr->v * visco_retardation(st->vis);
-    sr->runin_max = m->runin;
+    sr->runin_max = d->runin_mode == DECK_RUNIN_STEADY ? d->runin : m->runin;
     sr->window = fmax(fmin(sr->relax_len, 0.5 * sr->runin_max), 2 * sr->dx);
     sr->nleg = (int)ceil(sr->stroke / sr->dx - 1e-9);
     sr->total = sr->runin_max + 2.0 * sr->stroke * d->ncycles;
@@ -1231,9 +1232,46 @@ static int slide_begin(slide_run *sr, run_ctx *r, const char *dir)
     return RUN_OK;
 }
 
+/* RUNIN STEADY: from the relaxed contact in hand, steady sliding found
+ * directly (steady.h, doc/theory.md sec. 9) as the state the cycles start
+ * from.  If it cannot be found, the cycles start from the relaxed contact
+ * (unsteady, warned): the periodic cycle does not depend on its start. */
+static void slide_steady(slide_run *sr)
+{
+    run_ctx *r = sr->r;
+    run_state *st = &r->st;
+    steady_stats ss;
+    newton_opts opt;
+    char msg[NEWTON_MSG];
+    int rc;
+    if (st->vis->narm == 0) {           /* elastic: the loaded contact slides steadily */
+        st->sl.steady = 1;
+        return;
+    }
+    path_opts_from_deck(r->d, &opt);
+    rc = steady_solve(r->m, r->sf, st->vis, sr->v, sr->force_ctl, sr->target, &opt, st->s,
+                      &ss, msg);
+    if (rc) {
+        fprintf(stderr, "%s: warning: RUNIN STEADY: no steady sliding found (%s); the cycles "
+                "start from the relaxed contact\n", r->d->path, msg);
+        run_history_start(r);
+        return;
+    }
+    run_forces(r);
+    st->ft_prime = run_ftp(r->m, st->s);
+    st->diss = visco_dissipation(st->vis, NULL, r->scratch);
+    st->sl.steady = 1;
+    if (!r->quiet)
+        fprintf(stderr, "recip: steady sliding found directly at c/eps = %g: %d Newton "
+                "iterations in %d continuation steps, %d interacting nodes, %d nodes "
+                "ahead of the fine zone\n", st->s->c, ss.iters, ss.lambdas, ss.window, ss.ahead);
+}
+
 /* Load the start of the track: the indenter brought to its load on the
  * relaxed substrate at c = -track/2, where the history starts
- * (doc/theory.md sec. 7, item 1); the tables' headers written. */
+ * (doc/theory.md sec. 7, item 1); the tables' headers written.  RUNIN
+ * STEADY loads at c = track/2 - TRAVEL (the run-in's travel after it, 0
+ * by default) and finds steady sliding there. */
 static int slide_load_track(slide_run *sr)
 {
     run_ctx *r = sr->r;
@@ -1241,7 +1279,8 @@ static int slide_load_track(slide_run *sr)
     int rc;
     report_history_head(&st->hist);
     report_cycles_head(&st->cycles);
-    st->s->c = -0.5 * r->m->track_len;
+    st->s->c = r->d->runin_mode == DECK_RUNIN_STEADY ? 0.5 * r->m->track_len - r->d->runin
+                                                     : -0.5 * r->m->track_len;
     rc = run_load(r, sr->force_ctl, sr->target, sr->msg);
     if (rc == NEWTON_INTERRUPTED) {
         /* nothing to keep yet: the run starts again from the beginning */
@@ -1255,6 +1294,7 @@ static int slide_load_track(slide_run *sr)
         return RUN_NUMFAIL;
     }
     run_history_start(r);
+    if (r->d->runin_mode == DECK_RUNIN_STEADY) slide_steady(sr);
     st->work_ft = st->work_bulk = 0;
     st->sl.phase = SLIDE_RUNIN;
     st->sl.w_prev = st->sl.w_change = st->sl.w_check = NAN;
@@ -1334,7 +1374,7 @@ static int slide_runin_step(slide_run *sr)
 static int slide_runin_settled(const slide_run *sr)
 {
     const slide_books *b = &sr->r->st.sl;
-    return b->steady && !sr->r->d->runin_full &&
+    return b->steady && sr->r->d->runin_mode == DECK_RUNIN_AUTO &&
            b->travel >= fmax(sr->stroke, fmin(sr->window, sr->runin_max));
 }
 
