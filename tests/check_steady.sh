@@ -23,6 +23,10 @@
 #     check_cycle (a) (V_hat 100, stroke 20 eps, MESH 0.5 on 300 x 60 eps)
 #     from STEADY against the automatic run-in: W_hat within 1e-3 [6.8e-6],
 #     both periodic.
+# (e) A restart after a STEADY start repeats the uninterrupted run: scene
+#     (d) at 0.1 eps a step, SIGTERM once history.dat has 1000 rows (in
+#     cycle 3-4), then --restart: every table identical but for the
+#     solver's counters.
 . tests/lib.sh
 OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS
 
@@ -41,19 +45,20 @@ scene v1a 1.0 0 AUTO
 scene v10s 10.0 0 STEADY
 scene v10f 10.0 800 FULL
 scene v10t 10.0 300 STEADY
-cyc() {     # cyc NAME RUNIN-CARD
+cyc() {     # cyc NAME RUNIN-CARD [DSTEP]
     { card TITLE "steady: cycles from $1"
       card MATERIAL 0.1 0.49
       card INDENTER 100.0
       card ADHESION 1.0 5.0
       card LOAD -0.0047
-      card SLIDING 100.0 20.0 40 0.5 1E-3
+      card SLIDING 100.0 20.0 40 "${3:-0.5}" 1E-3
       echo "$2"
       card MESH 0.5 300.0 60.0
       echo END; } >"$tmp/$1.deck"
 }
 cyc cs "$(card RUNIN 0 STEADY)"
 cyc ca "$(card RUNIN 20.0)"
+cyc cf "$(card RUNIN 0 STEADY)" 0.1
 
 one v10f &
 lane=$!
@@ -98,4 +103,8 @@ awk -v ws="$(key "$tmp/cs" W_hat)" -v wa="$(key "$tmp/ca" W_hat)" \
     printf "%s (d) V_hat 100, the periodic cycle from STEADY: W_hat %.7e in %d cycles, from the run-in %.7e in %d cycles: difference %+.1e (<= 1e-3), periodic %d, %d\n",
         ok ? "ok  " : "FAIL", ws, ns, wa, na, e, ps, pa
     exit !ok }' || bad=1
+
+# ---------------------------------------------------------------- (e)
+interrupt_same "$tmp/cf.deck" 1000 "(e)" &&
+    ok "(e) SIGTERM in the cycles after a STEADY start + --restart: history, cycles, profile, summary identical"
 exit $bad
