@@ -279,20 +279,25 @@ static int steady_holds(const steady_ws *ws, const sol_t *s)
 }
 
 /* s and vis from the window's converged forces: u and w_k by the sweep on
- * the whole fine zone, z_k and zeta node by node as visco_commit makes
- * them (nothing acts ahead of the window: both start at 0). */
-static void steady_export(steady_ws *ws, sol_t *s, visco_t *vis)
+ * the whole fine zone.  Their force-space twins (visco.h) are zeta =
+ * G^-1 u and z_k = G^-1 w_k on the fine zone, so that u = G zeta and w_k =
+ * G z_k hold there exactly and the energy books agree with the history:
+ * the wake's part from behind the fine zone, which its nodes cannot hold,
+ * becomes forces near its left end that relax as the wake does.  0, or
+ * NEWTON_NOMEM / NEWTON_SINGULAR (msg). */
+static int steady_export(steady_ws *ws, surf_t *sf, sol_t *s, visco_t *vis, int *idx,
+                         char *msg)
 {
     const model_t *m = ws->m;
-    const int ns = ws->ns, nnx = ws->nnx, n = ws->n;
-    double *f = ws->vec, z[VISCO_MAXARM], zeta = 0;
-    int i, j, k;
+    const int ns = ws->ns, nnx = ws->nnx, n = ws->n, nrhs = ws->narm + 1;
+    double *gch = NULL, *rhs = NULL;
+    int i, j, k, info;
+    char up = 'U';
     for (j = ws->if0; j < nnx; j++) ws->gcol[j] = 0;
     for (k = 0; k < n; k++) {
         int ik = ws->i0 + k;
         double fk = -s->trib[ik] * lj_p(m->dgamma, steady_gap(m, s, ik, s->delta, s->uy[ik]),
                                         m->cutoff, NULL);
-        f[k] = fk;
         for (i = 0; i < ns; i++) ws->gcol[ws->if0 + i] += ws->sf->col[ik][i] * fk;
         for (i = 0; i < ws->nc; i++)
             ws->gcol[ws->if0 + ns + i] += ws->gc[(size_t)i + (size_t)ik * (size_t)ws->nc] * fk;
@@ -308,26 +313,30 @@ static void steady_export(steady_ws *ws, sol_t *s, visco_t *vis)
             vis->w[(size_t)k * (size_t)ns + (size_t)i] = ws->wk[(size_t)k * (size_t)nnx + (size_t)(ws->if0 + i)];
     }
     memcpy(vis->uold, s->uy, (size_t)ns * sizeof(double));
-    if (!vis->surface) return;
-    for (k = 0; k < ws->narm; k++) z[k] = 0;
-    for (i = ns - 1; i >= 0; i--) {
-        int j1 = ws->if0 + i;
-        double fi = -s->trib[i] * s->p[i], sa = 0, sb = 0, sum, znew;
-        for (k = 0; k < ws->narm; k++) {
-            size_t q = (size_t)k * (size_t)nnx + (size_t)j1;
-            sa += ws->a[q] * z[k];
-            sb += ws->cb[q];
-        }
-        sum = (sa + sb * (fi / vis->e0 - zeta)) / (1 + sb / vis->e0);
-        znew = (fi - sum) / vis->e0;
-        for (k = 0; k < ws->narm; k++) {
-            size_t q = (size_t)k * (size_t)nnx + (size_t)j1;
-            z[k] = ws->a[q] * z[k] + ws->cb[q] * (znew - zeta);
-            vis->z[(size_t)k * (size_t)ns + (size_t)i] = z[k];
-        }
-        zeta = znew;
-        vis->zeta[i] = zeta;
+    if (!vis->surface) return 0;
+    for (i = 0; i < ns; i++) idx[i] = i;
+    if ((info = surf_need(sf, idx, ns, msg))) return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
+    gch = malloc((size_t)ns * (size_t)ns * sizeof(double));
+    rhs = malloc((size_t)ns * (size_t)nrhs * sizeof(double));
+    if (!gch || !rhs) {
+        free(gch);
+        free(rhs);
+        return NEWTON_NOMEM;
     }
+    memcpy(gch, sf->g, (size_t)ns * (size_t)ns * sizeof(double));
+    memcpy(rhs, s->uy, (size_t)ns * sizeof(double));
+    memcpy(rhs + ns, vis->w, (size_t)ws->narm * (size_t)ns * sizeof(double));
+    dpotrf_(&up, &ns, gch, &ns, &info);
+    if (info == 0) dpotrs_(&up, &ns, &nrhs, gch, &ns, rhs, &ns, &info);
+    if (info == 0) {
+        memcpy(vis->zeta, rhs, (size_t)ns * sizeof(double));
+        memcpy(vis->z, rhs + ns, (size_t)ws->narm * (size_t)ns * sizeof(double));
+    } else
+        snprintf(msg, NEWTON_MSG, "dpotrf: G of the fine zone not positive definite at "
+                 "pivot %d", info);
+    free(gch);
+    free(rhs);
+    return info ? NEWTON_SINGULAR : 0;
 }
 
 int steady_solve(model_t *m, surf_t *sf, visco_t *vis, double v, int force_ctl,
@@ -412,8 +421,7 @@ int steady_solve(model_t *m, surf_t *sf, visco_t *vis, double v, int force_ctl,
                 dlam *= 0.5;
             }
         }
-        rc = 0;
-        steady_export(&ws, s, vis);
+        if ((rc = steady_export(&ws, sf, s, vis, idx, msg))) goto done;
         if (steady_holds(&ws, s)) break;
     }
     if (pass == STEADY_NPASS) {

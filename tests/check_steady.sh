@@ -23,6 +23,13 @@
 #     check_cycle (a) (V_hat 100, stroke 20 eps, MESH 0.5 on 300 x 60 eps)
 #     from STEADY against the automatic run-in: W_hat within 1e-3 [6.8e-6],
 #     both periodic.
+# (f) The energy books of a STEADY start agree with its history: the Fig.
+#     6a scene at V_hat 1000 (mu_T 1, F_hat -0.0047, stroke 60 eps, ADAPT
+#     BALANCE, whose step control reads the books), from STEADY against a
+#     run-in of one stroke: no more steps [2572 against 3925; with the
+#     force-space twins of the history swept instead of made from u and
+#     w_k, 13382, the steps cut to DSTEP/16], and no step below DSTEP/4
+#     [DSTEP/2].
 # (e) A restart after a STEADY start repeats the uninterrupted run: scene
 #     (d) at 0.1 eps a step, SIGTERM once history.dat has 1000 rows (in
 #     cycle 3-4), then --restart: every table identical but for the
@@ -59,12 +66,25 @@ cyc() {     # cyc NAME RUNIN-CARD [DSTEP]
 cyc cs "$(card RUNIN 0 STEADY)"
 cyc ca "$(card RUNIN 20.0)"
 cyc cf "$(card RUNIN 0 STEADY)" 0.1
+fast() {    # fast NAME RUNIN-CARD
+    { card TITLE "steady: books at V_hat 1000, $1"
+      card MATERIAL 0.1 0.49
+      card INDENTER 100.0
+      card ADHESION 1.0
+      card LOAD -0.0047
+      card SLIDING 1000.0 60.0 20
+      echo "$2"
+      card ADAPT BALANCE
+      echo END; } >"$tmp/$1.deck"
+}
+fast bs "$(card RUNIN 0 STEADY)"
+fast ba "$(card RUNIN 60.0)"
 
 one v10f &
 lane=$!
-for n in v1s v1a v10s v10t cs ca; do one $n; done
+for n in v1s v1a v10s v10t cs ca bs ba; do one $n; done
 wait $lane
-for n in v1s v1a v10s v10f v10t cs ca; do
+for n in v1s v1a v10s v10f v10t cs ca bs ba; do
     if [ "$(cat "$tmp/$n.rc")" != 0 ]; then
         fail "$n: recip exited with $(cat "$tmp/$n.rc")"; sed 's/^/    /' "$tmp/$n.err"
     fi
@@ -102,6 +122,15 @@ awk -v ws="$(key "$tmp/cs" W_hat)" -v wa="$(key "$tmp/ca" W_hat)" \
     ok = (ae <= 1e-3 && ps == 1 && pa == 1 && ns <= 20)
     printf "%s (d) V_hat 100, the periodic cycle from STEADY: W_hat %.7e in %d cycles, from the run-in %.7e in %d cycles: difference %+.1e (<= 1e-3), periodic %d, %d\n",
         ok ? "ok  " : "FAIL", ws, ns, wa, na, e, ps, pa
+    exit !ok }' || bad=1
+
+# ---------------------------------------------------------------- (f)
+awk -v ns="$(key "$tmp/bs" steps)" -v na="$(key "$tmp/ba" steps)" \
+    -v dm="$(key "$tmp/bs" dstep_min_eps)" -v dx="$(key "$tmp/bs" dstep_max_eps)" \
+    -v ps="$(key "$tmp/bs" periodic)" 'BEGIN {
+    ok = (ns <= na && dm >= dx / 4 && ps == 1)
+    printf "%s (f) V_hat 1000, ADAPT BALANCE from STEADY: %d steps against %d from a run-in of one stroke, shortest step %.4g eps (>= DSTEP/4 = %.4g), periodic %d\n",
+        ok ? "ok  " : "FAIL", ns, na, dm, dx / 4, ps
     exit !ok }' || bad=1
 
 # ---------------------------------------------------------------- (e)

@@ -26,6 +26,7 @@ FIGDIR=$OUTROOT/figures
 GP=tools/figures
 
 draw_only=0
+dear=""
 if [ "${1:-}" = --draw-only ]; then draw_only=1; shift; fi
 if [ $# -gt 0 ]; then
     decks=""; for f in "$@"; do decks="$decks input/${f%.deck}.deck"; done
