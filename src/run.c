@@ -1252,7 +1252,7 @@ static void slide_steady(slide_run *sr)
     rc = steady_solve(r->m, r->sf, st->vis, sr->v, sr->force_ctl, sr->target, &opt, st->s,
                       &ss, msg);
     if (rc) {
-        fprintf(stderr, "%s: warning: RUNIN STEADY: no steady sliding found (%s); the cycles "
+        fprintf(stderr, "recip: warning: %s: RUNIN STEADY: no steady sliding found (%s); the cycles "
                 "start from the relaxed contact\n", r->d->path, msg);
         run_history_start(r);
         return;
