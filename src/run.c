@@ -1233,7 +1233,7 @@ static int slide_begin(slide_run *sr, run_ctx *r, const char *dir)
 }
 
 /* RUNIN STEADY: from the relaxed contact in hand, steady sliding found
- * directly (steady.h, doc/theory.md sec. 9) as the state the cycles start
+ * directly (steady.h, doc/theory.md sec. 7) as the state the cycles start
  * from.  If it cannot be found, the cycles start from the relaxed contact
  * (unsteady, warned): the periodic cycle does not depend on its start. */
 static void slide_steady(slide_run *sr)

@@ -1,5 +1,5 @@
 /* steady.h -- steady sliding found directly, without the run-in's travel
- * (doc/theory.md sec. 9).
+ * (doc/theory.md sec. 7, steady sliding directly).
  *
  * In the indenter's frame steady sliding at speed V towards +x is a fixed
  * field: a material point meets the surface nodes from the right end of
@@ -13,7 +13,8 @@
  * the contact needs nothing, for no force acts there.  Newton on
  * u_W = L f(u_W, delta) (and the load, under force control), with
  * continuation from the relaxed contact, L(lambda) = (1 - lambda) G/E0 +
- * lambda L.
+ * lambda L.  The history's force-space twins are then zeta = G^-1 u and
+ * z_k = G^-1 w_k on the fine zone, so that the energy books agree with it.
  */
 #ifndef RECIP_STEADY_H
 #define RECIP_STEADY_H
