@@ -189,18 +189,11 @@ int newton_state_io(newton_work *w, FILE *f, int save)
     return bad;
 }
 
-/* The indenter's profile (x - c)^2 / (2R) at surface node i. */
-static double newton_profile(const model_t *m, const sol_t *s, int i)
-{
-    double dx = s->xs[i] - s->c;
-    return dx * dx / (2 * m->r);
-}
-
-/* The gap g0 + (x - c)^2 / (2R) - delta - uy at surface node i (newton.h). */
+/* The gap at surface node i (sol_gap) with this workspace's offset. */
 static inline double newton_gap(const newton_work *w, const sol_t *s, int i, double delta,
                                 double uy)
 {
-    return w->g0 + newton_profile(w->m, s, i) - delta - uy;
+    return sol_gap(w->g0, w->m, s, i, delta, uy);
 }
 
 /* 1 if the caller asked the solver to stop (newton_opts.stop). */
@@ -250,7 +243,7 @@ int newton_unilateral_full(newton_work *w, double e, const double *h,
         for (i = 0; i < ns; i++) {
             int dof = mesh_sdof(me, me->if0 + i, 1);
             if (!w->active[i]) continue;
-            u_prof[dof] = newton_profile(m, s, i);
+            u_prof[dof] = sol_profile(m, s, i);
             u_unit[dof] = -1.0;
             nact++;
         }
@@ -367,7 +360,7 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
         for (k = 0; k < nact; k++) {
             int ik = w->idx[k];
             for (i = 0; i < nact; i++) w->gaa[i + (long)k * nact] = newton_g(sf, w->idx[i], ik);
-            f_prof[k] = e * newton_profile(m, s, ik) + (h ? h[ik] : 0.0);
+            f_prof[k] = e * sol_profile(m, s, ik) + (h ? h[ik] : 0.0);
             f_unit[k] = -e;
         }
         dpotrf_(&up, &nact, w->gaa, &nact, &info);
@@ -461,15 +454,12 @@ static int newton_grown(newton_work *w, const sol_t *s, int n)
     return grown;
 }
 
-/* Largest step fraction that keeps every gap g[k] above keep times its
- * value along the change dg[k]; every g[k] > 0 (newton_lj_iterate), so
- * the fraction is in (0, 1]. */
-static double newton_limit(const double *g, const double *dg, int n, double keep)
+double newton_limit(const double *g, const double *dg, int n, double keep)
 {
     double a = 1.0;
     int k;
     for (k = 0; k < n; k++)
-        if (dg[k] < 0 && g[k] + dg[k] < keep * g[k]) a = fmin(a, keep * g[k] / -dg[k]);
+        if (dg[k] < 0 && g[k] + dg[k] < keep * g[k]) a = fmin(a, (1 - keep) * g[k] / -dg[k]);
     return a;
 }
 

@@ -77,6 +77,11 @@ newton_work *newton_free(newton_work *w);
  * error or a state that does not fit w. */
 int newton_state_io(newton_work *w, FILE *f, int save);
 
+/* Largest step fraction in (0, 1] that keeps every gap g[k] > 0 at or
+ * above keep times its value along the change dg[k] (0 < keep < 1): the
+ * step limit of the LJ solves (newton_opts.step_gap). */
+double newton_limit(const double *g, const double *dg, int n, double keep);
+
 /* Dense factorizations and preconditioned GMRES solves done so far. */
 void newton_stats(const newton_work *w, long *nlu, long *ngm, long *ngmit);
 

@@ -38,4 +38,19 @@ double sol_contact_length(const sol_t *s, int adhesion);
 /* Largest compressive pressure / E0*. */
 double sol_pmax(const sol_t *s);
 
+/* The indenter's profile (x - c)^2 / (2R) at surface node i, eps. */
+static inline double sol_profile(const model_t *m, const sol_t *s, int i)
+{
+    double dx = s->xs[i] - s->c;
+    return dx * dx / (2 * m->r);
+}
+
+/* The gap g0 + (x - c)^2 / (2R) - delta - uy at surface node i, eps (g0 =
+ * 1 with adhesion, 0 without: newton.h). */
+static inline double sol_gap(double g0, const model_t *m, const sol_t *s, int i, double delta,
+                             double uy)
+{
+    return g0 + sol_profile(m, s, i) - delta - uy;
+}
+
 #endif

@@ -152,11 +152,10 @@ static int steady_response(steady_ws *ws)
     return 0;
 }
 
-/* The gap at fine node i for uy and delta. */
+/* The gap at fine node i for uy and delta (steady_solve needs adhesion). */
 static double steady_gap(const model_t *m, const sol_t *s, int i, double delta, double uy)
 {
-    double dx = s->xs[i] - s->c;
-    return (m->adhesion ? 1.0 : 0.0) + dx * dx / (2 * m->r) - delta - uy;
+    return sol_gap(1.0, m, s, i, delta, uy);
 }
 
 /* Newton on u_W = L(lambda) f(u_W, delta) (and the load) from s.
@@ -168,6 +167,7 @@ static int steady_newton(steady_ws *ws, const newton_opts *opt, double lam, int 
     const int n = ws->n, nn = n + (force_ctl ? 1 : 0), one = 1;
     double *gap = ws->vec, *f = gap + (n + 1), *df = f + (n + 1), *r = df + (n + 1);
     double *lf = r + (n + 1), *dg = lf + (n + 1);
+    double *jd = ws->jac + (size_t)n * (size_t)nn;      /* force control's column */
     int it, i, k, info;
     char tr = 'N';
     for (it = 0; it < opt->maxit; it++) {
@@ -188,6 +188,8 @@ static int steady_newton(steady_ws *ws, const newton_opts *opt, double lam, int 
         }
         /* residual u - L f, tangent I - L diag(df) (bordered by the load) */
         for (i = 0; i < n; i++) lf[i] = 0;
+        if (force_ctl)
+            for (i = 0; i < n; i++) jd[i] = 0;
         for (k = 0; k < n; k++) {
             const double *lk = ws->l + (size_t)k * (size_t)n, *l0k = ws->l0 + (size_t)k * (size_t)n;
             double *jk = ws->jac + (size_t)k * (size_t)nn;
@@ -196,20 +198,14 @@ static int steady_newton(steady_ws *ws, const newton_opts *opt, double lam, int 
                 lf[i] += lik * f[k];
                 jk[i] = -lik * df[k];
             }
+            if (force_ctl) {        /* the delta column: -L df, summed in step */
+                jk[n] = -df[k];
+                for (i = 0; i < n; i++) jd[i] += jk[i];
+            }
             jk[k] += 1;
-            if (force_ctl) jk[n] = -df[k];
         }
         for (i = 0; i < n; i++) r[i] = -(s->uy[ws->i0 + i] - lf[i]);
         if (force_ctl) {
-            double *jd = ws->jac + (size_t)n * (size_t)nn;
-            for (i = 0; i < n; i++) {
-                jd[i] = 0;
-                for (k = 0; k < n; k++) {
-                    double lik = lam * ws->l[(size_t)i + (size_t)k * (size_t)n] +
-                                 (1 - lam) * ws->l0[(size_t)i + (size_t)k * (size_t)n];
-                    jd[i] -= lik * df[k];
-                }
-            }
             jd[n] = -dfsum;
             r[n] = -(fsum - target);
         }
@@ -227,10 +223,7 @@ static int steady_newton(steady_ws *ws, const newton_opts *opt, double lam, int 
             return NEWTON_SINGULAR;
         }
         for (k = 0; k < n; k++) dg[k] = -(r[k] + (force_ctl ? r[n] : 0.0));
-        alpha = 1.0;                        /* keep every gap above step_gap of itself */
-        for (k = 0; k < n; k++)
-            if (dg[k] < 0 && gap[k] + dg[k] < opt->step_gap * gap[k])
-                alpha = fmin(alpha, (1 - opt->step_gap) * gap[k] / -dg[k]);
+        alpha = newton_limit(gap, dg, n, opt->step_gap);
         for (k = 0; k < n; k++) {
             s->uy[ws->i0 + k] += alpha * r[k];
             umax = fmax(umax, fabs(s->uy[ws->i0 + k]));
