@@ -565,12 +565,21 @@ static int newton_stable(const newton_work *w, const newton_lj *lj, const sol_t 
     return NEWTON_NOCONTACT;
 }
 
+/* 1 if the corrections du_prev then du of two full Newton steps, a
+ * contraction theta = du/du_prev < 1/2, leave an error below tol: the
+ * remaining corrections sum to at most theta/(1 - theta) du. */
+static int newton_done(double du_prev, double du, double tol)
+{
+    const double theta = du / du_prev;
+    return theta < 0.5 && theta / (1 - theta) * du <= tol;
+}
+
 /* The damped Newton of one pass on the window: 0 converged, > 0 with msg. */
 static int newton_lj_iterate(newton_work *w, const lj_path *path, newton_lj *lj, sol_t *s,
                              char *msg)
 {
     const newton_opts *o = &w->opt;
-    double du = 0, tol = 0;
+    double du = 0, tol = 0, du_full = NAN;
     int it, k, rc;
     lj->res = 0;
     for (it = 1; it <= o->maxit; it++) {
@@ -610,6 +619,10 @@ static int newton_lj_iterate(newton_work *w, const lj_path *path, newton_lj *lj,
         s->iters = it;
         tol = o->epsabs + o->epsrel * umax;
         if (a == 1.0 && du <= tol) return 0;
+        /* two full steps in a row contracting by theta: the error left,
+         * about theta du (less, once Newton is quadratic), is within tol */
+        if (a == 1.0 && du < du_full && newton_done(du_full, du, tol)) return 0;
+        du_full = a == 1.0 ? du : NAN;
     }
     snprintf(msg, NEWTON_MSG, "Newton did not converge in %d iterations "
              "(last |du|/eps = %.3g against %.3g, residual max|r| = %.3g; "
