@@ -1681,18 +1681,20 @@ static void put_card(FILE *out, const char *kw, int n, const char *const *names,
                      char val[][16])
 {
     char head[NCOL + 1];
-    int i, j, last = n, end, off[NFIELD];
+    int i, j, last = n, end, next = NCOL + 1, off[NFIELD];
     size_t len[NFIELD];
     /* names right-justified over their fields, but kept a blank apart
-     * when a name fills its 10 columns (V_HAT STROKE/EPS) */
+     * when a name fills its 10 columns (V_HAT STROKE/EPS), moving left as
+     * far as a row of such names needs (SNAPX's TRAVEL/EPS) */
     memset(head, ' ', sizeof head);
     head[0] = '$';
     for (i = n - 1; i >= 0; i--) {
-        size_t ln = strlen(names[i]);
+        int ln = (int)strlen(names[i]);
         end = FW * (i + 2);        /* one past the field's last column */
-        if (i + 1 < n && strlen(names[i + 1]) >= FW)
-            end--;
-        memcpy(head + end - (int)ln, names[i], ln);
+        if (end > next - 1) end = next - 1;
+        if (end - ln < 1) end = ln + 1;
+        memcpy(head + end - ln, names[i], (size_t)ln);
+        next = end - ln;
     }
     head[FW * (n + 1)] = '\0';
     fprintf(out, "%s\n", head);
