@@ -102,7 +102,7 @@ typedef struct {
 
     /* SOLVER  PATH  EPSABS  EPSREL  MAXIT  NCUT  ETA */
     int solver;                /* enum deck_path */
-    double epsabs, epsrel;     /* Newton test |du| <= epsabs + epsrel |u| */
+    double epsabs, epsrel;     /* Newton tolerance epsabs + epsrel |u| (newton.h) */
     int maxit;                 /* Newton iterations per step */
     int ncut;                  /* step bisections before giving up */
     double eta;                /* surface path: each linear solve to ETA times the

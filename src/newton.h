@@ -51,7 +51,9 @@ enum newton_status {
 typedef struct {
     int maxit;          /* Newton (active-set) iterations per solve, >= 1 */
     double epsabs;      /* converged: a full step with max |du| <= */
-    double epsrel;      /*   epsabs + epsrel max |u| (eps) */
+    double epsrel;      /*   epsabs + epsrel max |u| (eps), or, LJ, two in a
+                             row contracting by theta < 1/2 with
+                             theta/(1 - theta) |du| within it */
     double eta;         /* SURFACE LJ: each linear solve to eta times the
                            Newton residual (inexact Newton), 0 < eta < 1 */
     double step_gap;    /* step limit: a Newton step keeps every gap above
