@@ -40,7 +40,9 @@ mesh_t *mesh_alloc(double xf0, double xf1, double h, double w, double dep,
     sy = malloc(NMAX * sizeof *sy);
     if (!m || !sl || !sr || !sy) goto fail;
 
-    nf = (int)ceil((xf1 - xf0) / h - 1e-9);
+    /* a count within 1e-6 of itself above a whole number is that number:
+     * an h echoed to 8 digits (deck.echo) gives the mesh it came from */
+    nf = (int)ceil((xf1 - xf0) / h * (1 - 1e-6));
     if (nf < 1) nf = 1;
     m->h = (xf1 - xf0) / nf;
     nl = mesh_grade(m->h, g, xf0 + 0.5 * w, sl, NMAX);

@@ -28,7 +28,9 @@ typedef struct {
     char *fixed;       /* [ndof] 1 for a constrained dof */
 } mesh_t;
 
-/* Build the mesh: fine zone [xf0, xf1] of element size h, total width w,
+/* Build the mesh: fine zone [xf0, xf1] of element size h (made to divide
+ * it: the whole number of elements next above (xf1 - xf0)/h, a count
+ * within 1e-6 relative of the one below taken as it), total width w,
  * depth dep, geometric ratio g >= 1 outside the fine zone and downwards.
  * Returns NULL on bad arguments (h <= 0, xf0 >= xf1, fine zone not inside
  * the width, g < 1) or out of memory. */

@@ -19,7 +19,9 @@
 # Measured: the one-thread runs byte-identical; with 2 threads every table
 # value but one (profile.dat, uy at one node) byte-identical, the solver's
 # counters (dense_lu, gmres_*) aside, which are not compared.
-# About 2 s.
+# A CHECK MESH companion's deck.echo, run again, gives its h_eps and W_hat
+# to every digit (the element size echoed to 8 digits makes the mesh it
+# came from).  About 4 s.
 . tests/lib.sh
 { echo 'TITLE     reproducibility: a short adhesive sliding run'; short_sliding; echo END; } >"$tmp/sl.deck"
 for run in a:1:off b:1:off c:2:off d:1:$tmp/gcache e:1:$tmp/gcache; do
@@ -98,4 +100,21 @@ for run in a:1 c:2; do
     if [ -z "$why" ]; then ok "run.info (OPENBLAS_NUM_THREADS=$nt): version $ver, blas '$blas', $thr thread(s), host $(key host), $(key date), $(key cpu_s) s CPU"
     else fail "run.info (OPENBLAS_NUM_THREADS=$nt):$why"; fi
 done
+
+# A folder's deck.echo runs it again: the CHECK MESH companion's, whose
+# element size (twice h = 200/674 eps, 0.593471810089) is echoed to 8
+# digits, .59347181, a hair below it (the fine zone's count 337.00000005
+# must stay 337 elements)
+{ echo 'TITLE     reproducibility: the companion from its deck.echo'; short_sliding | grep -v '^MESH'
+  card CYCLE ANDERSON 5 1E-3 "" "" MESH; card MESH 0.2970 300 60 "" 100; echo END; } >"$tmp/cm.deck"
+sv() { awk -v k="$1" '$1 == k { print $2 }' "$2/summary.dat" 2>/dev/null; }
+RECIP_GCACHE=off "$bin" -q -o "$tmp/cm" "$tmp/cm.deck" 2>"$tmp/cm.err" &&
+    RECIP_GCACHE=off "$bin" -q -o "$tmp/cm2" "$tmp/cm/check-mesh/deck.echo" 2>>"$tmp/cm.err" ||
+    fail "the CHECK MESH run or its companion's echo: $(head -3 "$tmp/cm.err")"
+h1=$(sv h_eps "$tmp/cm/check-mesh"); h2=$(sv h_eps "$tmp/cm2")
+w1=$(sv W_hat "$tmp/cm/check-mesh"); w2=$(sv W_hat "$tmp/cm2")
+if [ -n "$h1" ] && [ "$h1" = "$h2" ] && [ "$w1" = "$w2" ] &&
+   grep -q '^MESH  *\.59347181 ' "$tmp/cm/check-mesh/deck.echo"; then
+    ok "check-mesh/deck.echo (MESH .59347181) runs the companion again: h_eps $h2, W_hat $w2, as it was"
+else fail "check-mesh/deck.echo run again: h_eps $h2, W_hat $w2; the companion's h_eps $h1, W_hat $w1"; fi
 exit $bad
