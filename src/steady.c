@@ -9,7 +9,7 @@
 #include <string.h>
 
 #define STEADY_NPASS 4      /* window passes: grown when a node outside it interacts */
-#define STEADY_NHALVE 7     /* continuation steps halved at most this often */
+#define STEADY_NHALVE 7     /* continuation steps halved at most this often in a row */
 #define STEADY_NBLK 16      /* right-hand sides per banded solve */
 
 /* The workspace of one solve: the chain of surface nodes from the mesh's
@@ -408,6 +408,7 @@ int steady_solve(model_t *m, surf_t *sf, visco_t *vis, double v, int force_ctl,
                 lam = next;
                 sol_copy(keep, s, 0);
                 dlam = fmin(1.0, 2 * dlam);
+                halved = 0;
             } else {
                 sol_copy(s, keep, 0);
                 if (++halved > STEADY_NHALVE) goto done;
