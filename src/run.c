@@ -298,8 +298,9 @@ static void run_ramp_failed(const run_ctx *r, double target, double fgood, char 
  * An increment that moves the contact's edges by more than RUN_RAMP_DL
  * elements in all is taken again at half the size: in one large increment
  * Newton can land on a state with the edges pinned short of where the
- * quasi-static path puts them (doc/theory.md sec. 8). */
-#define RUN_RAMP_DL 8
+ * quasi-static path puts them (doc/theory.md sec. 8: 64 do, 8 and 16 land
+ * on the same state, 16 in 31% fewer iterations). */
+#define RUN_RAMP_DL 16
 static int run_force_ramp(run_ctx *r, double target, char *msg)
 {
     const int nd = r->m->mesh->ndof;
