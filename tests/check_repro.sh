@@ -6,10 +6,14 @@
 # output folder but run.info; the "# recip VERSION" header lines would be
 # set aside if they differed, but one binary writes one version), and run
 # with OPENBLAS_NUM_THREADS=2 tables that agree to one unit in the last
-# printed digit (%16.9e: 10 digits, a unit at most 1e-9 relative: numdiff
-# -r 1.1e-9 -a 1e-300, # lines aside; two threads round the BLAS sums
-# otherwise, and a value near a rounding boundary flips its last digit:
-# measured 1.5e-10, uy at one node).  These runs do not use the
+# printed digit (%16.9e: 10 digits, a unit at most 1e-9 relative) of the
+# value or of its column's largest (numdiff -r 1.1e-9, and -a 1.1e-9 times
+# that largest |value| per column; summary.dat and deck.echo, whose
+# columns mix quantities, -r 1.1e-9 -a 1e-300; # lines aside): two
+# threads round the BLAS sums otherwise, and a value near a rounding
+# boundary flips its last digit, a small one by more (measured: uy at one
+# node, 5.49e-4, by 8e-13: 1.5e-9 of itself, 1.0e-12 of the column's
+# largest |uy|, 0.78 eps).  These runs do not use the
 # compliance cache (RECIP_GCACHE=off), whose state the summary's counters
 # G_columns and G_cached report; two more runs with a cache of their own
 # (the first fills it, the second reads it) give the same bytes but for
@@ -31,6 +35,13 @@ for run in a:1:off b:1:off c:2:off d:1:$tmp/gcache e:1:$tmp/gcache; do
 done
 files=$(cd "$tmp/a" && ls | grep -v '^run\.info$')
 [ -n "$files" ] || { fail "no tables in the output folder"; exit 1; }
+# numdiff's per-column absolute tolerances for table FILE: a unit of the
+# last digit (1.1e-9) of each column's largest |value|
+colabs() {
+    awk '!/^#/ { for (i = 1; i <= NF; i++) { v = $i + 0; if (v < 0) v = -v; if (v > m[i]) m[i] = v }
+                 if (NF > n) n = NF }
+         END { for (i = 1; i <= n; i++) printf " -a %.3e:%d", (m[i] > 0 ? 1.1e-9 * m[i] : 1e-300), i }' "$1"
+}
 # the header's version line is the only thing allowed to differ
 nover() { sed 's/^# recip [^ ]* /# recip VERSION /' "$1"; }
 for f in $files; do
@@ -48,14 +59,19 @@ for f in $files; do
     # its last printed digit)
     grep -Ev '^(#|dense_lu|gmres_solves|gmres_iters) ' "$tmp/a/$f" | grep -v '^#' >"$tmp/x"
     grep -Ev '^(#|dense_lu|gmres_solves|gmres_iters) ' "$tmp/c/$f" 2>/dev/null | grep -v '^#' >"$tmp/y"
+    case $f in
+        summary.dat|deck.echo) abs="-a 1e-300" ;;
+        *) abs=$(colabs "$tmp/x") ;;
+    esac
+    # shellcheck disable=SC2086
     if [ ! -f "$tmp/c/$f" ]; then
         fail "$f: missing with OPENBLAS_NUM_THREADS=2"
-    elif numdiff -q -r 1.1e-9 -a 1e-300 "$tmp/x" "$tmp/y" >/dev/null 2>&1; then
+    elif numdiff -q -r 1.1e-9 $abs "$tmp/x" "$tmp/y" >/dev/null 2>&1; then
         if cmp -s "$tmp/a/$f" "$tmp/c/$f"; then how="byte-identical"; else how="within a unit of the last digit"; fi
         ok "$f: OPENBLAS_NUM_THREADS=2 agrees with 1 ($how)"
     else
-        fail "$f: OPENBLAS_NUM_THREADS=2 differs from 1 by more than a unit of the last digit (1.1e-9 relative):"
-        numdiff -S -r 1.1e-9 -a 1e-300 "$tmp/x" "$tmp/y" 2>&1 | tail -4 | sed 's/^/    /'
+        fail "$f: OPENBLAS_NUM_THREADS=2 differs from 1 by more than a unit of the last digit (1.1e-9 of the value or of its column's largest):"
+        numdiff -S -r 1.1e-9 $abs "$tmp/x" "$tmp/y" 2>&1 | tail -4 | sed 's/^/    /'
     fi
 done
 
