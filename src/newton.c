@@ -567,7 +567,8 @@ static int newton_stable(const newton_work *w, const newton_lj *lj, const sol_t 
 
 /* 1 if the corrections du_prev then du of two full Newton steps, a
  * contraction theta = du/du_prev < 1/2, leave an error below tol: the
- * remaining corrections sum to at most theta/(1 - theta) du. */
+ * remaining corrections sum to at most theta/(1 - theta) du; 0 when
+ * du_prev is NAN (no full step before). */
 static int newton_done(double du_prev, double du, double tol)
 {
     const double theta = du / du_prev;
@@ -621,7 +622,7 @@ static int newton_lj_iterate(newton_work *w, const lj_path *path, newton_lj *lj,
         if (a == 1.0 && du <= tol) return 0;
         /* two full steps in a row contracting by theta: the error left,
          * about theta du (less, once Newton is quadratic), is within tol */
-        if (a == 1.0 && du < du_full && newton_done(du_full, du, tol)) return 0;
+        if (a == 1.0 && newton_done(du_full, du, tol)) return 0;
         du_full = a == 1.0 ? du : NAN;
     }
     snprintf(msg, NEWTON_MSG, "Newton did not converge in %d iterations "
