@@ -9,7 +9,7 @@
  * bookkeeping as one raw struct; format 3 writes every field by name;
  * format 4 adds the cycle map's memory (its books, q and the packed state
  * at the cycle's start, Anderson's pairs); format 5 the legs' step
- * control (ADAPT). */
+ * control (ADAPT); format 6 the first cycle's W_hat (CYCLE CHECK MESH). */
 static const char ckpt_magic[8] = { 'R', 'E', 'C', 'I', 'P', 'C', 'K', 'V' };
 static const char ckpt_magic1[8] = "RECIPCK";
 
@@ -200,6 +200,7 @@ static void ck_books(ckpt_file *c, slide_books *b)
     CK(c, b->w_hat);
     CK(c, b->w_bulk);
     CK(c, b->w_prev);
+    CK(c, b->w_first);
     CK(c, b->w_change);
     CK(c, b->cycles_done);
     CK(c, b->periodic);

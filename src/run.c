@@ -1298,7 +1298,7 @@ static int slide_load_track(slide_run *sr)
     if (r->d->runin_mode == DECK_RUNIN_STEADY) slide_steady(sr);
     st->work_ft = st->work_bulk = 0;
     st->sl.phase = SLIDE_RUNIN;
-    st->sl.w_prev = st->sl.w_change = st->sl.w_check = NAN;
+    st->sl.w_prev = st->sl.w_change = st->sl.w_check = st->sl.w_first = NAN;
     st->sl.dq = st->sl.fnorm = st->sl.fprev = st->sl.fmax = NAN;
     st->sl.acc_used = st->cmap.acc ? 1 : 0;
     return RUN_OK;
@@ -1657,6 +1657,7 @@ static void slide_close_cycle(slide_run *sr)
     report_cycles_row(st->cycles.f, b);
     if (!r->quiet) report_cycle(b);
     b->w_prev = b->w_hat;
+    if (b->cycle == 1) b->w_first = b->w_hat;
     b->cycles_done = b->cycle;
     b->periodic = slide_balanced(b, floor);
     sr->can_roll = 0;
@@ -1732,21 +1733,53 @@ static int slide_check_cycle(slide_run *sr)
 
 static int run_slide(run_ctx *r, const char *dir, int restart);
 
-/* CYCLE CHECK MESH (or BOTH): the whole run again, quiet, on a mesh twice
- * as coarse (element size 2h, GROWTH's excess over 1 doubled, at most 2)
- * at the same step, into DIR/check-mesh/ (a run folder of its own with its
- * deck.echo); its W_hat into sl.w_mesh.  A companion that fails or is
+/* The companion run of CYCLE CHECK MESH into dir on deck dc; its W_hat,
+ * and whether it reached steady sliding, into *w and *steady.  RUN_OK or
+ * the run's code; -1 when its folder cannot be written. */
+static int slide_companion(run_ctx *r, const deck_t *dc, const char *dir, double *w,
+                           int *steady)
+{
+    run_ctx c;
+    int rc;
+    out_t o;
+    if (out_mkdir(dir) || out_open(&o, dir, "deck.echo")) return -1;
+    deck_echo(dc, o.f);
+    if (out_close(&o)) return -1;
+    if (!r->quiet)
+        fprintf(stderr, "recip: check-mesh: the run again on h = %g eps, GROWTH %g, %d cycle%s "
+                "into %s\n", dc->h, dc->growth, dc->ncycles, dc->ncycles == 1 ? "" : "s", dir);
+    rc = run_ctx_init(&c, dc, 1) ? RUN_NUMFAIL : run_slide(&c, dir, 0);
+    *w = rc == RUN_OK ? c.st.sl.w_hat : NAN;
+    *steady = rc == RUN_OK && c.st.sl.steady;
+    if (c.sf) {
+        char why[MODEL_MSG];
+        if (surf_save(c.sf, why) && !r->quiet) fprintf(stderr, "recip: warning: %s\n", why);
+    }
+    run_ctx_free(&c);
+    return rc;
+}
+
+/* CYCLE CHECK MESH (or BOTH): the run again, quiet, on a mesh twice as
+ * coarse (element size 2h, GROWTH's excess over 1 doubled, at most 2) at
+ * the same step, into DIR/check-mesh/ (a run folder of its own with its
+ * deck.echo); the periodic W_hat on that mesh into sl.w_mesh.  When this
+ * run's cycles began from steady sliding, the companion runs its first
+ * cycle alone, from its own steady sliding, and w_mesh = W_hat + its
+ * W_hat - this run's first W_hat: the two first cycles differ by the
+ * mesh as the periodic ones do (doc/theory.md sec. 7, the error
+ * estimate).  A companion that found no steady sliding runs all its
+ * cycles again, and w_mesh is its W_hat.  A companion that fails or is
  * stopped by a signal, or cannot be set up, leaves w_mesh nan (said on
  * stderr); the run ends as it would have.  RUN_OK, or RUN_NUMFAIL when
  * its folder cannot be written. */
 static int slide_check_mesh(slide_run *sr)
 {
-    run_ctx *r = sr->r, c;
+    run_ctx *r = sr->r;
+    const slide_books *b = &r->st.sl;
     deck_t dc = *r->d;
     char dir[4200];
     double w = NAN;
-    int rc;
-    out_t o;
+    int rc, steady = 0, first = b->steady && isfinite(b->w_first) && r->d->ncycles > 1;
     dc.h = 2 * r->m->mesh->h;
     dc.growth = fmin(2.0, 1 + 2 * (dc.growth - 1));
     dc.sstep = sr->dx;
@@ -1754,23 +1787,21 @@ static int slide_check_mesh(slide_run *sr)
     dc.nsnap = dc.nsnapx = dc.nvtk = 0;
     dc.nsweep = 0;           /* its echo: the one run it makes */
     dc.swept_blank = 0;
+    if (first) dc.ncycles = 1;
     snprintf(dir, sizeof dir, "%s/check-mesh", sr->dir);
-    if (out_mkdir(dir) || out_open(&o, dir, "deck.echo")) return run_cannot_write(r, dir);
-    deck_echo(&dc, o.f);
-    if (out_close(&o)) return run_cannot_write(r, dir);
-    if (!r->quiet)
-        fprintf(stderr, "recip: check-mesh: the run again on h = %g eps, GROWTH %g into %s\n",
-                dc.h, dc.growth, dir);
-    rc = run_ctx_init(&c, &dc, 1) ? RUN_NUMFAIL : run_slide(&c, dir, 0);
-    if (rc == RUN_OK) w = c.st.sl.w_hat;
-    else if (!r->quiet)
+    rc = slide_companion(r, &dc, dir, &w, &steady);
+    if (rc == RUN_OK && first && steady) w = b->w_hat + (w - b->w_first);
+    else if (rc == RUN_OK && first) {
+        if (!r->quiet)
+            fprintf(stderr, "recip: check-mesh: the companion found no steady sliding: "
+                    "its cycles from the start\n");
+        dc.ncycles = r->d->ncycles;
+        rc = slide_companion(r, &dc, dir, &w, &steady);
+    }
+    if (rc < 0) return run_cannot_write(r, dir);
+    if (rc != RUN_OK && !r->quiet)
         fprintf(stderr, "recip: the companion run on the coarser mesh %s: W_hat_err without "
                 "its mesh part\n", rc == RUN_INTERRUPTED ? "was interrupted" : "failed");
-    if (c.sf) {
-        char why[MODEL_MSG];
-        if (surf_save(c.sf, why) && !r->quiet) fprintf(stderr, "recip: warning: %s\n", why);
-    }
-    run_ctx_free(&c);
     r->st.sl.w_mesh = w;
     return RUN_OK;
 }

@@ -44,6 +44,8 @@ typedef struct {
     double w_hat;         /* W_hat of the last cycle closed */
     double w_bulk;        /* the same from the bulk dissipation */
     double w_prev;        /* W_hat of the cycle before it (nan: none) */
+    double w_first;       /* W_hat of the first cycle (nan: none yet): CYCLE
+                             CHECK MESH compares the companion's with it */
     double w_change;      /* W_hat's relative change (nan after one cycle) */
     int cycles_done;      /* cycles closed */
     int periodic;         /* the last cycle balanced its bulk dissipation */

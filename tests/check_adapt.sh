@@ -50,7 +50,8 @@
 #     ETA 1e-11; the same cutoff: its truncation is not estimated).
 #     Asserted: error <= W_hat_err <= 10 error, and W_hat_err without its
 #     mesh part below the error (the part is what bounds it); W_hat_mesh
-#     is the companion's W_hat on twice the element size.  Measured when
+#     is W_hat plus the difference of the companion's one cycle (on twice
+#     the element size) and this run's first.  Measured when
 #     written: error 2.86e-6 (0.125%), W_hat_err 1.11e-5 (3.9x: the mesh
 #     9.2e-6, the balance 1.9e-6).
 #
@@ -159,13 +160,16 @@ c=$tmp/mesh; f=$tmp/mesh-ref
 awk -v w="$(key "$c" W_hat)" -v e="$(key "$c" W_hat_err)" -v wm="$(key "$c" W_hat_mesh)" \
     -v h="$(key "$c" h_eps)" -v n="$(key "$c" steps)" -v nr="$(key "$f" steps)" \
     -v wmc="$(key "$c/check-mesh" W_hat)" -v hc="$(key "$c/check-mesh" h_eps)" \
+    -v w1="$(awk '!/^#/ && $1 == 1 { print $2 }' "$c/cycles.dat")" -v nc="$(key "$c/check-mesh" cycles_run)" \
     -v wr="$(key "$f" W_hat)" 'BEGIN {
     t = w - wr; if (t < 0) t = -t
     pm = w - wm; if (pm < 0) pm = -pm
-    ok = (wr > 1e-4 && n == nr && t <= e && e <= 10 * t && e - pm < t && wm == wmc &&
+    # to the digits of cycles.dat (10) that w1 is read from
+    x = wm - (w + wmc - w1); if (x < 0) x = -x
+    ok = (wr > 1e-4 && n == nr && t <= e && e <= 10 * t && e - pm < t && x <= 1e-9 * w && nc == 1 &&
           hc > 1.9 * h && hc < 2.1 * h)
-    printf "%s (e) W_hat_err with CHECK MESH, Fig. 5a scene: W_hat %.6e, error %.3e against %.6e (h = eps/8, GROWTH 1.15, the same %d steps), W_hat_err %.3e (%.1f times the error; bound and within 10 times), of it the mesh part %.2e (companion h %.4g eps, W_hat %.6e), the rest %.2e (below the error)\n",
-        ok ? "ok  " : "FAIL", w, t, wr, nr, e, (t > 0 ? e / t : 0), pm, hc, wm, e - pm
+    printf "%s (e) W_hat_err with CHECK MESH, Fig. 5a scene: W_hat %.6e, error %.3e against %.6e (h = eps/8, GROWTH 1.15, the same %d steps), W_hat_err %.3e (%.1f times the error; bound and within 10 times), of it the mesh part %.2e (companion h %.4g eps, %d cycle, W_hat %.6e against this first cycle %.6e: W_hat_mesh %.6e), the rest %.2e (below the error)\n",
+        ok ? "ok  " : "FAIL", w, t, wr, nr, e, (t > 0 ? e / t : 0), pm, hc, nc, wmc, w1, wm, e - pm
     exit !ok }' || bad=1
 
 echo "check_adapt: $(( $(date +%s) - t0 )) s"
