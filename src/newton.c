@@ -106,6 +106,13 @@ void newton_stats(const newton_work *w, long *nlu, long *ngm, long *ngmit)
     *ngmit = w->ngmit;
 }
 
+void newton_stats_add(newton_work *w, long nlu, long ngm, long ngmit)
+{
+    w->nlu += nlu;
+    w->ngm += ngm;
+    w->ngmit += ngmit;
+}
+
 newton_work *newton_free(newton_work *w)
 {
     if (!w) return NULL;

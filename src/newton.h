@@ -87,6 +87,9 @@ double newton_limit(const double *g, const double *dg, int n, double keep);
 /* Dense factorizations and preconditioned GMRES solves done so far. */
 void newton_stats(const newton_work *w, long *nlu, long *ngm, long *ngmit);
 
+/* Add to them the work of a solve that was not made here (lcache.h). */
+void newton_stats_add(newton_work *w, long nlu, long ngm, long ngmit);
+
 /* Unilateral frictionless contact (no adhesion), primal-dual active set.
  * FULL: the active nodes held at the profile as Dirichlet rows of a
  * dpbtrf-factored copy of e K1; SURFACE: dense Cholesky of G on the

@@ -119,6 +119,13 @@ void out_header(out_t *o, const char *what, int ncol, const char *const *labels)
     fprintf(o->f, "\n");
 }
 
+void out_blas(char *buf, size_t n)
+{
+    const char *cfg = openblas_get_config ? openblas_get_config() : NULL;
+    snprintf(buf, n, "%s, %d threads", cfg && *cfg ? cfg : "unknown",
+             openblas_get_num_threads ? openblas_get_num_threads() : -1);
+}
+
 int out_runinfo(const char *dir, const char *deck, int restart, time_t start)
 {
     char host[256], date[64], line[1024];

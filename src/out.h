@@ -43,6 +43,10 @@ void out_abort(out_t *o);
  * last "#" line with the names side by side. */
 void out_header(out_t *o, const char *what, int ncol, const char *const *labels);
 
+/* The BLAS in use, its build and kernel (OpenBLAS's config string) and
+ * its threads, into buf (n chars). */
+void out_blas(char *buf, size_t n);
+
 /* Write DIR/run.info (doc/output.md): "key value" lines naming the code
  * version, the BLAS library and its thread count, the host, the date (UTC)
  * when the run started and the deck; restart 1 when resuming a checkpoint,

@@ -14,6 +14,7 @@
 #include "run.h"
 #include "accel.h"
 #include "ckpt.h"
+#include "lcache.h"
 #include "lj.h"
 #include "model.h"
 #include "newton.h"
@@ -1268,6 +1269,34 @@ static void slide_steady(slide_run *sr)
                 "ahead of the fine zone\n", st->s->c, ss.iters, ss.lambdas, ss.window, ss.ahead);
 }
 
+/* run_load, or (SURFACE path, adhesion) the same load read from the cache
+ * (lcache.h) when a run before this one left it; a load made here is
+ * left there for the runs after it. */
+static int slide_load(slide_run *sr)
+{
+    static int warned = 0;
+    run_ctx *r = sr->r;
+    newton_work *w = r->st.w;
+    unsigned long long key = 0;
+    long c0[3], c1[3];
+    char why[MODEL_MSG];
+    int rc;
+    if (r->sf && r->m->adhesion) {
+        key = lcache_key(r->d, r->sf->key, r->st.s->c, sr->force_ctl, sr->target);
+        if (lcache_load(key, r->st.s, w)) return 0;
+    }
+    newton_stats(w, &c0[0], &c0[1], &c0[2]);
+    rc = run_load(r, sr->force_ctl, sr->target, sr->msg);
+    if (rc || !key) return rc;
+    newton_stats(w, &c1[0], &c1[1], &c1[2]);
+    c1[0] -= c0[0]; c1[1] -= c0[1]; c1[2] -= c0[2];
+    if (lcache_save(key, r->st.s, w, c1, why) && !warned) {
+        fprintf(stderr, "recip: warning: %s; the run goes on\n", why);
+        warned = 1;                 /* once: a sweep's tasks share one process */
+    }
+    return 0;
+}
+
 /* Load the start of the track: the indenter brought to its load on the
  * relaxed substrate at c = -track/2, where the history starts
  * (doc/theory.md sec. 7, item 1); the tables' headers written.  RUNIN
@@ -1282,7 +1311,7 @@ static int slide_load_track(slide_run *sr)
     report_cycles_head(&st->cycles);
     st->s->c = r->d->runin_mode == DECK_RUNIN_STEADY ? 0.5 * r->m->track_len - r->d->runin
                                                      : -0.5 * r->m->track_len;
-    rc = run_load(r, sr->force_ctl, sr->target, sr->msg);
+    rc = slide_load(sr);
     if (rc == NEWTON_INTERRUPTED) {
         /* nothing to keep yet: the run starts again from the beginning */
         fprintf(stderr, "%s: interrupted while loading the start of the track; "

@@ -42,8 +42,7 @@ static void surf_single(surf_t *s, int j)
     for (i = 0; i < s->ns; i++) fc[i] = (float)c[i];
 }
 
-/* Directory of the cache: $RECIP_GCACHE ("off": none), else output/.gcache. */
-static const char *surf_dir(void)
+const char *surf_dir(void)
 {
     const char *d = getenv("RECIP_GCACHE");
     if (d && !strcmp(d, "off")) return NULL;

@@ -52,6 +52,10 @@ surf_t *surf_alloc(model_t *m);
  * warns and goes on. */
 int surf_save(const surf_t *s, char *msg);
 
+/* The cache's folder: $RECIP_GCACHE, output/.gcache when it is unset or
+ * empty, NULL when it is "off". */
+const char *surf_dir(void);
+
 /* Free s (no I/O: surf_save writes the cache); returns NULL. */
 surf_t *surf_free(surf_t *s);
 

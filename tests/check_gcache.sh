@@ -10,6 +10,14 @@
 # the cache file goes) costs time, not the run: exit 0, the same tables,
 # one warning naming the path and the reason (once for all the tasks of a
 # sweep), no partial file left.
+# The loaded start of a sliding run (the force ramp on the relaxed
+# substrate) is kept beside G (L-<key>.bin) and read by the runs after it
+# that load the same way: the second run above reads it (all its tables
+# and its summary identical but for G_columns and G_cached); the tasks of
+# a sweep over V_HAT read it too (no new L file), and the second's tables
+# equal those of a run without the cache; a damaged file is ignored.
+# Measured when written: fig3's V_hat = 1.25 task reached steady sliding
+# 3.7 s after it started with the file, 7.4 s without (doc/batch.md).
 . tests/lib.sh
 export RECIP_GCACHE="$tmp/cache"
 deck="$tmp/d.deck"
@@ -35,6 +43,28 @@ if [ "$c1" -gt 0 ] && [ "$l2" = "$c1" ] && [ "$c2" = 0 ]; then
     echo "ok   second run: $l2 columns from the cache, 0 computed (first run computed $c1)"
 else echo "FAIL cache reuse: first computed $c1, second loaded $l2 and computed $c2"; bad=1; fi
 same "$tmp/r1" "$tmp/r2" && echo "ok   tables identical with and without the cache" || { echo "FAIL tables differ"; bad=1; }
+sums() { grep -v -e '^G_columns' -e '^G_cached' -e '^#' "$1/summary.dat"; }
+if [ "$(ls "$RECIP_GCACHE" | grep -c '^L-')" = 1 ] && sums "$tmp/r1" >"$tmp/s1" && sums "$tmp/r2" >"$tmp/s2" &&
+   cmp -s "$tmp/s1" "$tmp/s2"; then
+    ok "the loaded start: one L file; the second run read it, summary identical but for G_columns and G_cached ($(wc -l <"$tmp/s1") keys)"
+else fail "the loaded start: $(ls "$RECIP_GCACHE" | grep -c '^L-') L files; summaries: $(diff "$tmp/s1" "$tmp/s2" | head -4)"; fi
+{ grep -v '^END' "$deck"; echo 'SWEEP     V_HAT     LIST             0.5       2.0'; echo END; } >"$tmp/v.deck"
+n0=$(ls "$RECIP_GCACHE" | grep -c '^L-')
+"$bin" -q -o "$tmp/v" "$tmp/v.deck" 2>"$tmp/v.err"; rc=$?
+n1=$(ls "$RECIP_GCACHE" | grep -c '^L-')
+sed 's/^SWEEP.*/SLIDING          2.0      10.0         1       0.5/; /^SLIDING          1.0/d' "$tmp/v.deck" >"$tmp/v2.deck"
+RECIP_GCACHE=off "$bin" -q -o "$tmp/v2" "$tmp/v2.deck"; rc2=$?
+if [ $rc = 0 ] && [ $rc2 = 0 ] && [ "$n0" = 1 ] && [ "$n1" = 1 ] && same "$tmp/v/task-0001" "$tmp/v2"; then
+    ok "a sweep over V_HAT: its two tasks read the loaded start the run at V_hat 1 left (still one L file), the second's tables as without the cache"
+else fail "a sweep over V_HAT: exits $rc $rc2, L files $n0 then $n1, tables $(same "$tmp/v/task-0001" "$tmp/v2" && echo same || echo differ)"; fi
+f=$(ls "$RECIP_GCACHE"/L-*.bin | head -1)
+head -c 3000 "$f" >"$tmp/cut" && mv "$tmp/cut" "$f"
+for l in "$RECIP_GCACHE"/L-*.bin; do [ "$l" = "$f" ] || rm "$l"; done
+"$bin" -q -o "$tmp/l1" "$deck" 2>"$tmp/l1.err"; rc=$?
+sz=$(wc -c <"$f")
+[ $rc = 0 ] && same "$tmp/r1" "$tmp/l1" && ! grep -q 'loaded start' "$tmp/l1.err" && [ "$sz" -gt 3000 ] &&
+    ok "a damaged loaded start ignored: loaded again (the file whole again, $sz bytes), same tables" ||
+    fail "a damaged loaded start: exit $rc, file $sz bytes, $(grep 'loaded start' "$tmp/l1.err")"
 # concurrent writers
 rm -rf "$RECIP_GCACHE"
 "$bin" -q -o "$tmp/p1" "$deck" & a=$!
@@ -67,7 +97,7 @@ else fail "RECIP_GCACHE under a file: exit $rc: $(cat "$tmp/u1.err")"; fi
 RECIP_GCACHE="$tmp/c2" "$bin" -q -o "$tmp/u2" "$deck" 2>/dev/null
 f=$(basename "$(ls "$tmp"/c2/G-*.bin)") && rm "$tmp/c2/$f" && mkdir "$tmp/c2/$f"
 RECIP_GCACHE="$tmp/c2" "$bin" -q -o "$tmp/u2" "$deck" 2>"$tmp/u2.err"; rc=$?
-left=$(ls -A "$tmp/c2" | grep -v "^$f\$")
+left=$(ls -A "$tmp/c2" | grep -v "^$f\$" | grep -v '^L-.*\.bin$')
 if [ $rc -eq 0 ] && same "$tmp/r1" "$tmp/u2" && grep -Fq "$tmp/c2/$f: Is a directory" "$tmp/u2.err" && [ -z "$left" ]; then
     ok "a folder where the cache file goes: exit 0, same tables, warned, no partial file"
 else fail "a folder where the cache file goes: exit $rc, left '$left': $(cat "$tmp/u2.err")"; fi
