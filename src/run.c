@@ -79,6 +79,10 @@ typedef struct {
     sol_t *acc_bak;       /*   its solution */
     run_keep ctl;         /* ADAPT BALANCE: the state before a step, to take
                              it again halved */
+    int ncycles;          /* the cycles at most: NCYCLES, but see need_steady */
+    int need_steady;      /* a one-cycle companion (slide_check_mesh): without
+                             steady sliding found, ncycles_full cycles instead */
+    int ncycles_full;
     run_state st;         /* all that a restart needs */
 } run_ctx;
 
@@ -155,6 +159,7 @@ static int run_ctx_init(run_ctx *r, const deck_t *d, int quiet)
     int nh;
     memset(r, 0, sizeof *r);
     r->d = d;
+    r->ncycles = d->ncycles;
     r->quiet = quiet;
     r->path = path_from_deck(d);
     path_opts_from_deck(d, &opt);
@@ -1690,9 +1695,10 @@ static void slide_close_cycle(slide_run *sr)
     b->cycles_done = b->cycle;
     b->periodic = slide_balanced(b, floor);
     sr->can_roll = 0;
-    if (slide_settled(sr, dw, floor) || ++b->cycle > r->d->ncycles) {
+    if (slide_settled(sr, dw, floor) || ++b->cycle > r->ncycles) {
         b->phase = SLIDE_DONE;
-        if (!b->periodic && b->w_hat > 1e-12) report_warn_not_periodic(b);
+        /* a one-cycle companion's first cycle is not meant to be periodic */
+        if (!b->periodic && b->w_hat > 1e-12 && !r->need_steady) report_warn_not_periodic(b);
     } else if (st->cmap.acc)
         cmap_next(sr);
 }
@@ -1762,24 +1768,45 @@ static int slide_check_cycle(slide_run *sr)
 
 static int run_slide(run_ctx *r, const char *dir, int restart);
 
-/* The companion run of CYCLE CHECK MESH into dir on deck dc; its W_hat,
- * and whether it reached steady sliding, into *w and *steady.  RUN_OK or
- * the run's code; -1 when its folder cannot be written. */
-static int slide_companion(run_ctx *r, const deck_t *dc, const char *dir, double *w,
-                           int *steady)
+/* deck.echo of dc into dir; 0 or -1. */
+static int slide_echo(const deck_t *dc, const char *dir)
 {
-    run_ctx c;
-    int rc;
     out_t o;
     if (out_mkdir(dir) || out_open(&o, dir, "deck.echo")) return -1;
     deck_echo(dc, o.f);
-    if (out_close(&o)) return -1;
+    return out_close(&o);
+}
+
+/* The companion run of CYCLE CHECK MESH into dir on deck dc (its
+ * NCYCLES 1 when one is set), its W_hat into *w.  A one-cycle companion
+ * that finds no steady sliding runs full cycles instead, from the
+ * relaxed contact, and its deck.echo says so (*one cleared): the echo
+ * reruns what it did.  RUN_OK or the run's code; -1 when its folder
+ * cannot be written. */
+static int slide_companion(run_ctx *r, deck_t *dc, int full, const char *dir, double *w,
+                           int *one)
+{
+    run_ctx c;
+    int rc;
+    if (slide_echo(dc, dir)) return -1;
     if (!r->quiet)
         fprintf(stderr, "recip: check-mesh: the run again on h = %g eps, GROWTH %g, %d cycle%s "
                 "into %s\n", dc->h, dc->growth, dc->ncycles, dc->ncycles == 1 ? "" : "s", dir);
-    rc = run_ctx_init(&c, dc, 1) ? RUN_NUMFAIL : run_slide(&c, dir, 0);
+    if (run_ctx_init(&c, dc, 1)) rc = RUN_NUMFAIL;
+    else {
+        c.need_steady = *one;
+        c.ncycles_full = full;
+        rc = run_slide(&c, dir, 0);
+        if (*one && c.ncycles != dc->ncycles) {
+            if (!r->quiet)
+                fprintf(stderr, "recip: check-mesh: the companion found no steady sliding: "
+                        "it ran %d cycles at most\n", full);
+            *one = 0;
+            dc->ncycles = full;
+            if (slide_echo(dc, dir)) rc = -1;
+        }
+    }
     *w = rc == RUN_OK ? c.st.sl.w_hat : NAN;
-    *steady = rc == RUN_OK && c.st.sl.steady;
     if (c.sf) {
         char why[MODEL_MSG];
         if (surf_save(c.sf, why) && !r->quiet) fprintf(stderr, "recip: warning: %s\n", why);
@@ -1808,7 +1835,7 @@ static int slide_check_mesh(slide_run *sr)
     deck_t dc = *r->d;
     char dir[4200];
     double w = NAN;
-    int rc, steady = 0, first = b->steady && isfinite(b->w_first) && r->d->ncycles > 1;
+    int rc, first = b->steady && isfinite(b->w_first) && r->d->ncycles > 1;
     dc.h = 2 * r->m->mesh->h;
     dc.growth = fmin(2.0, 1 + 2 * (dc.growth - 1));
     dc.sstep = sr->dx;
@@ -1818,15 +1845,8 @@ static int slide_check_mesh(slide_run *sr)
     dc.swept_blank = 0;
     if (first) dc.ncycles = 1;
     snprintf(dir, sizeof dir, "%s/check-mesh", sr->dir);
-    rc = slide_companion(r, &dc, dir, &w, &steady);
-    if (rc == RUN_OK && first && steady) w = b->w_hat + (w - b->w_first);
-    else if (rc == RUN_OK && first) {
-        if (!r->quiet)
-            fprintf(stderr, "recip: check-mesh: the companion found no steady sliding: "
-                    "its cycles from the start\n");
-        dc.ncycles = r->d->ncycles;
-        rc = slide_companion(r, &dc, dir, &w, &steady);
-    }
+    rc = slide_companion(r, &dc, r->d->ncycles, dir, &w, &first);
+    if (rc == RUN_OK && first) w = b->w_hat + (w - b->w_first);
     if (rc < 0) return run_cannot_write(r, dir);
     if (rc != RUN_OK && !r->quiet)
         fprintf(stderr, "recip: the companion run on the coarser mesh %s: W_hat_err without "
@@ -1871,6 +1891,10 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
     slide_run sr;
     int rc = slide_begin(&sr, r, dir);
     if (rc == RUN_OK) rc = restart ? slide_resume(&sr) : slide_load_track(&sr);
+    if (rc == RUN_OK && r->need_steady && !r->st.sl.steady) {
+        r->ncycles = r->ncycles_full;
+        r->need_steady = 0;
+    }
     if (rc == RUN_OK) {
         slide_go(&sr);
         rc = slide_run_in(&sr);
