@@ -1891,13 +1891,13 @@ static int run_slide(run_ctx *r, const char *dir, int restart)
     slide_run sr;
     int rc = slide_begin(&sr, r, dir);
     if (rc == RUN_OK) rc = restart ? slide_resume(&sr) : slide_load_track(&sr);
-    if (rc == RUN_OK && r->need_steady && !r->st.sl.steady) {
-        r->ncycles = r->ncycles_full;
-        r->need_steady = 0;
-    }
     if (rc == RUN_OK) {
         slide_go(&sr);
         rc = slide_run_in(&sr);
+    }
+    if (rc == RUN_OK && r->need_steady && !r->st.sl.steady) {
+        r->ncycles = r->ncycles_full;    /* steady sliding: found, or run in */
+        r->need_steady = 0;
     }
     while (rc == RUN_OK && r->st.sl.phase == SLIDE_CYCLES) rc = slide_cycle(&sr);
     r->st.sl.w_mesh = NAN;
