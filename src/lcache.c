@@ -1,6 +1,5 @@
 /* lcache.c -- the loaded start of a sliding run, kept between runs (see
  * lcache.h). */
-#define _GNU_SOURCE   /* fmemopen, open_memstream */
 #include "lcache.h"
 
 #include "out.h"

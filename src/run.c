@@ -1823,8 +1823,8 @@ static int slide_companion(run_ctx *r, deck_t *dc, int full, const char *dir, do
  * cycle alone, from its own steady sliding, and w_mesh = W_hat + its
  * W_hat - this run's first W_hat: the two first cycles differ by the
  * mesh as the periodic ones do (doc/theory.md sec. 7, the error
- * estimate).  A companion that found no steady sliding runs all its
- * cycles again, and w_mesh is its W_hat.  A companion that fails or is
+ * estimate).  A companion that finds no steady sliding goes on with all
+ * the cycles, and w_mesh is its W_hat.  A companion that fails or is
  * stopped by a signal, or cannot be set up, leaves w_mesh nan (said on
  * stderr); the run ends as it would have.  RUN_OK, or RUN_NUMFAIL when
  * its folder cannot be written. */
