@@ -1270,8 +1270,10 @@ static void slide_steady(slide_run *sr)
     st->sl.steady = 1;
     if (!r->quiet)
         fprintf(stderr, "recip: steady sliding found directly at c/eps = %g: %d Newton "
-                "iterations in %d continuation steps, %d interacting nodes, %d nodes "
-                "ahead of the fine zone\n", st->s->c, ss.iters, ss.lambdas, ss.window, ss.ahead);
+                "iterations in %d continuation steps%s%.0d%s, %d interacting nodes, %d nodes "
+                "ahead of the fine zone\n", st->s->c, ss.iters, ss.lambdas,
+                ss.jumps ? " and " : "", ss.jumps, ss.jumps ? " proximal steps across a fold" : "",
+                ss.window, ss.ahead);
 }
 
 /* run_load, or (SURFACE path, adhesion) the same load read from the cache

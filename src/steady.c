@@ -161,7 +161,8 @@ static double steady_gap(const model_t *m, const sol_t *s, int i, double delta, 
 /* Newton on u_W = L(lambda) f(u_W, delta) (and the load) from s.
  * 0, NEWTON_MAXIT, NEWTON_SINGULAR, NEWTON_NAN; iterations added to *it. */
 static int steady_newton(steady_ws *ws, const newton_opts *opt, double lam, int force_ctl,
-                         double target, sol_t *s, int *iters, char *msg)
+                         double target, double prox, const double *anchor, sol_t *s,
+                         int *iters, char *msg)
 {
     const model_t *m = ws->m;
     const int n = ws->n, nn = n + (force_ctl ? 1 : 0), one = 1;
@@ -202,9 +203,11 @@ static int steady_newton(steady_ws *ws, const newton_opts *opt, double lam, int 
                 jk[n] = -df[k];
                 for (i = 0; i < n; i++) jd[i] += jk[i];
             }
-            jk[k] += 1;
+            jk[k] += 1 + prox;
         }
-        for (i = 0; i < n; i++) r[i] = -(s->uy[ws->i0 + i] - lf[i]);
+        for (i = 0; i < n; i++)
+            r[i] = -(s->uy[ws->i0 + i] - lf[i] +
+                     (prox > 0 ? prox * (s->uy[ws->i0 + i] - anchor[i]) : 0.0));
         if (force_ctl) {
             jd[n] = -dfsum;
             r[n] = -(fsum - target);
@@ -332,6 +335,44 @@ static int steady_export(steady_ws *ws, surf_t *sf, sol_t *s, visco_t *vis, int 
     return info ? NEWTON_SINGULAR : 0;
 }
 
+/* The continuation stalled at a fold: proximal steps at lambda = 1 from
+ * s, each the equations plus c (u - u_prev) pulling towards the last
+ * iterate (an implicit relaxation of u towards L f(u), the steady
+ * sliding's own), c halved as they succeed and raised eightfold when one
+ * fails, until a plain Newton converges: the steady state on the other
+ * side.  keep: workspace.  0, or the last failure's code (msg). */
+static int steady_jump(steady_ws *ws, const newton_opts *opt, int force_ctl, double target,
+                       sol_t *s, sol_t *keep, steady_stats *st, char *msg)
+{
+    const int n = ws->n;
+    double c = 1.0, *anchor = malloc((size_t)n * sizeof(double));
+    int k, i, rc = NEWTON_MAXIT;
+    if (!anchor) return NEWTON_NOMEM;
+    for (k = 0; k < 400; k++) {
+        double dmax = 0;
+        for (i = 0; i < n; i++) anchor[i] = s->uy[ws->i0 + i];
+        sol_copy(keep, s, 0);
+        rc = steady_newton(ws, opt, 1.0, force_ctl, target, c, anchor, s, &st->iters, msg);
+        st->jumps++;
+        if (rc) {
+            sol_copy(s, keep, 0);
+            c *= 8;
+            if (c > 1e8) break;
+            continue;
+        }
+        for (i = 0; i < n; i++) dmax = fmax(dmax, fabs(s->uy[ws->i0 + i] - anchor[i]));
+        if (dmax < 1e-3) {
+            sol_copy(keep, s, 0);
+            rc = steady_newton(ws, opt, 1.0, force_ctl, target, 0.0, NULL, s, &st->iters, msg);
+            if (!rc) break;
+            sol_copy(s, keep, 0);
+        }
+        c = fmax(0.5 * c, 1e-3);
+    }
+    free(anchor);
+    return rc;
+}
+
 int steady_solve(model_t *m, surf_t *sf, visco_t *vis, double v, int force_ctl,
                  double target, const newton_opts *opt, sol_t *s, steady_stats *st,
                  char *msg)
@@ -402,7 +443,8 @@ int steady_solve(model_t *m, surf_t *sf, visco_t *vis, double v, int force_ctl,
         sol_copy(keep, s, 0);
         while (lam < 1) {
             double next = fmin(1.0, lam + dlam);
-            rc = steady_newton(&ws, opt, next, force_ctl, target, s, &st->iters, msg);
+            rc = steady_newton(&ws, opt, next, force_ctl, target, 0.0, NULL, s, &st->iters,
+                               msg);
             st->lambdas++;
             if (rc == 0) {
                 lam = next;
@@ -411,7 +453,13 @@ int steady_solve(model_t *m, surf_t *sf, visco_t *vis, double v, int force_ctl,
                 halved = 0;
             } else {
                 sol_copy(s, keep, 0);
-                if (++halved > STEADY_NHALVE) goto done;
+                if (++halved > STEADY_NHALVE) {
+                    /* a fold of the branch: jump across it at lambda 1 */
+                    if ((rc = steady_jump(&ws, opt, force_ctl, target, s, keep, st, msg)))
+                        goto done;
+                    lam = 1;
+                    break;
+                }
                 dlam *= 0.5;
             }
         }

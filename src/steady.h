@@ -27,6 +27,7 @@
 typedef struct {
     int iters;          /* Newton iterations, all continuation steps */
     int lambdas;        /* continuation steps taken */
+    int jumps;          /* proximal steps across a fold of the branch */
     int window;         /* interacting nodes of the last pass */
     int ahead;          /* surface nodes ahead of the fine zone */
 } steady_stats;
