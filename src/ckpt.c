@@ -36,21 +36,12 @@ static void ck_io(ckpt_file *c, void *p, size_t n)
  * stopped on a failed step may go on with more iterations or cuts. */
 static unsigned long long ckpt_deck_hash(const deck_t *d)
 {
-    char *buf = NULL;
-    size_t len = 0, i;
-    unsigned long long h = 1469598103934665603ULL;
-    FILE *f = open_memstream(&buf, &len);
     deck_t e = *d;
-    if (!f) return 0;
     e.path[0] = '\0';
     e.maxit = 1;
     e.ncut = 0;
     e.eta = 0.5;
-    deck_echo(&e, f);
-    fclose(f);
-    for (i = 0; i < len; i++) h = (h ^ (unsigned char)buf[i]) * 1099511628211ULL;
-    free(buf);
-    return h;
+    return deck_hash(&e, DECK_FNV0);
 }
 
 /* This build's version, NUL-padded to CKPT_VLEN. */

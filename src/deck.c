@@ -2003,3 +2003,24 @@ void deck_field_range(const deck_field *f, char *buf, size_t n)
 {
     range_text(f, f->name, buf, n);
 }
+
+unsigned long long deck_fnv(unsigned long long h, const void *p, size_t n)
+{
+    const unsigned char *q = p;
+    size_t k;
+    for (k = 0; k < n; k++) h = (h ^ q[k]) * 1099511628211ULL;
+    return h;
+}
+
+unsigned long long deck_hash(const deck_t *d, unsigned long long h)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    if (!f) return 0;
+    deck_echo(d, f);
+    fclose(f);
+    h = deck_fnv(h, buf, len);
+    free(buf);
+    return h;
+}

@@ -15,24 +15,12 @@
  * read. */
 static const char lcache_magic[8] = { 'R', 'E', 'C', 'I', 'P', 'L', 'C', '1' };
 
-static unsigned long long lcache_fnv(unsigned long long h, const void *p, size_t n)
-{
-    const unsigned char *q = p;
-    size_t k;
-    for (k = 0; k < n; k++) h = (h ^ q[k]) * 1099511628211ULL;
-    return h;
-}
-
-#define LCACHE_FNV0 1469598103934665603ULL
-
 unsigned long long lcache_key(const deck_t *d, unsigned long long gkey, double c,
                               int force_ctl, double target)
 {
     deck_t e = *d;
-    char *buf = NULL, blas[512];
-    size_t len = 0;
-    unsigned long long h = LCACHE_FNV0;
-    FILE *f;
+    char blas[512];
+    unsigned long long h = DECK_FNV0;
     /* what the load does not read: the sliding after it, its checks, the
      * output, the sweep (a task's deck has its values in place) */
     e.path[0] = e.title[0] = '\0';
@@ -48,18 +36,14 @@ unsigned long long lcache_key(const deck_t *d, unsigned long long gkey, double c
     e.every = 1;
     e.nsweep = 0;
     e.swept_blank = 0;
-    if (!(f = open_memstream(&buf, &len))) return 0;
-    deck_echo(&e, f);
-    fclose(f);
-    h = lcache_fnv(h, buf, len);
-    free(buf);
+    if (!(h = deck_hash(&e, h))) return 0;
     out_blas(blas, sizeof blas);
-    h = lcache_fnv(h, blas, strlen(blas));
-    h = lcache_fnv(h, RECIP_VERSION, strlen(RECIP_VERSION));
-    h = lcache_fnv(h, &gkey, sizeof gkey);
-    h = lcache_fnv(h, &c, sizeof c);
-    h = lcache_fnv(h, &force_ctl, sizeof force_ctl);
-    h = lcache_fnv(h, &target, sizeof target);
+    h = deck_fnv(h, blas, strlen(blas));
+    h = deck_fnv(h, RECIP_VERSION, strlen(RECIP_VERSION));
+    h = deck_fnv(h, &gkey, sizeof gkey);
+    h = deck_fnv(h, &c, sizeof c);
+    h = deck_fnv(h, &force_ctl, sizeof force_ctl);
+    h = deck_fnv(h, &target, sizeof target);
     return h;
 }
 
@@ -129,7 +113,7 @@ int lcache_load(unsigned long long key, sol_t *s, newton_work *w)
     memcpy(cnt, b + sizeof lcache_magic + sizeof k + sizeof nsf, sizeof cnt);
     memcpy(&sum, b + n - sizeof sum, sizeof sum);
     if (memcmp(b, lcache_magic, sizeof lcache_magic) || k != key || nsf != s->ns ||
-        sum != lcache_fnv(LCACHE_FNV0, b, n - sizeof sum))
+        sum != deck_fnv(DECK_FNV0, b, n - sizeof sum))
         goto done;
     st = q + 3 * ns * sizeof(double) + 3 * sizeof(double) + sizeof(int);
     memcpy(&nst, st, sizeof nst);
@@ -163,7 +147,7 @@ int lcache_save(unsigned long long key, const sol_t *s, newton_work *w, const lo
     char name[64];
     unsigned char *st = NULL;
     size_t nst = 0, ns = (size_t)s->ns;
-    unsigned long long h = LCACHE_FNV0;
+    unsigned long long h = DECK_FNV0;
     int bad = 0;
     out_t o;
     if (!dir) return 0;
@@ -178,7 +162,7 @@ int lcache_save(unsigned long long key, const sol_t *s, newton_work *w, const lo
         snprintf(msg, MODEL_MSG, "cannot keep the loaded start (RECIP_GCACHE): %s", out_error());
         return -1;
     }
-#define LC_W(p, sz) do { size_t n_ = (size_t)(sz); h = lcache_fnv(h, (p), n_); \
+#define LC_W(p, sz) do { size_t n_ = (size_t)(sz); h = deck_fnv(h, (p), n_); \
         bad |= fwrite((p), 1, n_, o.f) != n_; } while (0)
     LC_W(lcache_magic, sizeof lcache_magic);
     LC_W(&key, sizeof key);

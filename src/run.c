@@ -82,7 +82,7 @@ typedef struct {
     int ncycles;          /* the cycles at most: NCYCLES, but see need_steady */
     int need_steady;      /* a one-cycle companion (slide_check_mesh): without
                              steady sliding found, ncycles_full cycles instead */
-    int ncycles_full;
+    int ncycles_full;     /*   the deck's NCYCLES, which the companion then runs */
     run_state st;         /* all that a restart needs */
 } run_ctx;
 
@@ -1268,12 +1268,15 @@ static void slide_steady(slide_run *sr)
     st->ft_prime = run_ftp(r->m, st->s);
     st->diss = visco_dissipation(st->vis, NULL, r->scratch);
     st->sl.steady = 1;
-    if (!r->quiet)
+    if (!r->quiet) {
+        char jumps[64] = "";
+        if (ss.jumps)
+            snprintf(jumps, sizeof jumps, " and %d proximal steps across a fold", ss.jumps);
         fprintf(stderr, "recip: steady sliding found directly at c/eps = %g: %d Newton "
-                "iterations in %d continuation steps%s%.0d%s, %d interacting nodes, %d nodes "
-                "ahead of the fine zone\n", st->s->c, ss.iters, ss.lambdas,
-                ss.jumps ? " and " : "", ss.jumps, ss.jumps ? " proximal steps across a fold" : "",
-                ss.window, ss.ahead);
+                "iterations in %d continuation steps%s, %d interacting nodes, %d nodes "
+                "ahead of the fine zone\n", st->s->c, ss.iters, ss.lambdas, jumps, ss.window,
+                ss.ahead);
+    }
 }
 
 /* run_load, or (SURFACE path, adhesion) the same load read from the cache

@@ -1,6 +1,7 @@
 /* surf.c -- surface compliance cache (see surf.h). */
 #include "surf.h"
 
+#include "deck.h"
 #include "lapack.h"
 #include "out.h"
 
@@ -15,11 +16,9 @@
 static unsigned long long surf_key(const model_t *m)
 {
     const mesh_t *me = m->mesh;
-    unsigned long long h = 1469598103934665603ULL;
+    unsigned long long h = DECK_FNV0;
     const char *v = RECIP_VERSION;
-    int i;
-#define MIX(p, n) do { const unsigned char *q_ = (const unsigned char *)(p); size_t k_; \
-        for (k_ = 0; k_ < (size_t)(n); k_++) h = (h ^ q_[k_]) * 1099511628211ULL; } while (0)
+#define MIX(p, n) (h = deck_fnv(h, (p), (size_t)(n)))
     MIX(&me->nnx, sizeof me->nnx);
     MIX(&me->nny, sizeof me->nny);
     MIX(me->x, (size_t)me->nnx * sizeof(double));
@@ -28,7 +27,7 @@ static unsigned long long surf_key(const model_t *m)
     MIX(&m->bbar, sizeof m->bbar);
     MIX(&me->if0, sizeof me->if0);
     MIX(&me->if1, sizeof me->if1);
-    for (i = 0; v[i]; i++) MIX(v + i, 1);
+    MIX(v, strlen(v));
 #undef MIX
     return h;
 }
