@@ -9,7 +9,13 @@ LAPACK   ?= -llapack -lblas
 LIBS     := $(LAPACK) -lm
 SANITIZE ?= 0
 PREFIX   ?= /usr/local
-VERSION  := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
+# the code version: the commit (git describe); a tree with changes, or
+# one outside git, adds a hash of its sources, so that two builds of
+# different sources never share a version (the compliance cache, the
+# loaded-start cache and the checkpoints are keyed by it)
+SRCSUM   := $(shell cat $$(LC_ALL=C ls src/*.c src/*.h) | sha1sum | cut -c1-8)
+VERSION  := $(shell v=$$(git describe --always --dirty 2>/dev/null || echo unknown); \
+              case "$$v" in (*-dirty|unknown) v="$$v-$(SRCSUM)" ;; esac; echo "$$v")
 # the release date for the man page: the commit's date
 DATE     := $(shell git log -1 --format=%cd --date=short 2>/dev/null || echo unknown)
 
@@ -44,7 +50,7 @@ OBJ      := $(SRC:src/%.c=$(BUILD)/%.o)
 TESTSRC  := $(wildcard tests/test_*.c)
 TESTBIN  := $(TESTSRC:tests/%.c=$(BUILD)/%)
 
-.PHONY: all deps run test test-kernels unit regress bench figures clean install sweep slurm plot fuzz FORCE
+.PHONY: all deps run test test-kernels unit regress bench figures clean install sweep slurm plot fuzz version FORCE
 .DEFAULT_GOAL := all
 
 all: deps $(BIN)
@@ -137,6 +143,10 @@ plot: deps
 
 clean:
 	rm -rf build bin
+
+# The version this tree builds (tests/check_install.sh).
+version:
+	@echo '$(VERSION)'
 
 # The program, its helpers (recip-sweep, recip-slurm, recip-plot and what
 # they run, in share/recip/), the example decks, the docs (share/doc/recip)

@@ -23,15 +23,18 @@
 #     passed).
 #  5. DESTDIR staging: make install DESTDIR=D PREFIX=/opt/recip puts the
 #     tree under D/opt/recip, its man page naming /opt/recip.
+#  6. `make version` in a clone: the commit's `git describe` when clean,
+#     plus a hash of src/ once src/ is changed (another for each change),
+#     the clean one again when the change is undone.
 # The binary installed is BIN (make install BIN=BIN -o BIN: not rebuilt).
 # About 2 s of CPU.
 . tests/lib.sh
 src=$(pwd)
 p=$tmp/p
-v0=$(git describe --always --dirty 2>/dev/null || echo unknown)
+v0=$(make -s --no-print-directory version)
 make -s --no-print-directory install PREFIX="$p" BIN="$bin" -o "$bin" >"$tmp/install.log" 2>&1 \
     || { echo "FAIL make install PREFIX=$p:"; tail -n 5 "$tmp/install.log"; exit 1; }
-v1=$(git describe --always --dirty 2>/dev/null || echo unknown)
+v1=$(make -s --no-print-directory version)
 date=$(git log -1 --format=%cd --date=short 2>/dev/null || echo unknown)
 
 # 1. the files
@@ -148,6 +151,29 @@ if make -s --no-print-directory install DESTDIR="$tmp/stage" PREFIX=/opt/recip B
     && grep -Fq /opt/recip/share/doc/recip "$tmp/stage/opt/recip/share/man/man1/recip.1"; then
     ok "make install DESTDIR=... PREFIX=/opt/recip stages the tree, the man page naming /opt/recip"
 else fail "DESTDIR staging: $(tail -n 3 "$tmp/stage.log")"; fi
+
+# 6. the version names the sources: a clean clone's is the commit's `git
+# describe`; a changed tree's adds a hash of src/, a new one for each
+# change, the clean one back when the change is undone (the caches and the
+# checkpoints are keyed by the version: two builds of different sources
+# must not share one)
+if command -v git >/dev/null 2>&1 && git rev-parse --git-dir >/dev/null 2>&1; then
+    c=$tmp/clone
+    git clone -q "$src" "$c" 2>"$tmp/clone.log" || fail "git clone of $src: $(cat "$tmp/clone.log")"
+    # the clone at this tree's Makefile, committed: a clean tree to start from
+    cp Makefile "$c/Makefile"
+    git -C "$c" -c user.name=check -c user.email=check@localhost commit -qam "this Makefile" \
+        >/dev/null 2>&1 || true
+    ver() { make -s --no-print-directory -C "$c" version; }
+    d0=$(git -C "$c" describe --always); a=$(ver)
+    printf '\n/* a change */\n' >>"$c/src/lj.c"; b=$(ver)
+    printf '/* another */\n' >>"$c/src/lj.c"; e=$(ver)
+    git -C "$c" checkout -q -- src/lj.c; z=$(ver)
+    printf '%s\n' "$b" | grep -Eq "^$d0-dirty-[0-9a-f]{8}\$" && [ "$a" = "$d0" ] && [ "$e" != "$b" ] \
+        && [ "${e%-*}" = "$d0-dirty" ] && [ "$z" = "$d0" ] \
+        && ok "make version: $a clean, $b and $e after two changes to src/, $z undone" \
+        || fail "make version: clean '$a' (describe $d0), changed '$b', '$e', undone '$z'"
+else ok "make version: not a git tree, the version is unknown-<hash of src/>: $v1"; fi
 
 if [ -n "$noplot" ] && [ $bad = 0 ]; then
     [ "${CI:-}" = true ] && { echo "FAIL CI=true and $noplot"; exit 1; }
