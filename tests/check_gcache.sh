@@ -10,6 +10,8 @@
 # the cache file goes) costs time, not the run: exit 0, the same tables,
 # one warning naming the path and the reason (once for all the tasks of a
 # sweep), no partial file left.
+# And tools/gstruct.c reads the G a run left: symmetric, Toeplitz plus a
+# remainder of low rank on a block, its FFT product agreeing.
 # The loaded start of a sliding run (the force ramp on the relaxed
 # substrate) is kept beside G (L-<key>.bin) and read by the runs after it
 # that load the same way: the second run above reads it (all its tables
@@ -43,6 +45,26 @@ if [ "$c1" -gt 0 ] && [ "$l2" = "$c1" ] && [ "$c2" = 0 ]; then
     echo "ok   second run: $l2 columns from the cache, 0 computed (first run computed $c1)"
 else echo "FAIL cache reuse: first computed $c1, second loaded $l2 and computed $c2"; bad=1; fi
 same "$tmp/r1" "$tmp/r2" && echo "ok   tables identical with and without the cache" || { echo "FAIL tables differ"; bad=1; }
+# G's structure (tools/gstruct.c, doc/performance.md): symmetric, its
+# middle column even, and on a block a Toeplitz matrix plus a remainder of
+# low rank.  Measured when written on this mesh (435 fine-zone nodes, the
+# middle 217): asymmetry 0, g(k) - g(-k) 4.3e-14 and the remainder's s[8]
+# 2.4e-9 of G's largest entry (s[0] 0.56), the FFT product equal to G x
+# less the remainder's part to 3.6e-14.  Bounds: 1e-12, 1e-10, 1e-7, 1e-10.
+if cc -std=c99 -D_XOPEN_SOURCE=700 -O2 -Isrc -o "$tmp/gstruct" tools/gstruct.c -llapack -lblas -lm \
+    2>"$tmp/gs.err"; then
+    OPENBLAS_NUM_THREADS=1 "$tmp/gstruct" "$(ls "$RECIP_GCACHE"/G-*.bin | head -1)" >"$tmp/gs.out" 2>&1
+    r=$(awk '/G - G\^T/ { a = $NF } /g\(k\) - g\(-k\)/ { b = $NF } $1 == "s[0]" { s0 = $2 }
+             $1 == "s[8]" { s8 = $2 } /by an FFT/ { d = $NF; sub(/\)$/, "", d) }
+             END { ok = a != "" && b != "" && s8 != "" && d != "" && a + 0 <= 1e-12 && b + 0 <= 1e-10 &&
+                        s0 + 0 > 1e-3 && s8 + 0 <= 1e-7 && d + 0 <= 1e-10
+                   printf "%s asymmetry %s, mirror %s, s[0] %s, s[8] %s, FFT %s", ok ? "ok" : "bad", a, b, s0, s8, d }' \
+         "$tmp/gs.out")
+    case "$r" in
+        ok*) ok "G is symmetric, Toeplitz plus low rank on a block (tools/gstruct.c):${r#ok}" ;;
+        *) fail "tools/gstruct.c on this mesh's G:${r#bad}; $(head -c 300 "$tmp/gs.out")" ;;
+    esac
+else fail "tools/gstruct.c does not build: $(head -c 300 "$tmp/gs.err")"; fi
 sums() { grep -v -e '^G_columns' -e '^G_cached' -e '^#' "$1/summary.dat"; }
 if [ "$(ls "$RECIP_GCACHE" | grep -c '^L-')" = 1 ] && sums "$tmp/r1" >"$tmp/s1" && sums "$tmp/r2" >"$tmp/s2" &&
    cmp -s "$tmp/s1" "$tmp/s2"; then

@@ -7,9 +7,11 @@
  *   cc -std=c99 -D_XOPEN_SOURCE=700 -O2 -Isrc -o gstruct tools/gstruct.c -llapack -lblas -lm
  *   OPENBLAS_NUM_THREADS=1 ./gstruct output/.gcache/G-<key>.bin [BLOCK [START]]
  *
- * BLOCK nodes from START (default: 1400 nodes, centred); the block must
- * lie within half the fine zone of its middle.  A G file: the key, ns,
- * ns flags (column made), then the columns made, ns doubles each. */
+ * BLOCK nodes from START (default: the made columns about the middle,
+ * 1400 at most); the block's columns and the middle one must be in the
+ * file (a run makes the columns its windows need), and the block must lie
+ * within half the fine zone of its middle.  A G file: the key, ns, ns
+ * flags (column made), then the columns made, ns doubles each. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -71,24 +73,35 @@ int main(int argc, char **argv)
     g = malloc((size_t)ns * (size_t)ns * sizeof(double));
     if (!done || !g || fread(done, 1, (size_t)ns, f) != (size_t)ns) return 1;
     for (j = 0; j < ns; j++)
-        if (!done[j] || fread(g + (size_t)j * (size_t)ns, sizeof(double), (size_t)ns, f) !=
-                            (size_t)ns) {
-            fprintf(stderr, "gstruct: column %d missing: the file holds part of G\n", j);
+        if (done[j] && fread(g + (size_t)j * (size_t)ns, sizeof(double), (size_t)ns, f) !=
+                           (size_t)ns) {
+            fprintf(stderr, "gstruct: %s: column %d cut short\n", argv[1], j);
             return 1;
         }
     fclose(f);
     jm = ns / 2;
-    m = argc > 2 ? atoi(argv[2]) : 1400;
+    for (i = jm, j = jm; done[jm] && i > 0 && done[i - 1]; i--) {}
+    for (; done[jm] && j < ns - 1 && done[j + 1]; j++) {}
+    m = argc > 2 ? atoi(argv[2]) : 2 * (j - jm < jm - i ? j - jm : jm - i) + 1;
+    if (argc <= 2 && m > jm) m = jm;
+    if (argc <= 2 && m > 1400) m = 1400;
     i0 = argc > 3 ? atoi(argv[3]) : jm - m / 2;
     if (m < 2 || i0 < 0 || i0 + m > ns || m > jm) {
         fprintf(stderr, "gstruct: block of %d from %d outside the %d nodes\n", m, i0, ns);
         return 2;
     }
+    for (j = i0; j < i0 + m; j++)
+        if (!done[j] || !done[jm]) {
+            fprintf(stderr, "gstruct: column %d not in the file\n", done[jm] ? j : jm);
+            return 2;
+        }
 #define G(i_, j_) g[(size_t)(j_) * (size_t)ns + (size_t)(i_)]
     gmax = G(jm, jm);
-    for (e = 0, j = 0; j < ns; j++)
-        for (i = 0; i < j; i++) e = fmax(e, fabs(G(i, j) - G(j, i)));
-    printf("ns %d; max |G - G^T| / G_max %.2e\n", ns, e / gmax);
+    for (e = 0, k = 0, j = 0; j < ns; j++)
+        for (i = 0; i < j; i++)
+            if (done[i] && done[j]) e = fmax(e, fabs(G(i, j) - G(j, i)));
+    for (j = 0; j < ns; j++) k += done[j] != 0;
+    printf("ns %d, %d columns; max |G - G^T| / G_max %.2e\n", ns, k, e / gmax);
     for (e = 0, k = 1; k < jm; k++) e = fmax(e, fabs(G(jm + k, jm) - G(jm - k, jm)));
     printf("middle column: max |g(k) - g(-k)| / G_max %.2e\n", e / gmax);
     /* the remainder G - T on the block, T(i, j) = G(jm + i - j, jm) */
