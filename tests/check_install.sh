@@ -173,7 +173,9 @@ if command -v git >/dev/null 2>&1 && git rev-parse --git-dir >/dev/null 2>&1; th
         && [ "${e%-*}" = "$d0-dirty" ] && [ "$z" = "$d0" ] \
         && ok "make version: $a clean, $b and $e after two changes to src/, $z undone" \
         || fail "make version: clean '$a' (describe $d0), changed '$b', '$e', undone '$z'"
-else ok "make version: not a git tree, the version is unknown-<hash of src/>: $v1"; fi
+else printf '%s\n' "$v1" | grep -Eq '^unknown-[0-9a-f]{8}$' \
+        && ok "make version outside git: $v1 (unknown and a hash of src/)" \
+        || fail "make version outside git: '$v1', expected unknown-<8 hex digits>"; fi
 
 if [ -n "$noplot" ] && [ $bad = 0 ]; then
     [ "${CI:-}" = true ] && { echo "FAIL CI=true and $noplot"; exit 1; }
