@@ -11,6 +11,13 @@
 #define STEADY_NPASS 4      /* window passes: grown when a node outside it interacts */
 #define STEADY_NHALVE 7     /* continuation steps halved at most this often in a row */
 #define STEADY_NBLK 16      /* right-hand sides per banded solve */
+/* steady_jump: at most this many proximal steps; c from 1, halved on a
+ * success down to C_MIN, x8 on a failure up to C_MAX (then it gives up);
+ * a plain Newton is tried once a step moves u by less than NEAR eps */
+#define STEADY_JUMP_MAX 400
+#define STEADY_JUMP_C_MIN 1e-3
+#define STEADY_JUMP_C_MAX 1e8
+#define STEADY_JUMP_NEAR 1e-3
 
 /* The workspace of one solve: the chain of surface nodes from the mesh's
  * right end down to the window's left end, its intervals' coefficients,
@@ -348,7 +355,7 @@ static int steady_jump(steady_ws *ws, const newton_opts *opt, int force_ctl, dou
     double c = 1.0, *anchor = malloc((size_t)n * sizeof(double));
     int k, i, rc = NEWTON_MAXIT;
     if (!anchor) return NEWTON_NOMEM;
-    for (k = 0; k < 400; k++) {
+    for (k = 0; k < STEADY_JUMP_MAX; k++) {
         double dmax = 0;
         for (i = 0; i < n; i++) anchor[i] = s->uy[ws->i0 + i];
         sol_copy(keep, s, 0);
@@ -357,17 +364,17 @@ static int steady_jump(steady_ws *ws, const newton_opts *opt, int force_ctl, dou
         if (rc) {
             sol_copy(s, keep, 0);
             c *= 8;
-            if (c > 1e8) break;
+            if (c > STEADY_JUMP_C_MAX) break;
             continue;
         }
         for (i = 0; i < n; i++) dmax = fmax(dmax, fabs(s->uy[ws->i0 + i] - anchor[i]));
-        if (dmax < 1e-3) {
+        if (dmax < STEADY_JUMP_NEAR) {
             sol_copy(keep, s, 0);
             rc = steady_newton(ws, opt, 1.0, force_ctl, target, 0.0, NULL, s, &st->iters, msg);
             if (!rc) break;
             sol_copy(s, keep, 0);
         }
-        c = fmax(0.5 * c, 1e-3);
+        c = fmax(0.5 * c, STEADY_JUMP_C_MIN);
     }
     free(anchor);
     return rc;
