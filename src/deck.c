@@ -59,6 +59,7 @@ static void check_solver(reader *r, deck_t *d, const cardline *c, unsigned ok);
 /* ---------------------------------------------------------------- schema */
 
 static const char *const w_path[] = { "SURFACE", "FULL" };  /* enum deck_path */
+static const char *const w_prod[] = { "DENSE", "FFT" };      /* enum deck_product */
 static const char *const w_mode[] = { "LIST", "LOG", "LIN" }; /* enum deck_sweepmode */
 static const char *const w_prof[] = { "STEP", "SINE" };     /* enum deck_velprof */
 static const char *const w_runin[] = { "AUTO", "FULL", "STEADY" }; /* enum deck_runin */
@@ -169,6 +170,8 @@ static const deck_field schema[] = {
     NOOFF,              NOWORDS,         "step bisections before giving up", "" },
 { "SOLVER",     6, "ETA",        DECK_REAL, OFF(eta),        1e-4,   IN_OO(0, 1),    0,
     NOOFF,              NOWORDS,         "inexact Newton forcing term", "" },
+{ "SOLVER",     7, "PRODUCT",    DECK_WORD, OFF(product),    DECK_PROD_FFT, ANY,     0,
+    NOOFF,              WORDS(w_prod),   "the window's products with G", "" },
 /* OUTPUT WHAT says which of the fields after it the card holds */
 { "OUTPUT",     1, "WHAT",       DECK_WORD, NOOFF,           0,      ANY,            REQ,
     NOOFF,              WORDS(w_what),   "what the card gives", "" },

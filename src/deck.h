@@ -14,6 +14,7 @@
 #define DECK_MAXERR    100  /* errors reported before giving up */
 
 enum deck_path { DECK_SURFACE = 0, DECK_FULL = 1 };
+enum deck_product { DECK_PROD_DENSE = 0, DECK_PROD_FFT = 1 };
 enum deck_runin { DECK_RUNIN_AUTO = 0, DECK_RUNIN_FULL = 1, DECK_RUNIN_STEADY = 2 };
 enum deck_sweepmode { DECK_LIST = 0, DECK_LOG = 1, DECK_LIN = 2 };
 enum deck_velprof { DECK_STEP = 0, DECK_SINE = 1 };
@@ -100,13 +101,15 @@ typedef struct {
     double fine;               /* half-width of the fine zone; 0 = auto */
     int bbar;                  /* 1 B-bar, 0 plain 2x2 Gauss */
 
-    /* SOLVER  PATH  EPSABS  EPSREL  MAXIT  NCUT  ETA */
+    /* SOLVER  PATH  EPSABS  EPSREL  MAXIT  NCUT  ETA  PRODUCT */
     int solver;                /* enum deck_path */
     double epsabs, epsrel;     /* Newton tolerance epsabs + epsrel |u| (newton.h) */
     int maxit;                 /* Newton iterations per step */
     int ncut;                  /* step bisections before giving up */
     double eta;                /* surface path: each linear solve to ETA times the
                                   Newton residual (inexact Newton) */
+    int product;               /* surface path: the window's products with G,
+                                  enum deck_product */
 
     /* OUTPUT  what  values...   (repeatable) */
     int nsnap;                 /* OUTPUT SNAP t1 ...: t_hat after a reversal */

@@ -7,6 +7,7 @@
  * solved; the step applied to the path's unknowns).
  */
 #include "newton.h"
+#include "gtoe.h"
 #include "lapack.h"
 #include "lj.h"
 
@@ -48,6 +49,7 @@ struct newton_work {
     double *gmres;        /* [newton_gmres_size(ns + 1)] GMRES work */
     int g_single;         /* GMRES applies G in single precision (sf->gf) */
     float *gv_single;     /* [2*(ns+1)] a vector and its product with gf */
+    gtoe_t *toe;          /* the window's products by FFT (NULL: dgemv) */
     long nlu, ngm;        /* factorizations and GMRES solves done */
     long ngmit;           /* GMRES iterations, all solves */
     int lastit;           /* iterations of the last GMRES solve */
@@ -57,6 +59,10 @@ struct newton_work {
 #define NREF 6        /* a solve that took more: factor the next tangent (a
                          stale factor costs more iterations than a fresh
                          one costs to make: doc/theory.md sec. 8) */
+#define NTOE 1e-2     /* FFT products accurate to NTOE EPSREL max|G| |x|_2:
+                         far inside the Newton tolerance, and at the default
+                         EPSREL (1e-10) just above G's own noise (its middle
+                         column is even to 1e-11 of max|G|) */
 #define NPASS 3       /* LJ: node selections (passes) per solve */
 #ifndef NEWTON_DDELTA
 #define NEWTON_DDELTA 0.5 /* LJ, force control: the largest change of delta in one
@@ -93,6 +99,8 @@ newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
     w->vec = malloc(8 * (size_t)(ns + 1) * sizeof(double));
     w->gv_single = malloc(2 * (size_t)(ns + 1) * sizeof(float));
     if (sf) w->gmres = malloc(newton_gmres_size(ns + 1) * sizeof(double));
+    /* NULL when G is not made whole: then dgemv, as with PRODUCT DENSE */
+    if (sf && opt->product && opt->epsrel > 0) w->toe = gtoe_alloc(sf, NTOE * opt->epsrel);
     if (!w->rhs2 || !w->res2 || !w->eu_h || !w->tdiag || !w->u_entry || !w->active ||
         !w->mark || !w->idx || !w->ipiv || !w->vec || !w->gv_single || (sf && !w->gmres))
         return newton_free(w);
@@ -133,6 +141,7 @@ newton_work *newton_free(newton_work *w)
     free(w->vec);
     free(w->gmres);
     free(w->gv_single);
+    gtoe_free(w->toe);
     free(w);
     return NULL;
 }
@@ -720,7 +729,9 @@ static void newton_jv(const newton_work *w, const newton_lj *lj, const double *v
         t[k] = lj->dforce[k] * v[k];
         force_row -= t[k];
     }
-    if (w->g_single) {            /* half the bytes (see newton_surface_begin) */
+    if (!gtoe_mv(w->toe, w->i0, n, t, t, NULL, NULL))
+        for (i = 0; i < n; i++) out[i] -= t[i];
+    else if (w->g_single) {       /* half the bytes (see newton_surface_begin) */
         const float fone = 1.0f, fzero = 0.0f;
         const float *gf_win = sf->gf + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
         float *t_single = w->gv_single, *out_single = w->gv_single + n;
@@ -859,15 +870,19 @@ static int newton_surface_solve(newton_work *w, const newton_lj *lj, const sol_t
     return 0;
 }
 
-/* y = G_window x on the window's block of G. */
-static void newton_surface_gwin(const newton_work *w, int n, const double *x, double *y)
+/* y = G_window x on the window's block of G, and y2 = G_window x2 unless
+ * x2 is NULL. */
+static void newton_surface_gwin(const newton_work *w, int n, const double *x, double *y,
+                                const double *x2, double *y2)
 {
     const surf_t *sf = w->sf;
     const double *ga = sf->g + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
     const double one = 1.0, zero = 0.0;
     const int inc = 1;
     char tr = 'N';
+    if (!gtoe_mv(w->toe, w->i0, n, x, y, x2, y2)) return;
     dgemv_(&tr, &n, &n, &one, ga, &sf->ns, x, &inc, &zero, y, &inc);
+    if (x2) dgemv_(&tr, &n, &n, &one, ga, &sf->ns, x2, &inc, &zero, y2, &inc);
 }
 
 /* lj_path.begin: the tangent's order, room for its LU, the window's
@@ -915,11 +930,12 @@ static int newton_surface_direction(newton_work *w, newton_lj *lj, const sol_t *
         lj->dforce_sum += lj->dforce[k];
     }
     /* residual e u + h - prox u_entry - G f on the window's block of G */
-    newton_surface_gwin(w, n, lj->force, lj->gforce);
     if (lj->force_ctl)     /* G fp only borders the force row */
-        newton_surface_gwin(w, n, lj->dforce, lj->gdforce);
-    else
+        newton_surface_gwin(w, n, lj->force, lj->gforce, lj->dforce, lj->gdforce);
+    else {
+        newton_surface_gwin(w, n, lj->force, lj->gforce, NULL, NULL);
         memset(lj->gdforce, 0, (size_t)n * sizeof(double));
+    }
     for (i = 0; i < n; i++) {
         int ii = w->idx[i];
         rhs[i] = -((lj->e + lj->prox) * s->uy[ii] + (h ? h[ii] : 0.0) - lj->prox * u_entry[ii]

@@ -56,6 +56,9 @@ typedef struct {
                              theta/(1 - theta) |du| within it */
     double eta;         /* SURFACE LJ: each linear solve to eta times the
                            Newton residual (inexact Newton), 0 < eta < 1 */
+    int product;        /* SURFACE LJ: the window's products with G by FFT
+                           where G is Toeplitz plus low rank (1, gtoe.h), or
+                           all by dgemv (0) */
     double step_gap;    /* step limit: a Newton step keeps every gap above
                            this fraction of its value (0 < step_gap < 1) */
     int (*stop)(void *arg); /* polled before every iteration: nonzero

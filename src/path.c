@@ -34,6 +34,7 @@ void path_opts_from_deck(const deck_t *d, newton_opts *o)
     o->epsabs = d->epsabs;
     o->epsrel = d->epsrel;
     o->eta = d->eta;
+    o->product = d->product;
     o->step_gap = 0.5;          /* doc/theory.md sec. 4, step control */
     o->stop = NULL;
     o->stop_arg = NULL;

@@ -34,6 +34,8 @@
 #include "deck.h"
 #include "model.h"
 #include "surf.h"
+#include "gtoe.h"
+#include "lapack.h"
 
 /* Deterministic pseudo-random numbers in [-1, 1]. */
 static double rnd(unsigned *s)
@@ -194,6 +196,100 @@ static void test_surf_prop(void **state)
     }
 }
 
+/* gtoe: a window's product by FFT (Toeplitz plus low rank) against dgemv
+ * on the G of a sliding scene, one and two vectors, windows across the
+ * fine zone; the error bound is gtoe.h's, tol max|G| |x|_2 (twice it: the
+ * truncation and the range finder's remainder).  Then the same G with a
+ * full-rank perturbation far above tol: every segment fails its check and
+ * every product is handed back (1), never answered wrongly. */
+static void test_gtoe(void **state)
+{
+    static const char txt[] =
+        "TITLE           gtoe\n"
+        "MATERIAL         0.1      0.49\n"
+        "INDENTER       100.0\n"
+        "ADHESION        6.08       4.0\n"
+        "LOAD           0.012\n"
+        "SLIDING         1.25      40.0         1\n"
+        "MESH            0.25\n"
+        "END\n";
+    const double tol = 1e-11;
+    deck_t *d = malloc(sizeof *d);
+    model_t *m;
+    surf_t *sf;
+    gtoe_t *t;
+    int *idx, j, ns, c, ntest = 0;
+    double *x, *y, *y2, *z, *z2, gmax = 0, worst = 0;
+    char msg[MODEL_MSG] = "";
+    unsigned seed = 12345;
+    (void)state;
+    setenv("RECIP_GCACHE", "off", 1);
+    assert_non_null(d);
+    assert_int_equal(deck_read_mem("gtoe.deck", txt, strlen(txt), d, stderr), 0);
+    m = model_alloc(d, NULL, stderr);
+    assert_non_null(m);
+    sf = surf_alloc(m);
+    assert_non_null(sf);
+    ns = sf->ns;
+    idx = malloc((size_t)ns * sizeof(int));
+    x = malloc(6 * (size_t)ns * sizeof(double));
+    assert_non_null(idx);
+    assert_non_null(x);
+    y = x + ns; y2 = y + ns; z = y2 + ns; z2 = z + ns;
+    for (j = 0; j < ns; j++) idx[j] = j;
+    t = gtoe_alloc(sf, tol);
+    assert_non_null(t);
+    assert_int_equal(gtoe_mv(t, 0, 8, x, y, NULL, NULL), 1);   /* G not made yet */
+    if (surf_need(sf, idx, ns, msg)) fail_msg("surf_need: %s", msg);
+    for (j = 0; j < ns * ns; j++) gmax = fmax(gmax, fabs(sf->g[j]));
+    for (c = 0; c < 40; c++) {
+        const double one = 1, zero = 0;
+        const int inc = 1;
+        int n = 1 + (int)((ns / 3) * (0.5 + 0.5 * rnd(&seed))), i0, i;
+        double x2n = 0, x2n2 = 0, e = 0;
+        i0 = (int)((ns - n) * (0.5 + 0.5 * rnd(&seed)));
+        for (i = 0; i < n; i++) {
+            x[i] = rnd(&seed);
+            x[ns + i] = rnd(&seed);
+            x2n += x[i] * x[i];
+            x2n2 += x[ns + i] * x[ns + i];
+        }
+        dgemv_("N", &n, &n, &one, sf->g + (size_t)i0 * (size_t)ns + (size_t)i0, &ns, x, &inc,
+               &zero, z, &inc);
+        dgemv_("N", &n, &n, &one, sf->g + (size_t)i0 * (size_t)ns + (size_t)i0, &ns, x + ns, &inc,
+               &zero, z2, &inc);
+        if (gtoe_mv(t, i0, n, x, y, (c & 1) ? x + ns : NULL, y2)) continue;
+        ntest++;
+        for (i = 0; i < n; i++) e = fmax(e, fabs(y[i] - z[i]) / (gmax * sqrt(x2n)));
+        if (c & 1)
+            for (i = 0; i < n; i++) e = fmax(e, fabs(y2[i] - z2[i]) / (gmax * sqrt(x2n2)));
+        worst = fmax(worst, e);
+    }
+    printf("# gtoe on %d nodes: %d of 40 windows by FFT, worst error %.2e of max|G| |x|_2 "
+           "(bound %.0e)\n", ns, ntest, worst, 2 * tol);
+    assert_true(ntest >= 30);            /* windows up to ns/3 fit a segment (len/4 apart) */
+    assert_true(worst <= 2 * tol);
+    t = gtoe_free(t);
+    /* a full-rank remainder: every segment fails, every product is dgemv's */
+    for (j = 0; j < ns * ns; j++) sf->g[j] += 1e-6 * gmax * rnd(&seed);
+    t = gtoe_alloc(sf, tol);
+    assert_non_null(t);
+    for (c = 0; c < 10; c++)
+        assert_int_equal(gtoe_mv(t, c * (ns / 20), ns / 4, x, y, NULL, NULL), 1);
+    {
+        long nfft, nback;
+        gtoe_stats(t, &nfft, &nback);
+        assert_int_equal(nfft, 0);
+        assert_int_equal(nback, 10);
+    }
+    gtoe_free(t);
+    free(idx);
+    free(x);
+    surf_free(sf);
+    model_free(m);
+    free(d);
+}
+
 /* Impose u = lin(x, y) on every boundary dof of an unconstrained K1 and
  * return the largest interior error over the largest |u|. */
 static double patch_error(double nu, int bbar)
@@ -308,6 +404,7 @@ int main(void)
         cmocka_unit_test(test_band_blocked),
         cmocka_unit_test(test_band_notspd),
         cmocka_unit_test(test_surf_prop),
+        cmocka_unit_test(test_gtoe),
         cmocka_unit_test(test_patch),
         cmocka_unit_test(test_locking),
     };
