@@ -7,16 +7,25 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define GTOE_P 32      /* range finder's columns: the largest rank a segment
-                          may have (measured at tol 1e-11: 22-23 on the
-                          2056-node segments of a 4111-node fine zone,
-                          15 on 1028) */
+#define GTOE_P0 16     /* the range finder's first try: 16 columns without a
+                          power iteration, then twice as many with one */
+#define GTOE_P 32      /* columns at most, the largest rank a segment may
+                          have + 1 (measured at tol 1e-10: 10 on the inner
+                          2056-node segments of a 4111-node fine zone, 21
+                          on the two at its ends) */
+#define GTOE_PF 64     /* the same for the rows outside a segment (measured:
+                          23-26 at 1e-10, next to the segment); blocks of
+                          fewer rows stay dense */
 #define GTOE_MAXLOG 30
 
 typedef struct {
     int s0;            /* first node */
     int r;             /* rank; -1 not made yet, -2 failed (dgemv serves) */
-    double *u, *v;     /* [len*r] each */
+    double *u, *v;     /* [len*r] each: R(s0+i, s0+j) ~ sum_k u(i,k) v(j,k) */
+    int far;           /* the rows outside: -1 not made yet, -2 failed, 1 made */
+    int rl, rr;        /* ranks of G(0:s0, seg) and G(s0+len:ns, seg) */
+    double *ul, *vl;   /* [s0*rl], [len*rl] */
+    double *ur, *vr;   /* [(ns-s0-len)*rr], [len*rr] */
 } gtoe_seg;
 
 struct gtoe {
@@ -26,11 +35,13 @@ struct gtoe {
     gtoe_seg *seg;
     double tol, gmax;
     double *g;         /* [dmax+1] */
-    int nmax;          /* largest FFT, nmax/2 <= dmax */
-    gtoe_cpx *tw;      /* [nmax/2] twiddles of nmax points */
+    int nmax;          /* largest window FFT, nmax/2 <= dmax */
+    int nbig;          /* the all-rows FFT, 2 nmax > 2 dmax */
+    gtoe_cpx *tw;      /* [nbig/2] twiddles of nbig points */
     double *spec[GTOE_MAXLOG + 1]; /* [N] the circulant's (real) spectrum, N = 2^k */
-    gtoe_cpx *a;       /* [nmax] */
-    long nfft, nback;
+    double *band;      /* [nbig] that of g(d) for d <= dmax and 0 beyond */
+    gtoe_cpx *a;       /* [nbig] */
+    long nfft, nall, nback;
 };
 
 /* FFT of n points with the twiddles of an FFT ws times as long. */
@@ -77,18 +88,20 @@ gtoe_t *gtoe_alloc(const surf_t *sf, double tol)
     t->nseg = (t->ns - t->len + t->stride - 1) / t->stride + 1;
     t->tol = tol;
     for (t->nmax = 2; t->nmax <= t->dmax; t->nmax *= 2) {}  /* nmax/2 <= dmax < nmax */
+    t->nbig = 2 * t->nmax;
     t->seg = calloc((size_t)t->nseg, sizeof *t->seg);
     t->g = malloc((size_t)(t->dmax + 1) * sizeof(double));
-    t->tw = malloc((size_t)(t->nmax / 2) * sizeof(gtoe_cpx));
-    t->a = malloc((size_t)t->nmax * sizeof(gtoe_cpx));
+    t->tw = malloc((size_t)(t->nbig / 2) * sizeof(gtoe_cpx));
+    t->a = malloc((size_t)t->nbig * sizeof(gtoe_cpx));
     if (!t->seg || !t->g || !t->tw || !t->a) return gtoe_free(t);
     for (k = 0; k < t->nseg; k++) {
         t->seg[k].s0 = k < t->nseg - 1 ? k * t->stride : t->ns - t->len;
         t->seg[k].r = -1;
+        t->seg[k].far = -1;
     }
-    for (d = 0; d < t->nmax / 2; d++) {
-        t->tw[d].re = cos(-2 * M_PI * d / t->nmax);
-        t->tw[d].im = sin(-2 * M_PI * d / t->nmax);
+    for (d = 0; d < t->nbig / 2; d++) {
+        t->tw[d].re = cos(-2 * M_PI * d / t->nbig);
+        t->tw[d].im = sin(-2 * M_PI * d / t->nbig);
     }
     t->g[0] = -1;      /* not read from G yet */
     return t;
@@ -101,7 +114,12 @@ gtoe_t *gtoe_free(gtoe_t *t)
     for (k = 0; t->seg && k < t->nseg; k++) {
         free(t->seg[k].u);
         free(t->seg[k].v);
+        free(t->seg[k].ul);
+        free(t->seg[k].vl);
+        free(t->seg[k].ur);
+        free(t->seg[k].vr);
     }
+    free(t->band);
     for (k = 0; k <= GTOE_MAXLOG; k++) free(t->spec[k]);
     free(t->seg);
     free(t->g);
@@ -111,9 +129,10 @@ gtoe_t *gtoe_free(gtoe_t *t)
     return NULL;
 }
 
-void gtoe_stats(const gtoe_t *t, long *nfft, long *nback)
+void gtoe_stats(const gtoe_t *t, long *nfft, long *nall, long *nback)
 {
     *nfft = t ? t->nfft : 0;
+    *nall = t ? t->nall : 0;
     *nback = t ? t->nback : 0;
 }
 
@@ -161,82 +180,174 @@ static int gtoe_generator(gtoe_t *t)
     return 0;
 }
 
-/* Segment sg's factors: R = G - T on its block, range-found and truncated,
- * then checked on two random vectors; r = -2 if it fails (no room, a rank
- * above GTOE_P, the check): dgemv serves its windows. */
-static void gtoe_segment(gtoe_t *t, gtoe_seg *sg)
+/* A (m x L, leading dimension lda) ~ u v^T, u m x r, v L x r: a
+ * randomized range finder of p columns with one power iteration, the SVD
+ * of A^T Q, the singular values above bound kept; then checked on two
+ * random x: max |A x - u v^T x| <= 2 bound |x|_2 (the truncation alone
+ * gives s_r |x|_2 <= bound |x|_2).  Returns the rank r (u, v allocated),
+ * or -1: a rank of p or more, a failed check, no room. */
+static int gtoe_lowrank(const double *a, int lda, int m, int L, int p, int power,
+                        double bound, uint64_t *seed, double **u, double **v)
 {
-    const int L = t->len, p = GTOE_P, s0 = sg->s0;
-    const double one = 1.0, zero = 0.0, bound = t->tol * t->gmax;
-    double *rm, *om, *q, *c, *sv, *uc, *vt, *wk = NULL, wq, e;
-    int i, j, k, r, info, lwork = -1, *iw = NULL, pass;
-    uint64_t seed = (uint64_t)0x9e3779b97f4a7c15 ^ (uint64_t)(unsigned)s0;
-    rm = malloc((size_t)L * (size_t)L * sizeof(double));
-    om = malloc(3 * (size_t)L * (size_t)p * sizeof(double));
+    const double one = 1.0, zero = 0.0;
+    double *om, *q, *c, *sv, *uc, *vt, *wk = NULL, wq, e;
+    int i, j, k, r = -1, info, lwork = -1, *iw, pass, mp = m > L ? m : L;
+    *u = *v = NULL;
+    if (m < p || L < p) return -1;
+    om = malloc(3 * (size_t)mp * (size_t)p * sizeof(double));
     sv = malloc((size_t)p * sizeof(double));
     vt = malloc((size_t)p * (size_t)p * sizeof(double));
     iw = malloc(8 * (size_t)p * sizeof(int));
-    if (!rm || !om || !sv || !vt || !iw) goto out;
-    q = om + (size_t)L * (size_t)p;
-    c = q + (size_t)L * (size_t)p;
-    for (j = 0; j < L; j++)
-        for (i = 0; i < L; i++)
-            rm[(size_t)j * (size_t)L + (size_t)i] =
-                t->sf->col[s0 + j][s0 + i] - t->g[i > j ? i - j : j - i];
-    for (k = 0; k < L * p; k++) om[k] = gtoe_rand(&seed);
-    /* Q = orth(R orth(R Omega)): one power iteration (R is symmetric) */
-    dgemm_("N", "N", &L, &p, &L, &one, rm, &L, om, &L, &zero, q, &L);
-    if (gtoe_orth(q, L, p)) goto out;
-    dgemm_("N", "N", &L, &p, &L, &one, rm, &L, q, &L, &zero, c, &L);
-    memcpy(q, c, (size_t)L * (size_t)p * sizeof(double));
-    if (gtoe_orth(q, L, p)) goto out;
-    /* R ~ Q Q^T R = Q C^T with C = R Q = Uc S Vt: R ~ (Q Vt^T) S Uc^T */
-    dgemm_("N", "N", &L, &p, &L, &one, rm, &L, q, &L, &zero, c, &L);
+    if (!om || !sv || !vt || !iw) goto out;
+    q = om + (size_t)mp * (size_t)p;
+    c = q + (size_t)mp * (size_t)p;
+    for (k = 0; k < L * p; k++) om[k] = gtoe_rand(seed);
+    /* Q = orth(A Omega), or orth(A A^T orth(A Omega)) */
+    dgemm_("N", "N", &m, &p, &L, &one, a, &lda, om, &L, &zero, q, &m);
+    if (gtoe_orth(q, m, p)) goto out;
+    if (power) {
+        dgemm_("T", "N", &L, &p, &m, &one, a, &lda, q, &m, &zero, c, &L);
+        dgemm_("N", "N", &m, &p, &L, &one, a, &lda, c, &L, &zero, q, &m);
+        if (gtoe_orth(q, m, p)) goto out;
+    }
+    /* A ~ Q Q^T A = Q C^T with C = A^T Q = Uc S Vt: A ~ (Q Vt^T) S Uc^T */
+    dgemm_("T", "N", &L, &p, &m, &one, a, &lda, q, &m, &zero, c, &L);
     uc = om;
     dgesdd_("S", &L, &p, c, &L, sv, uc, &L, vt, &p, &wq, &lwork, iw, &info);
     lwork = (int)wq;
     if (!(wk = malloc((size_t)lwork * sizeof(double)))) goto out;
     dgesdd_("S", &L, &p, c, &L, sv, uc, &L, vt, &p, wk, &lwork, iw, &info);
-    for (r = 0; r < p && sv[r] > bound; r++) {}
-    if (info || r == p) goto out;
-    sg->u = malloc((size_t)L * (size_t)(r > 0 ? r : 1) * sizeof(double));
-    sg->v = malloc((size_t)L * (size_t)(r > 0 ? r : 1) * sizeof(double));
-    if (!sg->u || !sg->v) goto out;
-    for (k = 0; k < r; k++)
-        for (i = 0; i < L; i++) {
+    for (k = 0; k < p && sv[k] > bound; k++) {}
+    if (info || k == p) goto out;
+    *u = malloc((size_t)m * (size_t)(k > 0 ? k : 1) * sizeof(double));
+    *v = malloc((size_t)L * (size_t)(k > 0 ? k : 1) * sizeof(double));
+    if (!*u || !*v) goto out;
+    for (r = 0; r < k; r++) {
+        for (i = 0; i < m; i++) {
             double s = 0;
-            for (j = 0; j < p; j++) s += q[(size_t)j * (size_t)L + (size_t)i] * vt[(size_t)k + (size_t)j * (size_t)p];
-            sg->u[(size_t)k * (size_t)L + (size_t)i] = s;
-            sg->v[(size_t)k * (size_t)L + (size_t)i] = sv[k] * uc[(size_t)k * (size_t)L + (size_t)i];
+            for (j = 0; j < p; j++) s += q[(size_t)j * (size_t)m + (size_t)i] * vt[(size_t)r + (size_t)j * (size_t)p];
+            (*u)[(size_t)r * (size_t)m + (size_t)i] = s;
         }
-    sg->r = r;
-    /* the check: max |R x - U V^T x| <= 2 tol max|G| |x|_2 on two random
-     * x (the truncation alone gives s_r |x|_2, s_r <= tol max|G|) */
-    for (pass = 0; pass < 2 && sg->r >= 0; pass++) {
+        for (i = 0; i < L; i++)
+            (*v)[(size_t)r * (size_t)L + (size_t)i] = sv[r] * uc[(size_t)r * (size_t)L + (size_t)i];
+    }
+    for (pass = 0; pass < 2 && r >= 0; pass++) {
         double *x = c, *y = c + L, x2 = 0;
-        for (i = 0; i < L; i++) { x[i] = gtoe_rand(&seed); x2 += x[i] * x[i]; }
-        dgemv_("N", &L, &L, &one, rm, &L, x, &(int){1}, &zero, y, &(int){1});
+        for (i = 0; i < L; i++) { x[i] = gtoe_rand(seed); x2 += x[i] * x[i]; }
+        dgemv_("N", &m, &L, &one, a, &lda, x, &(int){1}, &zero, y, &(int){1});
         for (k = 0; k < r; k++) {
             double ck = 0;
-            for (j = 0; j < L; j++) ck += sg->v[(size_t)k * (size_t)L + (size_t)j] * x[j];
-            for (i = 0; i < L; i++) y[i] -= sg->u[(size_t)k * (size_t)L + (size_t)i] * ck;
+            for (j = 0; j < L; j++) ck += (*v)[(size_t)k * (size_t)L + (size_t)j] * x[j];
+            for (i = 0; i < m; i++) y[i] -= (*u)[(size_t)k * (size_t)m + (size_t)i] * ck;
         }
-        for (e = 0, i = 0; i < L; i++) e = fmax(e, fabs(y[i]));
-        if (!(e <= 2 * bound * sqrt(x2))) sg->r = -2;
+        for (e = 0, i = 0; i < m; i++) e = fmax(e, fabs(y[i]));
+        if (!(e <= 2 * bound * sqrt(x2))) r = -1;
     }
 out:
-    if (sg->r < 0) {
-        free(sg->u);
-        free(sg->v);
-        sg->u = sg->v = NULL;
-        sg->r = -2;
+    if (r < 0) {
+        free(*u);
+        free(*v);
+        *u = *v = NULL;
     }
-    free(rm);
     free(om);
     free(sv);
     free(vt);
     free(iw);
     free(wk);
+    return r;
+}
+
+/* gtoe_lowrank with GTOE_P0 columns, then twice as many with a power
+ * iteration, up to pmax: the rank, or -1. */
+static int gtoe_lowrank_adapt(const double *a, int lda, int m, int L, int pmax, double bound,
+                              uint64_t *seed, double **u, double **v)
+{
+    int p, r = -1;
+    for (p = GTOE_P0; p <= pmax && r < 0; p *= 2)
+        r = gtoe_lowrank(a, lda, m, L, p, p > GTOE_P0, bound, seed, u, v);
+    return r;
+}
+
+/* Segment sg's factors of R = G - T on its block; r = -2 if they fail
+ * (no room, a rank of GTOE_P or more, the check): dgemv serves its
+ * windows. */
+static void gtoe_segment(gtoe_t *t, gtoe_seg *sg)
+{
+    const int L = t->len, s0 = sg->s0;
+    uint64_t seed = (uint64_t)0x9e3779b97f4a7c15 ^ (uint64_t)(unsigned)s0;
+    double *rm = malloc((size_t)L * (size_t)L * sizeof(double));
+    int i, j;
+    sg->r = -2;
+    if (!rm) return;
+    for (j = 0; j < L; j++)
+        for (i = 0; i < L; i++)
+            rm[(size_t)j * (size_t)L + (size_t)i] =
+                t->sf->col[s0 + j][s0 + i] - t->g[i > j ? i - j : j - i];
+    sg->r = gtoe_lowrank_adapt(rm, L, L, L, GTOE_P, t->tol * t->gmax, &seed, &sg->u, &sg->v);
+    if (sg->r < 0) sg->r = -2;
+    free(rm);
+}
+
+/* Segment sg's factors of G on the rows outside it (its columns): smooth
+ * there, of low rank even next to the segment.  Blocks of fewer rows than
+ * GTOE_PF stay dense (r = 0, dgemv on them).  far = 1 made, -2 failed. */
+static void gtoe_far(gtoe_t *t, gtoe_seg *sg)
+{
+    const int L = t->len, s0 = sg->s0, m1 = t->ns - s0 - L;
+    uint64_t seed = (uint64_t)0x7f4a7c159e3779b9 ^ (uint64_t)(unsigned)s0;
+    const double bound = t->tol * t->gmax, *g = t->sf->g;
+    sg->far = -2;
+    sg->rl = sg->rr = 0;
+    if (s0 >= GTOE_PF &&
+        (sg->rl = gtoe_lowrank_adapt(g + (size_t)s0 * (size_t)t->ns, t->ns, s0, L, GTOE_PF,
+                                     bound, &seed, &sg->ul, &sg->vl)) < 0)
+        return;
+    if (m1 >= GTOE_PF &&
+        (sg->rr = gtoe_lowrank_adapt(g + (size_t)s0 * (size_t)t->ns + (size_t)(s0 + L), t->ns,
+                                     m1, L, GTOE_PF, bound, &seed, &sg->ur, &sg->vr)) < 0)
+        return;
+    sg->far = 1;
+}
+
+/* The circular convolution of a real x of n = 2^lg points with a real,
+ * even kernel of spectrum sp, by an FFT of n/2 points: a holds x packed
+ * as a[k] = x[2k] + i x[2k+1] (k < n/2) on entry, the result packed so on
+ * return, unscaled (n times). */
+static void gtoe_conv_real(const gtoe_t *t, gtoe_cpx *a, int n, const double *sp)
+{
+    const int m = n / 2, ws = t->nbig / n;
+    int k;
+    gtoe_fft_s(a, m, t->tw, 2 * ws, 0);
+    {                                  /* k = 0 and m: X real there */
+        const double e = a[0].re, o = a[0].im, y0 = sp[0] * (e + o), ym = sp[m] * (e - o);
+        a[0].re = y0 + ym;
+        a[0].im = y0 - ym;
+    }
+    for (k = 1; 2 * k <= m; k++) {
+        const int j = m - k;
+        const gtoe_cpx w = t->tw[k * ws], zk = a[k], zj = a[j];
+        /* E = (Z[k] + conj Z[j]) / 2, O = (Z[k] - conj Z[j]) / 2i; X[k] = E + W^k O,
+         * X[j] = conj E + W^j conj O, W^j = -conj W^k */
+        const double er = 0.5 * (zk.re + zj.re), ei = 0.5 * (zk.im - zj.im);
+        const double or_ = 0.5 * (zk.im + zj.im), oi = -0.5 * (zk.re - zj.re);
+        const double wor = w.re * or_ - w.im * oi, woi = w.re * oi + w.im * or_;
+        /* W^j conj O = -conj(W^k) conj(O) = -conj(W^k O) */
+        const double ykr = sp[k] * (er + wor), yki = sp[k] * (ei + woi);
+        const double yjr = sp[j] * (er - wor), yji = sp[j] * (-ei + woi);
+        /* Z'[k] = (Y[k] + conj Y[j]) + i (Y[k] - conj Y[j]) conj W^k */
+        double pr = ykr + yjr, pi = yki - yji, qr = ykr - yjr, qi = yki + yji;
+        double cr = qr * w.re + qi * w.im, ci = qi * w.re - qr * w.im;
+        a[k].re = pr - ci;
+        a[k].im = pi + cr;
+        if (j != k) {                  /* Z'[j] = (Y[j] + conj Y[k]) + i (Y[j] - conj Y[k]) conj W^j */
+            const double wjr = -w.re, wji = w.im;      /* W^j = -conj W^k */
+            pr = yjr + ykr; pi = yji - yki; qr = yjr - ykr; qi = yji + yki;
+            cr = qr * wjr + qi * wji; ci = qi * wjr - qr * wji;
+            a[j].re = pr - ci;
+            a[j].im = pi + cr;
+        }
+    }
+    gtoe_fft_s(a, m, t->tw, 2 * ws, 1);
 }
 
 /* The spectrum of the circulant c(k) = g(min(k, N-k)) of N = 2^lg points,
@@ -251,60 +362,149 @@ static int gtoe_spectrum(gtoe_t *t, int lg)
         t->a[k].re = t->g[k < n - k ? k : n - k];
         t->a[k].im = 0;
     }
-    gtoe_fft_s(t->a, n, t->tw, t->nmax / n, 0);
+    gtoe_fft_s(t->a, n, t->tw, t->nbig / n, 0);
     for (k = 0; k < n; k++) t->spec[lg][k] = t->a[k].re;
     return 0;
 }
 
-int gtoe_mv(gtoe_t *t, int i0, int n, const double *x, double *y, const double *x2, double *y2)
+/* The spectrum of the circulant of nbig points c(k) = g(k), c(nbig-k) =
+ * g(k) for k <= dmax, 0 between: the all-rows products'.  0 or -1. */
+static int gtoe_band(gtoe_t *t)
+{
+    const int n = t->nbig;
+    int k;
+    if (t->band) return 0;
+    if (!(t->band = malloc((size_t)n * sizeof(double)))) return -1;
+    for (k = 0; k < n; k++) {
+        t->a[k].re = k <= t->dmax ? t->g[k] : n - k <= t->dmax ? t->g[n - k] : 0.0;
+        t->a[k].im = 0;
+    }
+    gtoe_fft_s(t->a, n, t->tw, 1, 0);
+    for (k = 0; k < n; k++) t->band[k] = t->a[k].re;
+    return 0;
+}
+
+/* The usable segment centred nearest the window i0..i0+n-1, its factors
+ * made; NULL if none. */
+static gtoe_seg *gtoe_pick(gtoe_t *t, int i0, int n)
 {
     gtoe_seg *sg = NULL;
-    double cf[GTOE_P], cf2[GTOE_P];
-    const int nv = x2 ? 2 : 1;
-    int k, j, lg, nn, best = -1, o;
-    if (n <= 0) return 0;
-    for (lg = 1; (1 << lg) < 2 * n - 1; lg++) {}
-    nn = 1 << lg;
-    if (!t || nn > t->nmax || gtoe_generator(t)) goto back;
-    for (k = 0; k < t->nseg; k++) {        /* the segment centred nearest */
+    int k, best = -1;
+    if (gtoe_generator(t)) return NULL;
+    for (k = 0; k < t->nseg; k++) {
         int s0 = t->seg[k].s0, dist = abs(2 * i0 + n - 2 * s0 - t->len);
         if (s0 <= i0 && i0 + n <= s0 + t->len && t->seg[k].r != -2 && (best < 0 || dist < best)) {
             best = dist;
             sg = t->seg + k;
         }
     }
-    if (!sg) goto back;
-    if (sg->r == -1) gtoe_segment(t, sg);
-    if (sg->r < 0 || gtoe_spectrum(t, lg)) goto back;
+    if (sg && sg->r == -1) gtoe_segment(t, sg);
+    return sg && sg->r >= 0 ? sg : NULL;
+}
+
+/* y += u (v(o:o+n, :)^T x) for factors u (m x r, leading dimension ldu)
+ * and v (ld x r); c has r doubles. */
+static void gtoe_lr(const double *u, int m, int ldu, const double *v, int ld, int r, int o, int n,
+                    const double *x, double *c, double *y)
+{
+    const double one = 1.0, zero = 0.0;
+    const int inc = 1;
+    if (r <= 0) return;
+    dgemv_("T", &n, &r, &one, v + o, &ld, x, &inc, &zero, c, &inc);
+    dgemv_("N", &m, &r, &one, u, &ldu, c, &inc, &one, y, &inc);
+}
+
+int gtoe_mv_all(gtoe_t *t, int i0, int n, const double *x, double *y)
+{
+    gtoe_seg *sg;
+    double cf[GTOE_PF];
+    int j, o, s0, m1;
+    const int ns = t ? t->ns : 0, len = t ? t->len : 0, nn = t ? t->nbig : 0;
+    const double one = 1.0;
+    if (n <= 0) {
+        if (t) memset(y, 0, (size_t)t->ns * sizeof(double));
+        return t ? 0 : 1;
+    }
+    if (!t || !(sg = gtoe_pick(t, i0, n))) goto back;
+    if (sg->far == -1) gtoe_far(t, sg);
+    if (sg->far != 1 || gtoe_band(t)) goto back;
+    s0 = sg->s0;
+    o = i0 - s0;
+    m1 = ns - s0 - len;
+    /* the segment's rows: T by the FFT, then R's factors */
+    {
+        double *ar = (double *)t->a;   /* x[j] at o + j, as nbig/2 complex pairs */
+        memset(ar, 0, (size_t)nn * sizeof(double));
+        memcpy(ar + o, x, (size_t)n * sizeof(double));
+        gtoe_conv_real(t, t->a, nn, t->band);
+        for (j = 0; j < len; j++) y[s0 + j] = ar[j] / nn;
+    }
+    gtoe_lr(sg->u, len, len, sg->v, len, sg->r, o, n, x, cf, y + s0);
+    /* the rows outside: G's factors, or G itself on a few rows */
+    if (s0 >= GTOE_PF) {
+        memset(y, 0, (size_t)s0 * sizeof(double));
+        gtoe_lr(sg->ul, s0, s0, sg->vl, len, sg->rl, o, n, x, cf, y);
+    } else if (s0 > 0)
+        dgemv_("N", &s0, &n, &one, t->sf->col[i0], &ns, x, &(int){1}, &(double){0.0}, y,
+               &(int){1});
+    if (m1 >= GTOE_PF) {
+        memset(y + s0 + len, 0, (size_t)m1 * sizeof(double));
+        gtoe_lr(sg->ur, m1, m1, sg->vr, len, sg->rr, o, n, x, cf, y + s0 + len);
+    } else if (m1 > 0)
+        dgemv_("N", &m1, &n, &one, t->sf->col[i0] + s0 + len, &ns, x, &(int){1},
+               &(double){0.0}, y + s0 + len, &(int){1});
+    t->nall++;
+    return 0;
+back:
+    if (t) t->nback++;
+    return 1;
+}
+
+int gtoe_mv(gtoe_t *t, int i0, int n, const double *x, double *y, const double *x2, double *y2)
+{
+    gtoe_seg *sg;
+    double cf[GTOE_P], cf2[GTOE_P];
+    const int nv = x2 ? 2 : 1;
+    int j, lg, nn, o;
+    if (n <= 0) return 0;
+    for (lg = 1; (1 << lg) < 2 * n - 1; lg++) {}
+    nn = 1 << lg;
+    if (!t || nn > t->nmax || !(sg = gtoe_pick(t, i0, n)) || gtoe_spectrum(t, lg)) goto back;
     o = i0 - sg->s0;
-    for (k = 0; k < sg->r; k++) {          /* V^T x first: y may be x */
-        const double *vk = sg->v + (size_t)k * (size_t)t->len + (size_t)o;
-        double s = 0, s2 = 0;
-        for (j = 0; j < n; j++) s += vk[j] * x[j];
-        if (x2)
-            for (j = 0; j < n; j++) s2 += vk[j] * x2[j];
-        cf[k] = s;
-        cf2[k] = s2;
+    if (sg->r > 0) {                       /* V^T x first: y may be x */
+        const double one = 1.0, zero = 0.0;
+        const int inc = 1;
+        dgemv_("T", &n, &sg->r, &one, sg->v + o, &t->len, x, &inc, &zero, cf, &inc);
+        if (x2) dgemv_("T", &n, &sg->r, &one, sg->v + o, &t->len, x2, &inc, &zero, cf2, &inc);
     }
-    for (j = 0; j < n; j++) {
-        t->a[j].re = x[j];
-        t->a[j].im = x2 ? x2[j] : 0.0;
+    if (x2) {                          /* x + i x2: both by one complex FFT */
+        for (j = 0; j < n; j++) {
+            t->a[j].re = x[j];
+            t->a[j].im = x2[j];
+        }
+        for (j = n; j < nn; j++) t->a[j].re = t->a[j].im = 0;
+        gtoe_fft_s(t->a, nn, t->tw, t->nbig / nn, 0);
+        for (j = 0; j < nn; j++) {
+            t->a[j].re *= t->spec[lg][j];
+            t->a[j].im *= t->spec[lg][j];
+        }
+        gtoe_fft_s(t->a, nn, t->tw, t->nbig / nn, 1);
+        for (j = 0; j < n; j++) {
+            y[j] = t->a[j].re / nn;
+            y2[j] = t->a[j].im / nn;
+        }
+    } else {                           /* x alone: by an FFT of half the points */
+        double *ar = (double *)t->a;
+        memcpy(ar, x, (size_t)n * sizeof(double));
+        memset(ar + n, 0, (size_t)(nn - n) * sizeof(double));
+        gtoe_conv_real(t, t->a, nn, t->spec[lg]);
+        for (j = 0; j < n; j++) y[j] = ar[j] / nn;
     }
-    for (j = n; j < nn; j++) t->a[j].re = t->a[j].im = 0;
-    gtoe_fft_s(t->a, nn, t->tw, t->nmax / nn, 0);
-    for (j = 0; j < nn; j++) {
-        t->a[j].re *= t->spec[lg][j];
-        t->a[j].im *= t->spec[lg][j];
-    }
-    gtoe_fft_s(t->a, nn, t->tw, t->nmax / nn, 1);
-    for (j = 0; j < n; j++) y[j] = t->a[j].re / nn;
-    if (x2)
-        for (j = 0; j < n; j++) y2[j] = t->a[j].im / nn;
-    for (k = 0; k < sg->r; k++) {
-        const double *uk = sg->u + (size_t)k * (size_t)t->len + (size_t)o;
-        for (j = 0; j < n; j++) y[j] += uk[j] * cf[k];
-        if (x2)
-            for (j = 0; j < n; j++) y2[j] += uk[j] * cf2[k];
+    if (sg->r > 0) {
+        const double one = 1.0;
+        const int inc = 1;
+        dgemv_("N", &n, &sg->r, &one, sg->u + o, &t->len, cf, &inc, &one, y, &inc);
+        if (x2) dgemv_("N", &n, &sg->r, &one, sg->u + o, &t->len, cf2, &inc, &one, y2, &inc);
     }
     t->nfft += nv;
     return 0;

@@ -72,7 +72,7 @@ struct newton_work {
 /* Doubles of GMRES work for a system of order nn. */
 static size_t newton_gmres_size(int nn)
 {
-    return (size_t)(NGM + 1) * (size_t)(nn + 1) + (size_t)(NGM + 1) * (size_t)(NGM + 4)
+    return (size_t)(2 * NGM + 1) * (size_t)(nn + 1) + (size_t)(NGM + 1) * (size_t)(NGM + 4)
            + 3 * (size_t)(nn + 1);
 }
 
@@ -744,7 +744,11 @@ static void newton_jv(const newton_work *w, const newton_lj *lj, const double *v
 }
 
 /* Solve J x = b (b overwritten by x) by GMRES, right-preconditioned by
- * the single-precision LU factor of an earlier tangent held in lu.
+ * the single-precision LU factor of an earlier tangent held in lu; the
+ * preconditioned vectors z_j = M^-1 v_j are kept, so that x = sum y_j z_j
+ * costs no preconditioner solve more (a fifth of them at 4 iterations a
+ * solve) and satisfies the Arnoldi relation J Z = V H that GMRES's
+ * residual estimate rests on, M^-1 in single precision included.
  * Returns 0, or 1 if NGM iterations did not reduce the residual by the
  * factor lj->eta (b left as it was). */
 static int newton_gmres(newton_work *w, const newton_lj *lj, double *b)
@@ -758,8 +762,8 @@ static int newton_gmres(newton_work *w, const newton_lj *lj, double *b)
     sn = cs + m;
     g = sn + m;                             /* the rotated residual */
     y = g + m + 1;
-    z = y + m + 1;
-    t = z + nn;
+    t = y + m + 1;
+    z = t + nn + 1;                         /* the z_j, m columns */
     beta = 0;
     for (i = 0; i < nn; i++) beta += b[i] * b[i];
     beta = sqrt(beta);
@@ -770,9 +774,10 @@ static int newton_gmres(newton_work *w, const newton_lj *lj, double *b)
     g[0] = beta;
     for (j = 0; j < m; j++) {
         double *vj = v + (size_t)j * (size_t)nn, *vn = v + (size_t)(j + 1) * (size_t)nn, hn;
-        memcpy(z, vj, (size_t)nn * sizeof(double));
-        newton_precond(w, nn, z);
-        newton_jv(w, lj, z, vn, t);
+        double *zj = z + (size_t)j * (size_t)nn;
+        memcpy(zj, vj, (size_t)nn * sizeof(double));
+        newton_precond(w, nn, zj);
+        newton_jv(w, lj, zj, vn, t);
         w->ngmit++;
         for (k = 0; k <= j; k++) {          /* modified Gram-Schmidt */
             const double *vk = v + (size_t)k * (size_t)nn;
@@ -811,11 +816,9 @@ static int newton_gmres(newton_work *w, const newton_lj *lj, double *b)
         for (i = k + 1; i < j; i++) sum -= hess[k + (long)i * (m + 1)] * y[i];
         y[k] = sum / hess[k + (long)k * (m + 1)];
     }
-    memset(z, 0, (size_t)nn * sizeof(double));
+    memset(b, 0, (size_t)nn * sizeof(double));
     for (k = 0; k < j; k++)
-        for (i = 0; i < nn; i++) z[i] += y[k] * v[(size_t)i + (size_t)k * (size_t)nn];
-    newton_precond(w, nn, z);
-    memcpy(b, z, (size_t)nn * sizeof(double));
+        for (i = 0; i < nn; i++) b[i] += y[k] * z[(size_t)i + (size_t)k * (size_t)nn];
     w->ngm++;
     return 0;
 }
@@ -989,10 +992,10 @@ static void newton_surface_finish(newton_work *w, newton_lj *lj, sol_t *s)
                                            m->cutoff, NULL);
     }
     /* G(:, idx) f on every node (the window's columns are contiguous) */
-    if (n > 0) {
+    if (n > 0 && gtoe_mv_all(w->toe, w->i0, n, lj->force, gf_all)) {
         const double pone = 1.0, zero = 0.0;
         dgemv_(&tr, &ns, &n, &pone, w->sf->col[w->i0], &ns, lj->force, &one, &zero, gf_all, &one);
-    } else
+    } else if (n == 0)
         memset(gf_all, 0, (size_t)ns * sizeof(double));
     for (i = 0; i < ns; i++)
         s->uy[i] = (gf_all[i] - (h ? h[i] : 0.0) + lj->prox * w->u_entry[i]) / (lj->e + lj->prox);

@@ -218,8 +218,8 @@ static void test_gtoe(void **state)
     model_t *m;
     surf_t *sf;
     gtoe_t *t;
-    int *idx, j, ns, c, ntest = 0;
-    double *x, *y, *y2, *z, *z2, gmax = 0, worst = 0;
+    int *idx, j, ns, c, ntest = 0, nall = 0;
+    double *x, *y, *y2, *z, *z2, gmax = 0, worst = 0, worst_all = 0;
     char msg[MODEL_MSG] = "";
     unsigned seed = 12345;
     (void)state;
@@ -264,23 +264,37 @@ static void test_gtoe(void **state)
         if (c & 1)
             for (i = 0; i < n; i++) e = fmax(e, fabs(y2[i] - z2[i]) / (gmax * sqrt(x2n2)));
         worst = fmax(worst, e);
+        /* all rows: against dgemv on G's columns i0.. */
+        dgemv_("N", &ns, &n, &one, sf->g + (size_t)i0 * (size_t)ns, &ns, x, &inc, &zero, z, &inc);
+        if (!gtoe_mv_all(t, i0, n, x, y)) {
+            nall++;
+            for (e = 0, i = 0; i < ns; i++) e = fmax(e, fabs(y[i] - z[i]) / (gmax * sqrt(x2n)));
+            worst_all = fmax(worst_all, e);
+        }
     }
     printf("# gtoe on %d nodes: %d of 40 windows by FFT, worst error %.2e of max|G| |x|_2 "
            "(bound %.0e)\n", ns, ntest, worst, 2 * tol);
+    printf("# all rows: %d of them by FFT and factors, worst error %.2e (bound %.0e)\n", nall,
+           worst_all, 3 * tol);
     assert_true(ntest >= 30);            /* windows up to ns/3 fit a segment (len/4 apart) */
     assert_true(worst <= 2 * tol);
+    assert_true(nall == ntest);
+    assert_true(worst_all <= 3 * tol);   /* the segment's rows 2 tol, the others' 2 tol */
     t = gtoe_free(t);
     /* a full-rank remainder: every segment fails, every product is dgemv's */
     for (j = 0; j < ns * ns; j++) sf->g[j] += 1e-6 * gmax * rnd(&seed);
     t = gtoe_alloc(sf, tol);
     assert_non_null(t);
     for (c = 0; c < 10; c++)
-        assert_int_equal(gtoe_mv(t, c * (ns / 20), ns / 4, x, y, NULL, NULL), 1);
     {
-        long nfft, nback;
-        gtoe_stats(t, &nfft, &nback);
-        assert_int_equal(nfft, 0);
-        assert_int_equal(nback, 10);
+        assert_int_equal(gtoe_mv(t, c * (ns / 20), ns / 4, x, y, NULL, NULL), 1);
+        assert_int_equal(gtoe_mv_all(t, c * (ns / 20), ns / 4, x, y), 1);
+    }
+    {
+        long nfft, nfft_all, nback;
+        gtoe_stats(t, &nfft, &nfft_all, &nback);
+        assert_int_equal(nfft + nfft_all, 0);
+        assert_int_equal(nback, 20);
     }
     gtoe_free(t);
     free(idx);
