@@ -38,7 +38,10 @@ struct gtoe {
     int nmax;          /* largest window FFT, nmax/2 <= dmax */
     int nbig;          /* the all-rows FFT, 2 nmax > 2 dmax */
     gtoe_cpx *tw;      /* [nbig/2] twiddles of nbig points */
+    gtoe_cpx *ws;      /* [nbig] ws[h + j] = exp(-i pi j/h), j < h: each stage's own */
+    int *rev[GTOE_MAXLOG + 1];     /* [2^k] bit reversal of k bits */
     double *spec[GTOE_MAXLOG + 1]; /* [N] the circulant's (real) spectrum, N = 2^k */
+    double *specb[GTOE_MAXLOG + 1]; /* the same in bit-reversed order */
     double *band;      /* [nbig] that of g(d) for d <= dmax and 0 beyond */
     gtoe_cpx *a;       /* [nbig] */
     long nfft, nall, nback;
@@ -73,6 +76,67 @@ void gtoe_fft(gtoe_cpx *a, int n, const gtoe_cpx *w, int inv)
     gtoe_fft_s(a, n, w, 1, inv);
 }
 
+/* The products' FFTs: a forward transform by decimation in frequency
+ * (natural order in, bit-reversed out) and the inverse by decimation in
+ * time (bit-reversed in, natural out, unscaled), so that neither permutes,
+ * with each stage's twiddles contiguous (ws). */
+static void gtoe_dif(gtoe_cpx *a, int n, const gtoe_cpx *ws)
+{
+    int h, i, j;
+    for (h = n / 2; h >= 1; h >>= 1) {
+        const gtoe_cpx *w = ws + h;
+        for (i = 0; i < n; i += 2 * h)
+            for (j = 0; j < h; j++) {
+                gtoe_cpx *p = a + i + j, *q = p + h;
+                const double dr = p->re - q->re, di = p->im - q->im;
+                p->re += q->re;
+                p->im += q->im;
+                q->re = dr * w[j].re - di * w[j].im;
+                q->im = dr * w[j].im + di * w[j].re;
+            }
+    }
+}
+
+static void gtoe_dit_inv(gtoe_cpx *a, int n, const gtoe_cpx *ws)
+{
+    int h, i, j;
+    for (h = 1; h < n; h <<= 1) {
+        const gtoe_cpx *w = ws + h;
+        for (i = 0; i < n; i += 2 * h)
+            for (j = 0; j < h; j++) {
+                gtoe_cpx *p = a + i + j, *q = p + h;
+                const double vr = q->re * w[j].re + q->im * w[j].im;
+                const double vi = q->im * w[j].re - q->re * w[j].im;
+                q->re = p->re - vr;
+                q->im = p->im - vi;
+                p->re += vr;
+                p->im += vi;
+            }
+    }
+}
+
+/* log2 of n = 2^k. */
+static int lgb(int n)
+{
+    int k = 0;
+    while ((1 << k) < n) k++;
+    return k;
+}
+
+/* The bit reversal of lg bits, made once.  NULL if out of memory. */
+static const int *gtoe_rev(gtoe_t *t, int lg)
+{
+    const int n = 1 << lg;
+    int i, j, b;
+    if (t->rev[lg]) return t->rev[lg];
+    if (!(t->rev[lg] = malloc((size_t)n * sizeof(int)))) return NULL;
+    for (i = 0; i < n; i++) {
+        for (j = 0, b = 0; b < lg; b++) j |= ((i >> b) & 1) << (lg - 1 - b);
+        t->rev[lg][i] = j;
+    }
+    return t->rev[lg];
+}
+
 gtoe_t *gtoe_alloc(const surf_t *sf, double tol)
 {
     gtoe_t *t;
@@ -92,8 +156,9 @@ gtoe_t *gtoe_alloc(const surf_t *sf, double tol)
     t->seg = calloc((size_t)t->nseg, sizeof *t->seg);
     t->g = malloc((size_t)(t->dmax + 1) * sizeof(double));
     t->tw = malloc((size_t)(t->nbig / 2) * sizeof(gtoe_cpx));
+    t->ws = malloc((size_t)t->nbig * sizeof(gtoe_cpx));
     t->a = malloc((size_t)t->nbig * sizeof(gtoe_cpx));
-    if (!t->seg || !t->g || !t->tw || !t->a) return gtoe_free(t);
+    if (!t->seg || !t->g || !t->tw || !t->ws || !t->a) return gtoe_free(t);
     for (k = 0; k < t->nseg; k++) {
         t->seg[k].s0 = k < t->nseg - 1 ? k * t->stride : t->ns - t->len;
         t->seg[k].r = -1;
@@ -103,6 +168,11 @@ gtoe_t *gtoe_alloc(const surf_t *sf, double tol)
         t->tw[d].re = cos(-2 * M_PI * d / t->nbig);
         t->tw[d].im = sin(-2 * M_PI * d / t->nbig);
     }
+    for (k = 1; k < t->nbig; k *= 2)
+        for (d = 0; d < k; d++) {
+            t->ws[k + d].re = cos(-M_PI * d / k);
+            t->ws[k + d].im = sin(-M_PI * d / k);
+        }
     t->g[0] = -1;      /* not read from G yet */
     return t;
 }
@@ -120,7 +190,12 @@ gtoe_t *gtoe_free(gtoe_t *t)
         free(t->seg[k].vr);
     }
     free(t->band);
-    for (k = 0; k <= GTOE_MAXLOG; k++) free(t->spec[k]);
+    for (k = 0; k <= GTOE_MAXLOG; k++) {
+        free(t->spec[k]);
+        free(t->specb[k]);
+        free(t->rev[k]);
+    }
+    free(t->ws);
     free(t->seg);
     free(t->g);
     free(t->tw);
@@ -310,22 +385,23 @@ static void gtoe_far(gtoe_t *t, gtoe_seg *sg)
 }
 
 /* The circular convolution of a real x of n = 2^lg points with a real,
- * even kernel of spectrum sp, by an FFT of n/2 points: a holds x packed
- * as a[k] = x[2k] + i x[2k+1] (k < n/2) on entry, the result packed so on
- * return, unscaled (n times). */
-static void gtoe_conv_real(const gtoe_t *t, gtoe_cpx *a, int n, const double *sp)
+ * even kernel of spectrum sp (natural order), by an FFT of n/2 points
+ * (rv: its bit reversal): a holds x packed as a[k] = x[2k] + i x[2k+1]
+ * (k < n/2) on entry, the result packed so on return, unscaled (n
+ * times). */
+static void gtoe_conv_real(const gtoe_t *t, gtoe_cpx *a, int n, const double *sp, const int *rv)
 {
-    const int m = n / 2, ws = t->nbig / n;
+    const int m = n / 2;
     int k;
-    gtoe_fft_s(a, m, t->tw, 2 * ws, 0);
+    gtoe_dif(a, m, t->ws);             /* Z[k] at rv[k] from here on */
     {                                  /* k = 0 and m: X real there */
         const double e = a[0].re, o = a[0].im, y0 = sp[0] * (e + o), ym = sp[m] * (e - o);
         a[0].re = y0 + ym;
         a[0].im = y0 - ym;
     }
     for (k = 1; 2 * k <= m; k++) {
-        const int j = m - k;
-        const gtoe_cpx w = t->tw[k * ws], zk = a[k], zj = a[j];
+        const int j = m - k, pk = rv[k], pj = rv[j];
+        const gtoe_cpx w = t->ws[m + k], zk = a[pk], zj = a[pj];
         /* E = (Z[k] + conj Z[j]) / 2, O = (Z[k] - conj Z[j]) / 2i; X[k] = E + W^k O,
          * X[j] = conj E + W^j conj O, W^j = -conj W^k */
         const double er = 0.5 * (zk.re + zj.re), ei = 0.5 * (zk.im - zj.im);
@@ -337,17 +413,17 @@ static void gtoe_conv_real(const gtoe_t *t, gtoe_cpx *a, int n, const double *sp
         /* Z'[k] = (Y[k] + conj Y[j]) + i (Y[k] - conj Y[j]) conj W^k */
         double pr = ykr + yjr, pi = yki - yji, qr = ykr - yjr, qi = yki + yji;
         double cr = qr * w.re + qi * w.im, ci = qi * w.re - qr * w.im;
-        a[k].re = pr - ci;
-        a[k].im = pi + cr;
+        a[pk].re = pr - ci;
+        a[pk].im = pi + cr;
         if (j != k) {                  /* Z'[j] = (Y[j] + conj Y[k]) + i (Y[j] - conj Y[k]) conj W^j */
             const double wjr = -w.re, wji = w.im;      /* W^j = -conj W^k */
             pr = yjr + ykr; pi = yji - yki; qr = yjr - ykr; qi = yji + yki;
             cr = qr * wjr + qi * wji; ci = qi * wjr - qr * wji;
-            a[j].re = pr - ci;
-            a[j].im = pi + cr;
+            a[pj].re = pr - ci;
+            a[pj].im = pi + cr;
         }
     }
-    gtoe_fft_s(a, m, t->tw, 2 * ws, 1);
+    gtoe_dit_inv(a, m, t->ws);
 }
 
 /* The spectrum of the circulant c(k) = g(min(k, N-k)) of N = 2^lg points,
@@ -357,7 +433,19 @@ static int gtoe_spectrum(gtoe_t *t, int lg)
     const int n = 1 << lg;
     int k;
     if (t->spec[lg]) return 0;
-    if (!(t->spec[lg] = malloc((size_t)n * sizeof(double)))) return -1;
+    t->spec[lg] = malloc((size_t)n * sizeof(double));
+    t->specb[lg] = malloc((size_t)n * sizeof(double));
+    if (!t->spec[lg] || !t->specb[lg] || !gtoe_rev(t, lg - 1)) {
+        free(t->spec[lg]);
+        t->spec[lg] = NULL;
+        return -1;
+    }
+    for (k = 0; k < n; k++) {
+        t->a[k].re = t->g[k < n - k ? k : n - k];
+        t->a[k].im = 0;
+    }
+    gtoe_dif(t->a, n, t->ws);
+    for (k = 0; k < n; k++) t->specb[lg][k] = t->a[k].re;
     for (k = 0; k < n; k++) {
         t->a[k].re = t->g[k < n - k ? k : n - k];
         t->a[k].im = 0;
@@ -374,7 +462,7 @@ static int gtoe_band(gtoe_t *t)
     const int n = t->nbig;
     int k;
     if (t->band) return 0;
-    if (!(t->band = malloc((size_t)n * sizeof(double)))) return -1;
+    if (!gtoe_rev(t, lgb(n) - 1) || !(t->band = malloc((size_t)n * sizeof(double)))) return -1;
     for (k = 0; k < n; k++) {
         t->a[k].re = k <= t->dmax ? t->g[k] : n - k <= t->dmax ? t->g[n - k] : 0.0;
         t->a[k].im = 0;
@@ -436,7 +524,7 @@ int gtoe_mv_all(gtoe_t *t, int i0, int n, const double *x, double *y)
         double *ar = (double *)t->a;   /* x[j] at o + j, as nbig/2 complex pairs */
         memset(ar, 0, (size_t)nn * sizeof(double));
         memcpy(ar + o, x, (size_t)n * sizeof(double));
-        gtoe_conv_real(t, t->a, nn, t->band);
+        gtoe_conv_real(t, t->a, nn, t->band, t->rev[lgb(nn) - 1]);
         for (j = 0; j < len; j++) y[s0 + j] = ar[j] / nn;
     }
     gtoe_lr(sg->u, len, len, sg->v, len, sg->r, o, n, x, cf, y + s0);
@@ -483,12 +571,12 @@ int gtoe_mv(gtoe_t *t, int i0, int n, const double *x, double *y, const double *
             t->a[j].im = x2[j];
         }
         for (j = n; j < nn; j++) t->a[j].re = t->a[j].im = 0;
-        gtoe_fft_s(t->a, nn, t->tw, t->nbig / nn, 0);
+        gtoe_dif(t->a, nn, t->ws);
         for (j = 0; j < nn; j++) {
-            t->a[j].re *= t->spec[lg][j];
-            t->a[j].im *= t->spec[lg][j];
+            t->a[j].re *= t->specb[lg][j];
+            t->a[j].im *= t->specb[lg][j];
         }
-        gtoe_fft_s(t->a, nn, t->tw, t->nbig / nn, 1);
+        gtoe_dit_inv(t->a, nn, t->ws);
         for (j = 0; j < n; j++) {
             y[j] = t->a[j].re / nn;
             y2[j] = t->a[j].im / nn;
@@ -497,7 +585,7 @@ int gtoe_mv(gtoe_t *t, int i0, int n, const double *x, double *y, const double *
         double *ar = (double *)t->a;
         memcpy(ar, x, (size_t)n * sizeof(double));
         memset(ar + n, 0, (size_t)(nn - n) * sizeof(double));
-        gtoe_conv_real(t, t->a, nn, t->spec[lg]);
+        gtoe_conv_real(t, t->a, nn, t->spec[lg], t->rev[lg - 1]);
         for (j = 0; j < n; j++) y[j] = ar[j] / nn;
     }
     if (sg->r > 0) {
