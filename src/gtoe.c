@@ -256,12 +256,16 @@ static int gtoe_generator(gtoe_t *t)
 }
 
 /* A (m x L, leading dimension lda) ~ u v^T, u m x r, v L x r: a
- * randomized range finder of p columns with one power iteration, the SVD
- * of A^T Q, the singular values above bound kept; then checked on two
- * random x: max |A x - u v^T x| <= 2 bound |x|_2 (the truncation alone
- * gives s_r |x|_2 <= bound |x|_2).  Returns the rank r (u, v allocated),
- * or -1: a rank of p or more, a failed check, no room. */
-static int gtoe_lowrank(const double *a, int lda, int m, int L, int p, int power,
+ * randomized range finder of p columns (with one power iteration if
+ * power), then the SVD of A^T Q; for a symmetric A (sym, m = L) instead
+ * the eigenvectors W of Q^T A Q, u = W Lambda, v = W, so that u v^T is
+ * symmetric as A is (a non-symmetric compliance would make an elastic
+ * contact lose energy around a cycle: 1e-8 of W_hat at 1e-10 of max|G|).
+ * The singular values (|eigenvalues|) above bound kept; then checked on
+ * two random x: max |A x - u v^T x| <= 2 bound |x|_2 (the truncation
+ * alone gives s_r |x|_2 <= bound |x|_2).  Returns the rank r (u, v
+ * allocated), or -1: a rank of p or more, a failed check, no room. */
+static int gtoe_lowrank(const double *a, int lda, int m, int L, int p, int power, int sym,
                         double bound, uint64_t *seed, double **u, double **v)
 {
     const double one = 1.0, zero = 0.0;
@@ -285,6 +289,37 @@ static int gtoe_lowrank(const double *a, int lda, int m, int L, int p, int power
         dgemm_("N", "N", &m, &p, &L, &one, a, &lda, c, &L, &zero, q, &m);
         if (gtoe_orth(q, m, p)) goto out;
     }
+    if (sym) {                   /* A ~ Q B Q^T, B = Q^T A Q = V Lambda V^T */
+        double *b = vt;
+        int *ord = iw;
+        dgemm_("N", "N", &m, &p, &L, &one, a, &lda, q, &m, &zero, c, &m);
+        dgemm_("T", "N", &p, &p, &m, &one, q, &m, c, &m, &zero, b, &p);
+        for (j = 0; j < p; j++)
+            for (i = 0; i < j; i++)
+                b[(size_t)i + (size_t)j * (size_t)p] = b[(size_t)j + (size_t)i * (size_t)p] =
+                    0.5 * (b[(size_t)i + (size_t)j * (size_t)p] + b[(size_t)j + (size_t)i * (size_t)p]);
+        lwork = -1;
+        dsyev_("V", "U", &p, b, &p, sv, &wq, &lwork, &info);
+        lwork = (int)wq;
+        if (!(wk = malloc((size_t)lwork * sizeof(double)))) goto out;
+        dsyev_("V", "U", &p, b, &p, sv, wk, &lwork, &info);
+        if (info) goto out;
+        for (k = 0, r = 0; k < p; k++)     /* the eigenpairs above bound */
+            if (fabs(sv[k]) > bound) ord[r++] = k;
+        if (r >= p - 1) { r = -1; goto out; }
+        *u = malloc((size_t)m * (size_t)(r > 0 ? r : 1) * sizeof(double));
+        *v = malloc((size_t)L * (size_t)(r > 0 ? r : 1) * sizeof(double));
+        if (!*u || !*v) { r = -1; goto out; }
+        for (k = 0; k < r; k++)
+            for (i = 0; i < m; i++) {
+                double s = 0;
+                for (j = 0; j < p; j++)
+                    s += q[(size_t)j * (size_t)m + (size_t)i] * b[(size_t)j + (size_t)ord[k] * (size_t)p];
+                (*v)[(size_t)k * (size_t)L + (size_t)i] = s;
+                (*u)[(size_t)k * (size_t)m + (size_t)i] = s * sv[ord[k]];
+            }
+        goto check;
+    }
     /* A ~ Q Q^T A = Q C^T with C = A^T Q = Uc S Vt: A ~ (Q Vt^T) S Uc^T */
     dgemm_("T", "N", &L, &p, &m, &one, a, &lda, q, &m, &zero, c, &L);
     uc = om;
@@ -306,6 +341,7 @@ static int gtoe_lowrank(const double *a, int lda, int m, int L, int p, int power
         for (i = 0; i < L; i++)
             (*v)[(size_t)r * (size_t)L + (size_t)i] = sv[r] * uc[(size_t)r * (size_t)L + (size_t)i];
     }
+check:
     for (pass = 0; pass < 2 && r >= 0; pass++) {
         double *x = c, *y = c + L, x2 = 0;
         for (i = 0; i < L; i++) { x[i] = gtoe_rand(seed); x2 += x[i] * x[i]; }
@@ -334,12 +370,12 @@ out:
 
 /* gtoe_lowrank with GTOE_P0 columns, then twice as many with a power
  * iteration, up to pmax: the rank, or -1. */
-static int gtoe_lowrank_adapt(const double *a, int lda, int m, int L, int pmax, double bound,
-                              uint64_t *seed, double **u, double **v)
+static int gtoe_lowrank_adapt(const double *a, int lda, int m, int L, int pmax, int sym,
+                              double bound, uint64_t *seed, double **u, double **v)
 {
     int p, r = -1;
     for (p = GTOE_P0; p <= pmax && r < 0; p *= 2)
-        r = gtoe_lowrank(a, lda, m, L, p, p > GTOE_P0, bound, seed, u, v);
+        r = gtoe_lowrank(a, lda, m, L, p, p > GTOE_P0, sym, bound, seed, u, v);
     return r;
 }
 
@@ -358,7 +394,7 @@ static void gtoe_segment(gtoe_t *t, gtoe_seg *sg)
         for (i = 0; i < L; i++)
             rm[(size_t)j * (size_t)L + (size_t)i] =
                 t->sf->col[s0 + j][s0 + i] - t->g[i > j ? i - j : j - i];
-    sg->r = gtoe_lowrank_adapt(rm, L, L, L, GTOE_P, t->tol * t->gmax, &seed, &sg->u, &sg->v);
+    sg->r = gtoe_lowrank_adapt(rm, L, L, L, GTOE_P, 1, t->tol * t->gmax, &seed, &sg->u, &sg->v);
     if (sg->r < 0) sg->r = -2;
     free(rm);
 }
@@ -374,12 +410,12 @@ static void gtoe_far(gtoe_t *t, gtoe_seg *sg)
     sg->far = -2;
     sg->rl = sg->rr = 0;
     if (s0 >= GTOE_PF &&
-        (sg->rl = gtoe_lowrank_adapt(g + (size_t)s0 * (size_t)t->ns, t->ns, s0, L, GTOE_PF,
+        (sg->rl = gtoe_lowrank_adapt(g + (size_t)s0 * (size_t)t->ns, t->ns, s0, L, GTOE_PF, 0,
                                      bound, &seed, &sg->ul, &sg->vl)) < 0)
         return;
     if (m1 >= GTOE_PF &&
         (sg->rr = gtoe_lowrank_adapt(g + (size_t)s0 * (size_t)t->ns + (size_t)(s0 + L), t->ns,
-                                     m1, L, GTOE_PF, bound, &seed, &sg->ur, &sg->vr)) < 0)
+                                     m1, L, GTOE_PF, 0, bound, &seed, &sg->ur, &sg->vr)) < 0)
         return;
     sg->far = 1;
 }

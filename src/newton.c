@@ -63,6 +63,14 @@ struct newton_work {
                          far inside the Newton tolerance, and at the default
                          EPSREL (1e-10) just above G's own noise (its middle
                          column is even to 1e-11 of max|G|) */
+#define NWIN_MARGIN 4 /* nodes the window's half-width holds beyond the set */
+#define NWIN_SHRINK 0.9 /* the window shrinks to the set once the set needs
+                         less than this share of its half-width: a glassy
+                         contact at high speed is half as long as the loaded
+                         one that sized the window (fig6b, V_hat 1000: 46 eps
+                         against 106), and a tangent's factor costs n^3, its
+                         solves n^2 (that task: 19.8 s of CPU against 31.2 s
+                         with a window that only grew, 22.0 s at 0.75) */
 #define NPASS 3       /* LJ: node selections (passes) per solve */
 #ifndef NEWTON_DDELTA
 #define NEWTON_DDELTA 0.5 /* LJ, force control: the largest change of delta in one
@@ -428,10 +436,11 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
 
 /* Interacting nodes: a window of surface nodes around the middle of the
  * nodes whose gap is below the cutoff, holding them all.  Its half-width
- * only grows (with a margin), so the set keeps its size while the
- * indenter slides and an earlier factor of the tangent stays usable;
- * nodes of the window beyond the cutoff carry nothing (lj.h).  Returns
- * the count, 0 if no node is within the cutoff. */
+ * grows with a margin, and shrinks only once the nodes need less than
+ * NWIN_SHRINK of it, so the set keeps its size while the indenter slides
+ * and an earlier factor of the tangent stays usable; nodes of the window
+ * beyond the cutoff carry nothing (lj.h).  Returns the count, 0 if no
+ * node is within the cutoff. */
 static int newton_select(newton_work *w, const sol_t *s)
 {
     const model_t *m = w->m;
@@ -447,7 +456,7 @@ static int newton_select(newton_work *w, const sol_t *s)
      * must be much wider (doc/theory.md sec. 8) */
     ic = lo + (hi - lo) / 2;
     need = (hi - lo) / 2 + 1;
-    if (need > w->win) w->win = need + 4;
+    if (need > w->win || need + NWIN_MARGIN < NWIN_SHRINK * w->win) w->win = need + NWIN_MARGIN;
     i0 = ic - w->win;
     i1 = ic + w->win;
     if (i0 < 0) { i1 -= i0; i0 = 0; }

@@ -21,11 +21,17 @@
 # (b) Adhesion alone gives no hysteresis: an elastic substrate (E0/Einf 1)
 #     at mu_T = 6.08 (short range), F_hat 0.012, V_hat 1, stroke 60 eps,
 #     one cycle, 0.5 eps a step, the automatic mesh (h 0.123 eps, half the
-#     cohesive zone): |W_hat| < 1e-8 (round-off: a cycle of the
-#     viscoelastic substrate at V_hat 0.01 loses 1e-2) [-5.8e-12] and the
-#     cycle periodic (its balance is judged against the floor CYCLE WFLOOR
-#     times the compressive force, both W's being round-off) [periodic 1].
-#     About 20 s of CPU.  On MESH 0.25 (twice the automatic size, two
+#     cohesive zone), Newton to EPSREL 1e-9: |W_hat| < 1e-8 (a cycle of the
+#     viscoelastic substrate at V_hat 0.01 loses 1e-2, the trapped edges
+#     of the coarse mesh below 5e-4) [7.4e-13] and the cycle periodic (its
+#     balance is judged against the floor CYCLE WFLOOR times the
+#     compressive force, W_hat_bulk being 0) [periodic 1].  At the default
+#     EPSREL 1e-8 the elastic loss is Newton's tolerance, not round-off:
+#     -1.15e-8 with this build (FFT and DENSE products alike), 7e-10 and
+#     -2e-9 with builds whose linear solves ended otherwise (-5.8e-12 when
+#     this check was written), and at |W_hat| above about 1e-9 the balance
+#     against the floor says periodic 0; at EPSREL 1e-9 and 1e-10 it is
+#     7.4e-13 and 1.1e-12.  About 20 s of CPU.  On MESH 0.25 (twice the automatic size, two
 #     elements a cohesive zone) the same run loses W_hat = 5.0e-4 with no
 #     bulk dissipation at all: lattice trapping of the contact's edges on
 #     the nodes, the numerical loss that the automatic size removes; not
@@ -64,6 +70,7 @@ scene brute 400 1E-6 0.5 "$(card CYCLE OFF)"
   card ADHESION 6.08
   card LOAD 0.012
   card SLIDING 1.0 60.0 1 0.5
+  card SOLVER SURFACE "" 1E-9
   echo END; } >"$tmp/elastic.deck"
 
 one elastic &
