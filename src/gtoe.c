@@ -1,4 +1,5 @@
-/* gtoe.c -- a window's block of G as Toeplitz plus low rank (see gtoe.h). */
+/* gtoe.c -- products with G's columns of a window as Toeplitz plus low rank,
+ * by FFT (see gtoe.h). */
 #include "gtoe.h"
 #include "lapack.h"
 

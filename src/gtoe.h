@@ -11,9 +11,10 @@
  *     R(s0+i, s0+j) ~ sum_k u(i,k) v(j,k),     0 <= i, j < len,
  * and, for the rows outside it, G's own factors there (G is smooth away
  * from its diagonal), all made when a window first needs them (a
- * randomized range finder with one power iteration, then an SVD), cut
- * where the singular values fall below tol * max|G|, and checked on
- * random vectors against G before they serve.  A window's product is
+ * randomized range finder, then an SVD; the remainder's symmetric, as G
+ * is, from the eigenvectors of its projection), cut where the singular
+ * values fall below tol * max|G|, and checked on random vectors against G
+ * before they serve.  A window's product is
  * then T x by a circulant FFT and the factors' U (V^T x): O(N log N + r n)
  * against the n^2 (window) or ns n (all rows) of dgemv, and independent
  * of the BLAS kernels but for the factors.  A window that no segment
