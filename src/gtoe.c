@@ -585,6 +585,14 @@ back:
     return 1;
 }
 
+int gtoe_covers(gtoe_t *t, int i0, int n)
+{
+    int lg;
+    if (!t || n <= 0) return 0;
+    for (lg = 1; (1 << lg) < 2 * n - 1; lg++) {}
+    return (1 << lg) <= t->nmax && gtoe_pick(t, i0, n) && !gtoe_spectrum(t, lg);
+}
+
 int gtoe_mv(gtoe_t *t, int i0, int n, const double *x, double *y, const double *x2, double *y2)
 {
     gtoe_seg *sg;

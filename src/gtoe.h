@@ -45,6 +45,10 @@ gtoe_t *gtoe_free(gtoe_t *t);
  * multiplies). */
 int gtoe_mv(gtoe_t *t, int i0, int n, const double *x, double *y, const double *x2, double *y2);
 
+/* 1 if gtoe_mv would serve the window i0..i0+n-1 (its segment's factors
+ * made if they were not), else 0. */
+int gtoe_covers(gtoe_t *t, int i0, int n);
+
 /* y = G(:, i0:i0+n) x on all ns rows (the displacements of every node
  * after a solve): the window's segment's rows by an FFT of nbig points
  * (T's band up to dmax) and R's factors, the rows outside it by G's own

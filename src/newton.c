@@ -740,7 +740,7 @@ static void newton_jv(const newton_work *w, const newton_lj *lj, const double *v
     }
     if (!gtoe_mv(w->toe, w->i0, n, t, t, NULL, NULL))
         for (i = 0; i < n; i++) out[i] -= t[i];
-    else if (w->g_single) {       /* half the bytes (see newton_surface_begin) */
+    else if (w->g_single && sf->gf) { /* half the bytes (see newton_surface_begin) */
         const float fone = 1.0f, fzero = 0.0f;
         const float *gf_win = sf->gf + (size_t)w->i0 * (size_t)sf->ns + (size_t)w->i0;
         float *t_single = w->gv_single, *out_single = w->gv_single + n;
@@ -915,6 +915,10 @@ static int newton_surface_begin(newton_work *w, newton_lj *lj, char *msg)
      * the product is accurate to about 1e-7, far inside ETA, at half
      * the bytes; the residual, hence the answer, stays double */
     w->g_single = lj->eta > lj->eta_tight;
+    /* G's single-precision copy only where the FFT will not serve (and
+     * dgemv on G itself if there is no room for it) */
+    if (w->g_single && !gtoe_covers(w->toe, w->i0, lj->n) && surf_need_single(w->sf))
+        w->g_single = 0;
     return 0;
 }
 

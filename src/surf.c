@@ -32,13 +32,25 @@ static unsigned long long surf_key(const model_t *m)
     return h;
 }
 
-/* gf's column j from g's. */
+/* gf's column j from g's, once gf is made (surf_need_single). */
 static void surf_single(surf_t *s, int j)
 {
     const double *c = s->col[j];
-    float *fc = s->gf + (size_t)j * (size_t)s->ns;
+    float *fc;
     int i;
+    if (!s->gf) return;
+    fc = s->gf + (size_t)j * (size_t)s->ns;
     for (i = 0; i < s->ns; i++) fc[i] = (float)c[i];
+}
+
+int surf_need_single(surf_t *s)
+{
+    int j;
+    if (s->gf) return 0;
+    if (!(s->gf = calloc((size_t)s->ns * (size_t)s->ns, sizeof(float)))) return -1;
+    for (j = 0; j < s->ns; j++)
+        if (s->done[j]) surf_single(s, j);
+    return 0;
 }
 
 const char *surf_dir(void)
@@ -236,9 +248,8 @@ surf_t *surf_alloc(model_t *m)
     s->done = calloc((size_t)s->ns, 1);
     /* one ns-by-ns matrix: pages of columns never asked for stay untouched */
     s->g = calloc((size_t)s->ns * (size_t)s->ns, sizeof(double));
-    s->gf = calloc((size_t)s->ns * (size_t)s->ns, sizeof(float));
     s->work = malloc((size_t)m->mesh->ndof * (size_t)s->nblk * sizeof(double));
-    if (!s->col || !s->done || !s->g || !s->gf || !s->work) return surf_free(s);
+    if (!s->col || !s->done || !s->g || !s->work) return surf_free(s);
     for (j = 0; j < s->ns; j++) s->col[j] = s->g + (size_t)j * (size_t)s->ns;
     s->key = surf_key(m);
     s->prop = surf_prop_ok(s);

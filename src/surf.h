@@ -26,7 +26,8 @@ typedef struct {
     double *g;         /* [ns*ns] G, column-major, leading dimension ns */
     double **col;      /* [ns] col[j] = g + j*ns */
     float *gf;         /* [ns*ns] G in single precision, column j made with
-                          column j of g (GMRES's products: newton.c) */
+                          column j of g (GMRES's products where the FFT does
+                          not serve: newton.c); NULL until surf_need_single */
     char *done;        /* [ns] column j computed */
     long ncol;         /* columns computed so far */
     long nload;        /* columns read from the cache */
@@ -65,5 +66,9 @@ surf_t *surf_free(surf_t *s);
  * memory; > 0 K1 or a block of its factor not positive definite (LAPACK's
  * INFO); msg says which. */
 int surf_need(surf_t *s, const int *idx, int n, char *msg);
+
+/* Make gf, G in single precision, from the columns made (and, after
+ * this, with each column made).  0, or -1 out of memory (gf stays NULL). */
+int surf_need_single(surf_t *s);
 
 #endif
