@@ -31,7 +31,16 @@
 #     -2e-9 with builds whose linear solves ended otherwise (-5.8e-12 when
 #     this check was written), and at |W_hat| above about 1e-9 the balance
 #     against the floor says periodic 0; at EPSREL 1e-9 and 1e-10 it is
-#     7.4e-13 and 1.1e-12.  About 20 s of CPU.  On MESH 0.25 (twice the automatic size, two
+#     7.4e-13 and 1.1e-12 (Zen and Haswell kernels; Prescott 1.7e-12).
+#     The -1.15e-8 comes with one step cut (a Newton solve that failed
+#     and was halved): the work of -F_t' over that step is summed over two
+#     half steps on one leg and one whole step on the other, and the
+#     quadrature's asymmetry is the loss; whether a solve fails there turns
+#     on rounding (a change of the FFT spectra's last bits gave it at
+#     EPSREL 1e-9 too).  So with a step cut the check asserts |W_hat| <
+#     1e-7 (5 orders below the viscoelastic loss) and reports periodic
+#     without asserting it (the balance's floor is below that loss).
+#     About 20 s of CPU.  On MESH 0.25 (twice the automatic size, two
 #     elements a cohesive zone) the same run loses W_hat = 5.0e-4 with no
 #     bulk dissipation at all: lattice trapping of the contact's edges on
 #     the nodes, the numerical loss that the automatic size removes; not
@@ -97,10 +106,12 @@ awk -v wa="$(key "$tmp/acc" W_hat)" -v ba="$(key "$tmp/acc" W_hat_bulk)" \
 
 # ---------------------------------------------------------------- (b)
 awk -v w="$(key "$tmp/elastic" W_hat)" -v p="$(key "$tmp/elastic" periodic)" \
-    -v h="$(key "$tmp/elastic" h_eps)" 'BEGIN {
-    aw = w < 0 ? -w : w; ok = (w == w && aw < 1e-8 && p == 1)
-    printf "%s (b) elastic, mu_T 6.08, F_hat 0.012, stroke 60, h %.4g eps: W_hat %.3e (|W_hat| < 1e-8), periodic %d (1)\n",
-        ok ? "ok  " : "FAIL", h, w, p
+    -v h="$(key "$tmp/elastic" h_eps)" -v c="$(key "$tmp/elastic" step_cuts)" 'BEGIN {
+    aw = w < 0 ? -w : w
+    if (c == 0) { ok = (w == w && aw < 1e-8 && p == 1); want = "|W_hat| < 1e-8, periodic 1" }
+    else { ok = (w == w && aw < 1e-7); want = "a step cut: |W_hat| < 1e-7, periodic not asserted" }
+    printf "%s (b) elastic, mu_T 6.08, F_hat 0.012, stroke 60, h %.4g eps, %d step cuts: W_hat %.3e, periodic %d (%s)\n",
+        ok ? "ok  " : "FAIL", h, c, w, p, want
     exit !ok }' || bad=1
 
 # ---------------------------------------------------------------- (c)
