@@ -61,8 +61,8 @@ struct newton_work {
                          one costs to make: doc/theory.md sec. 8) */
 #define NTOE 1e-2     /* FFT products accurate to NTOE EPSREL max|G| |x|_2:
                          far inside the Newton tolerance, and at the default
-                         EPSREL (1e-10) just above G's own noise (its middle
-                         column is even to 1e-11 of max|G|) */
+                         EPSREL (1e-10 of max|G|) just above G's own noise
+                         (its middle column is even to 1e-11 of max|G|) */
 #define NWIN_MARGIN 4 /* nodes the window's half-width holds beyond the set */
 #define NWIN_SHRINK 0.9 /* the window shrinks to the set once the set needs
                          less than this share of its half-width: a glassy
