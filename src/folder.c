@@ -109,7 +109,9 @@ static const char *const folder_names[] = {
     "checkpoint.end", "status", "sweep.dat", "sweep-W_vs_V.dat", "sweep-W_vs_MU.dat"
 };
 #define NNAME ((int)(sizeof folder_names / sizeof folder_names[0]))
-#define FOLDER_COMPANION "check-mesh/"
+/* the error estimate's companions' folders (estimate.c), as run.info lists them */
+static const char *const folder_companions[] = { "check-mesh/", "check-grading/", "check-step/" };
+#define NCOMPANION ((int)(sizeof folder_companions / sizeof folder_companions[0]))
 
 /* Append name and a blank to buf (n chars, len used); a name that does
  * not fit is left out. */
@@ -148,7 +150,12 @@ void folder_outputs(const deck_t *d, int what, char *buf, size_t n)
             if (d->nsnap + d->nsnapx > 0) folder_put(buf, n, &len, "snapshots.dat");
             folder_put(buf, n, &len, "checkpoint");
             folder_put(buf, n, &len, "checkpoint.end");
-            if (d->cyc_check & DECK_CHECK_MESH) folder_put(buf, n, &len, FOLDER_COMPANION);
+        }
+        /* the error estimate's companions (estimate.c) */
+        if (deck_checks_mesh(d)) {
+            folder_put(buf, n, &len, folder_companions[0]);
+            folder_put(buf, n, &len, folder_companions[1]);
+            if (d->approach && !d->sliding) folder_put(buf, n, &len, folder_companions[2]);
         }
         for (k = 0; k < d->nvtk; k++) {
             snprintf(name, sizeof name, "field-%06ld.vtk", (long)d->vtk[k]);
@@ -220,18 +227,27 @@ static int folder_sweep(const char *dir, int (*remove_it)(const char *), char *p
     return rc;
 }
 
-/* A companion's folder (check-mesh/): what a run writes, the debris,
- * then the folder if nothing else is left in it. */
-static int folder_clean_companion(const char *dir, char *path, size_t n)
+/* A companion's folder (check-mesh/, ...: name with its slash): what a
+ * run writes, the debris, then the folder if nothing else is left in it. */
+static int folder_clean_companion(const char *dir, const char *name, char *path, size_t n)
 {
     char sub[4200];
-    snprintf(sub, sizeof sub, "%s/%s", dir, FOLDER_COMPANION);
+    snprintf(sub, sizeof sub, "%s/%s", dir, name);
     sub[strlen(sub) - 1] = '\0';
     if (folder_sweep(sub, folder_is_ours, path, n) ||
         folder_sweep(sub, folder_is_debris, path, n))
         return -1;
     rmdir(sub);                       /* not empty: someone else's files stay */
     return 0;
+}
+
+/* The index of name among the companions' folders, or -1. */
+static int folder_companion(const char *name)
+{
+    int k;
+    for (k = 0; k < NCOMPANION; k++)
+        if (!strcmp(name, folder_companions[k])) return k;
+    return -1;
 }
 
 /* The names DIR/run.info lists on its `output` lines (not the "# earlier:"
@@ -270,29 +286,31 @@ static char *folder_listed(const char *dir, int *none)
 
 int folder_clean(const char *dir, int keep, char *path, size_t n)
 {
-    int none, rc = 0;
+    int none, rc = 0, k;
     char *list = keep ? NULL : folder_listed(dir, &none), *s, *save = NULL;
     struct stat st;
     char sub[4200];
     if (list && none) {               /* an older recip's run.info */
-        int k;
         for (k = 0; k < NNAME && !rc; k++)
             if (strcmp(folder_names[k], "deck.echo") && strcmp(folder_names[k], "run.info"))
                 rc = folder_rm(dir, folder_names[k], path, n);
         if (!rc) rc = folder_sweep(dir, folder_is_field, path, n);
-        if (!rc) rc = folder_clean_companion(dir, path, n);
+        for (k = 0; k < NCOMPANION && !rc; k++)
+            rc = folder_clean_companion(dir, folder_companions[k], path, n);
     } else if (list)
         for (s = strtok_r(list, " ", &save); s && !rc; s = strtok_r(NULL, " ", &save)) {
-            if (!strcmp(s, FOLDER_COMPANION)) rc = folder_clean_companion(dir, path, n);
+            if (folder_companion(s) >= 0) rc = folder_clean_companion(dir, s, path, n);
             else if (folder_is_ours(s) && strcmp(s, "deck.echo") && strcmp(s, "run.info"))
                 rc = folder_rm(dir, s, path, n);
         }
     free(list);
     if (!rc) rc = folder_sweep(dir, folder_is_debris, path, n);
-    snprintf(sub, sizeof sub, "%s/%s", dir, FOLDER_COMPANION);
-    if (!rc && !stat(sub, &st) && S_ISDIR(st.st_mode)) {
-        sub[strlen(sub) - 1] = '\0';
-        rc = folder_sweep(sub, folder_is_debris, path, n);
+    for (k = 0; k < NCOMPANION && !rc; k++) {
+        snprintf(sub, sizeof sub, "%s/%s", dir, folder_companions[k]);
+        if (!stat(sub, &st) && S_ISDIR(st.st_mode)) {
+            sub[strlen(sub) - 1] = '\0';
+            rc = folder_sweep(sub, folder_is_debris, path, n);
+        }
     }
     return rc;
 }

@@ -20,7 +20,9 @@
 . tests/lib.sh
 case $bin in /*) ;; */*) bin=$(pwd)/$bin ;; esac
 unset RECIP_GCACHE RECIP_GCACHE_MAX XDG_CACHE_HOME
-mesh() { { card MATERIAL 1.0 0.49; card INDENTER 100; card LOAD 0.012; card MESH "$1"; echo END; } >"$tmp/m$1.deck"; }
+# (no error estimate: its companions' meshes would add entries of their own)
+mesh() { { card MATERIAL 1.0 0.49; card INDENTER 100; card LOAD 0.012; card MESH "$1"
+           card ACCURACY 1E-2 QUADRATIC 0 OFF; echo END; } >"$tmp/m$1.deck"; }
 for h in 1.0 0.9 0.8; do mesh $h; done
 entries() { ls "$1" 2>/dev/null | grep -c '^[GL]-.*\.bin$'; }
 
@@ -64,12 +66,13 @@ RECIP_GCACHE="$tmp/c2" RECIP_GCACHE_MAX=lots "$bin" -q -o "$tmp/c3r" "$tmp/m1.0.
 
 # (3) a failed run keeps nothing, an interrupted one its entries
 { short_sliding | sed 's/^SLIDING .*/SLIDING          1.0      10.0         1       6.0/'
-  printf '%-10s%10s%10s%10s%10s%10s\n' SOLVER SURFACE '' '' 12 0; echo END; } >"$tmp/f.deck"
+  printf '%-10s%10s%10s%10s%10s%10s\n' SOLVER SURFACE '' '' 12 0
+  card ACCURACY 1E-2 QUADRATIC 0 OFF; echo END; } >"$tmp/f.deck"
 RECIP_GCACHE="$tmp/cf" "$bin" -q -o "$tmp/f" "$tmp/f.deck" 2>"$tmp/e6"; rc=$?
 [ $rc -eq 3 ] && [ "$(entries "$tmp/cf")" = 0 ] &&
     ok "(3) a run that failed (exit 3) left no entry" ||
     fail "(3) a failed run: exit $rc, entries left: $(ls -A "$tmp/cf" 2>/dev/null | tr '\n' ' ')"
-{ short_sliding; echo END; } >"$tmp/s.deck"
+{ short_sliding; card ACCURACY 1E-2 QUADRATIC 0 OFF; echo END; } >"$tmp/s.deck"
 RECIP_GCACHE="$tmp/ci" RECIP_TEST_RAISE="TERM 60" "$bin" -q -o "$tmp/i" "$tmp/s.deck" 2>/dev/null; rc=$?
 n=$(entries "$tmp/ci")
 [ $rc -eq 4 ] && [ "$n" = 2 ] && ok "(3) an interrupted run (exit 4) kept its G and its loaded start" ||

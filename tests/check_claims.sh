@@ -64,6 +64,9 @@ deck() {
       card LOAD "$_f"
       card SLIDING "$_v" "$_s" 2
       card MESH "$_h"
+      # the claims are of the cycles as run: no error estimate, no step
+      # halved (the cycles it adds would carry the dent further, (f))
+      card ACCURACY 1E-2 QUADRATIC 0 OFF
       for _l in "$@"; do echo "$_l"; done
       echo END; } >"$tmp/$_n.deck"
 }

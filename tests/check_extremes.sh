@@ -6,6 +6,8 @@
 # |W_hat_bulk - W_hat| <= 2% of W_hat where W_hat is not negligible and
 # the cycle is periodic, W_hat changing by <= 0.5% from the last) or
 # stops with exit status 3 and a message on stderr: never silently wrong.
+# (Ft_hat_steady_err is nan, as documented, where the run-in was not
+# steady.)
 # Cases: V_hat 1e-4 and 1e5; mu_T 0.05 and 10; a load just inside pull-off
 # and a strongly compressive one; nu 0.3 and 0.4999; E0/EINF 1e-3 and 1;
 # a very coarse and a very fine mesh.  Short runs on small meshes.
@@ -28,7 +30,7 @@ case_() {
         echo "FAIL $name: exit status $rc: $(head -c 300 "$tmp/$name.err")"; bad=1; return
     fi
     awk -v name="$name" -v target="$FN" '
-        $1 !~ /^#/ && ($2 ~ /nan|inf/) && $1 !~ /jump|change/ { bad = bad " " $1 "=" $2 }
+        $1 !~ /^#/ && ($2 ~ /nan|inf/) && $1 !~ /jump|change|Ft_hat_steady_err/ { bad = bad " " $1 "=" $2 }
         $1 == "Fn_hat" { fn = $2 } $1 == "L_eps" { l = $2 }
         $1 == "W_hat" { w = $2; hw = 1 } $1 == "W_hat_bulk" { wb = $2 }
         $1 == "W_change" { ch = $2 < 0 ? -$2 : $2 }

@@ -21,7 +21,9 @@
 # not one of recip's); a run after one killed with SIGKILL leaves none of
 # its temporaries; a --restart removes the temporaries and keeps the
 # checkpoint it resumes.  The runs are the short sliding scene of
-# tests/lib.sh: 121 steps, a fraction of a second.
+# tests/lib.sh (its steps counted by a run alone first), a fraction of a
+# second; the static run writes its error estimate's companions too
+# (check-mesh, check-grading).
 . tests/lib.sh
 case $bin in /*) ;; */*) bin=$(pwd)/$bin ;; esac
 state() { (cd "$1" && find . -mindepth 1 -printf '%P %s\n' | sort && find . -type f -exec cat {} + | cksum); }
@@ -36,6 +38,8 @@ held() {
 { short_sliding; echo END; } >"$tmp/s.deck"
 { card MATERIAL 1.0 0.49; card INDENTER 100.0; card LOAD 0.012; echo END; } >"$tmp/load.deck"
 { short_sliding; card SWEEP V_HAT LIST 1.0 2.0; echo END; } >"$tmp/sw.deck"
+"$bin" -q -o "$tmp/alone" "$tmp/s.deck" 2>/dev/null
+nsteps=$(key "$tmp/alone" steps)
 
 # (1a) a plain run into the folder of a run under way
 RECIP_TEST_RAISE="STOP 60" "$bin" -q -o "$tmp/x" "$tmp/s.deck" 2>"$tmp/x1.err" &
@@ -58,9 +62,9 @@ if held $p; then
     kill -CONT $p
 else fail "(1) the first run did not stop at step 60: $(cat "$tmp/x1.err")"; fi
 wait $p; rc=$?
-if [ $rc -eq 0 ] && [ "$(key "$tmp/x" steps)" = 121 ] && grep -q '^SLIDING' "$tmp/x/deck.echo" &&
+if [ $rc -eq 0 ] && [ "$(key "$tmp/x" steps)" = "$nsteps" ] && grep -q '^SLIDING' "$tmp/x/deck.echo" &&
    [ ! -e "$tmp/x/.lock" ]; then
-    ok "(1) the first run then finished as if alone (exit 0, its 121 steps, its deck.echo, the lock let go)"
+    ok "(1) the first run then finished as if alone (exit 0, its $nsteps steps, its deck.echo, the lock let go)"
 else fail "(1) the first run after the refused ones: exit $rc, steps $(key "$tmp/x" steps): $(cat "$tmp/x1.err")"; fi
 
 # (1b) a sweep: its tasks share the sweep's folder through their own
@@ -90,7 +94,7 @@ RECIP_TEST_RAISE="KILL 60" "$bin" -q -o "$tmp/k" "$tmp/s.deck" 2>/dev/null; rc=$
 dead=$(cut -d ' ' -f 1 "$tmp/k/.lock" 2>/dev/null)
 "$bin" -q -o "$tmp/k" "$tmp/s.deck" 2>"$tmp/k.err"; r2=$?
 if [ $rc -eq 137 ] && [ -n "$dead" ] && ! kill -0 "$dead" 2>/dev/null && [ $r2 -eq 0 ] &&
-   [ "$(key "$tmp/k" steps)" = 121 ]; then
+   [ "$(key "$tmp/k" steps)" = "$nsteps" ]; then
     ok "(1) a lock left by a killed run (pid $dead, dead) is taken over: exit 0"
 else fail "(1) a killed run's lock: killed $rc, lock of '$dead', next run exit $r2: $(cat "$tmp/k.err")"; fi
 
@@ -102,7 +106,7 @@ mkdir -p "$tmp/y/mine" && echo 1 >"$tmp/y/mine/history.dat" && echo 2 >"$tmp/y/n
 before=$(ls "$tmp/y" | tr '\n' ' ')
 "$bin" -q -o "$tmp/y" "$tmp/load.deck" 2>"$tmp/y.err"; rc=$?
 after=$(ls -A "$tmp/y" | tr '\n' ' ')
-if [ $rc -eq 0 ] && [ "$after" = ".mine.42.tmp deck.echo mine notes.txt profile.dat run.info summary.dat " ] &&
+if [ $rc -eq 0 ] && [ "$after" = ".mine.42.tmp check-grading check-mesh deck.echo mine notes.txt profile.dat run.info summary.dat " ] &&
    [ "$(cat "$tmp/y/mine/history.dat" "$tmp/y/notes.txt" "$tmp/y/.mine.42.tmp" | tr -d '\n')" = 123 ]; then
     ok "(2) a static run after a sliding one ($before): only its files and the user's are left: $after"
 else fail "(2) a static run after a sliding one ($before): exit $rc, left $after: $(cat "$tmp/y.err")"; fi
@@ -111,7 +115,7 @@ else fail "(2) a static run after a sliding one ($before): exit $rc, left $after
 grep -v '^output ' "$tmp/u/run.info" >"$tmp/ri" && mv "$tmp/ri" "$tmp/u/run.info"
 "$bin" -q -o "$tmp/u" "$tmp/load.deck" 2>"$tmp/u.err"; rc=$?
 after=$(ls -A "$tmp/u" | tr '\n' ' ')
-[ $rc -eq 0 ] && [ "$after" = "deck.echo profile.dat run.info summary.dat " ] &&
+[ $rc -eq 0 ] && [ "$after" = "check-grading check-mesh deck.echo profile.dat run.info summary.dat " ] &&
     ok "(2) after a run.info without output lines (an older recip's): every output name removed" ||
     fail "(2) after a run.info without output lines: exit $rc, left $after"
 # (2c) the temporaries of a run killed with SIGKILL
@@ -119,7 +123,7 @@ RECIP_TEST_RAISE="KILL 60" "$bin" -q -o "$tmp/z" "$tmp/s.deck" 2>/dev/null
 left=$(cd "$tmp/z" && ls -A | grep '\.tmp$' | tr '\n' ' ')
 "$bin" -q -o "$tmp/z" "$tmp/s.deck" 2>"$tmp/z.err"; rc=$?
 now=$(cd "$tmp/z" && ls -A | grep '\.tmp$' | tr '\n' ' ')
-if [ -n "$left" ] && [ $rc -eq 0 ] && [ -z "$now" ] && [ "$(key "$tmp/z" steps)" = 121 ]; then
+if [ -n "$left" ] && [ $rc -eq 0 ] && [ -z "$now" ] && [ "$(key "$tmp/z" steps)" = "$nsteps" ]; then
     ok "(2) the next run removes what a killed run left ($left)"
 else fail "(2) after a killed run (left $left): exit $rc, temporaries now '$now': $(cat "$tmp/z.err")"; fi
 # (2d) --restart: the temporaries go, the checkpoint it resumes stays
@@ -127,7 +131,7 @@ RECIP_TEST_RAISE="TERM 60" "$bin" -q -o "$tmp/r" "$tmp/s.deck" 2>/dev/null; r1=$
 echo x >"$tmp/r/.history.dat.999999999.tmp"
 "$bin" -q -o "$tmp/r" --restart "$tmp/s.deck" 2>"$tmp/r.err"; r2=$?
 now=$(cd "$tmp/r" && ls -A | grep '\.tmp$' | tr '\n' ' ')
-[ $r1 -eq 4 ] && [ $r2 -eq 0 ] && [ -z "$now" ] && [ "$(key "$tmp/r" steps)" = 121 ] &&
+[ $r1 -eq 4 ] && [ $r2 -eq 0 ] && [ -z "$now" ] && [ "$(key "$tmp/r" steps)" = "$nsteps" ] &&
     ok "(2) --restart: a dead process's temporary removed, the checkpoint resumed" ||
     fail "(2) --restart: exits $r1 $r2, temporaries '$now': $(cat "$tmp/r.err")"
 exit $bad
