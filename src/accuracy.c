@@ -29,10 +29,10 @@ double accuracy_zone(double mu_t, double r, double v, int narm, const double *de
     return 0.5 * (lo + hi);
 }
 
-double accuracy_h(double rtol, double a, int adhesion, double zone)
+double accuracy_h(double rtol, double a, int adhesion, double zone, double per)
 {
     double s = sqrt(rtol / 1e-2), h = s * a / 32;
-    if (adhesion) h = fmin(h, s * fmin(1.0 / 3.0, zone / 5));
+    if (adhesion) h = fmin(h, s * fmin(1.0 / 3.0, zone / per));
     return h;
 }
 

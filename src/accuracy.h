@@ -39,10 +39,18 @@
 double accuracy_zone(double mu_t, double r, double v, int narm, const double *de,
                      const double *tau);
 
+/* Elements across the cohesive zone the automatic size asks for: a
+ * sliding run's W_hat (at low speed the edges' dissipation: +2.2% at two
+ * elements on the mu_T 6.08 scene, +0.55% at four, second order) and a
+ * LOAD's L and delta or an APPROACH's pull-off (within 0.015% at two). */
+#define ACCURACY_ZONE_SLIDING 5.0
+#define ACCURACY_ZONE_STATIC  2.0
+
 /* The automatic element size of the fine zone, eps: a / 32 (a the
- * contact's half-width), with adhesion also at most eps/3 and zone / 5,
- * each scaled by sqrt(rtol / 1e-2) (second order). */
-double accuracy_h(double rtol, double a, int adhesion, double zone);
+ * contact's half-width), with adhesion also at most eps/3 and zone / per
+ * (per ACCURACY_ZONE_SLIDING or _STATIC), each scaled by sqrt(rtol /
+ * 1e-2) (second order). */
+double accuracy_h(double rtol, double a, int adhesion, double zone, double per);
 
 /* The automatic GROWTH: 1 + 0.3 (rtol / 1e-2)^(2/3), within [1.05, 1.6]. */
 double accuracy_growth(double rtol);

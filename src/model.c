@@ -31,9 +31,10 @@ double model_halfwidth(double f, double r, double estar, double dgamma)
 }
 
 /* Default fine element size: a fraction of the contact without adhesion;
- * with adhesion also at most eps/3 and a fifth of the cohesive zone at the
- * modulus its edges see, the fractions scaled by the accuracy target
- * (accuracy.h; the mesh study that sets them: doc/verification-accuracy.md). */
+ * with adhesion also at most eps/3 and a fifth (sliding; static: a half)
+ * of the cohesive zone at the modulus its edges see, the fractions scaled
+ * by the accuracy target (accuracy.h; the mesh study that sets them:
+ * doc/verification-accuracy.md). */
 static double model_auto_h(const model_t *m, const deck_t *d)
 {
     double zone = 0.0;
@@ -46,7 +47,8 @@ static double model_auto_h(const model_t *m, const deck_t *d)
         }
         zone = accuracy_zone(d->mu_t, m->r, v, narm, de, tau);
     }
-    return accuracy_h(d->rtol, m->a_est, m->adhesion, zone);
+    return accuracy_h(d->rtol, m->a_est, m->adhesion, zone,
+                      d->sliding ? ACCURACY_ZONE_SLIDING : ACCURACY_ZONE_STATIC);
 }
 
 double model_h_auto(const model_t *m)

@@ -83,9 +83,9 @@ void resume_cycles_done(slide_run *sr)
     char why[CKPT_MSG], path[4200];
     if (r->ncycles_full > 0) return;    /* a companion's run is not extended */
     /* NCYCLES, not the settling, stopped the cycles (slide_close_cycle) */
-    if (!b->cycles_settled && b->cycles_done > 0) {
+    if (!b->cycles_settled) {
         const cycle_map *cm = &r->st.cmap;
-        if (r->d->ncycles > 0 && visco_narm(r->st.vis) > 0)
+        if (r->d->ncycles > 0 && b->cycles_done > 0 && visco_narm(r->st.vis) > 0)
             report_warn_ncycles(r->d, b, cm->q0 ? b->state_change / (1 - cm->rho[0]) : NAN,
                                 sr->ctol, sr->wtol);
         if (ckpt_save(&r->st, r->d, sr->dir, CKPT_END, why))

@@ -568,9 +568,11 @@ int slide_scene(run_ctx *r, const char *dir, int restart)
         r->need_steady = 0;
     }
     while (rc == RUN_OK && r->st.sl.phase == SLIDE_CYCLES) rc = slide_cycle(&sr);
+    /* the state after the cycles, for --restart with more NCYCLES, before
+     * the error estimate's cycles */
+    if (rc == RUN_OK) resume_cycles_done(&sr);
     if (rc == RUN_OK && deck_checks_step(r->d) && r->d->ncycles > 0)
         rc = slide_step_control(&sr);
-    if (rc == RUN_OK) resume_cycles_done(&sr);
     slide_no_companions(&r->st.sl);
     if (rc == RUN_OK && deck_checks_mesh(r->d) && r->d->ncycles > 0)
         rc = estimate_mesh(&sr);
