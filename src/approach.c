@@ -17,6 +17,10 @@ typedef struct {
     double jump_in;       /* delta of the first jump of the approach (nan: none) */
     double jump_out;      /* delta of the last jump of the retraction (nan: none) */
     double len_prev;      /* contact length after the last step */
+    double bd[3], bf[3];  /* retraction samples (delta, fn) before, at, after the pull */
+    int nb;               /* 3: the bracket is closed; 2: waiting for the sample after */
+    int last;             /* the previous retraction sample is on the branch */
+    double pd, pf;        /* that sample */
 } approach_books;
 
 /* Step k of the approach, to approach delta: on a viscoelastic substrate
@@ -37,6 +41,47 @@ static int approach_step(run_ctx *r, int k, double delta, int *jumped, char *msg
     return rc;
 }
 
+/* The pull-off's bracket: the most tensile retraction sample with its
+ * neighbours, a jump ending it (the step that jumped is off the branch). */
+static void approach_bracket(approach_books *ab, double delta, double fn, int jumped)
+{
+    if (jumped) {
+        if (ab->nb == 2) ab->nb = 0;              /* no neighbour across a jump */
+    } else if (fn < ab->pull) {
+        ab->nb = ab->last ? 2 : 0;                /* last: the previous sample is on the branch */
+        ab->bd[0] = ab->pd;
+        ab->bf[0] = ab->pf;
+        ab->bd[1] = delta;
+        ab->bf[1] = fn;
+    } else if (ab->nb == 2) {
+        ab->bd[2] = delta;
+        ab->bf[2] = fn;
+        ab->nb = 3;
+    }
+    if (fn < ab->pull) ab->pull = fn;
+    ab->pd = delta;
+    ab->pf = fn;
+    ab->last = !jumped;
+}
+
+/* The pull-off between the samples: the vertex of the parabola through
+ * the bracket, where it lies inside it (sampling a smooth extremum at
+ * steps d misses it by O(d^2), the vertex by O(d^3)). */
+static double approach_pull_vertex(const approach_books *ab)
+{
+    const double *x = ab->bd, *f = ab->bf;
+    double d1, d2, den, xv, fv;
+    if (ab->nb != 3) return ab->pull;
+    d1 = (f[1] - f[0]) / (x[1] - x[0]);
+    d2 = (f[2] - f[1]) / (x[2] - x[1]);
+    den = (d2 - d1) / (x[2] - x[0]);          /* the parabola's a in a x^2 + b x + c */
+    if (!(den > 0)) return ab->pull;
+    xv = 0.5 * (x[0] + x[1]) - d1 / (2 * den);
+    if (xv < fmin(x[0], x[2]) || xv > fmax(x[0], x[2])) return ab->pull;
+    fv = f[1] + (xv - x[1]) * (d1 + den * (xv - x[0]));
+    return fv < ab->pull ? fv : ab->pull;
+}
+
 /* The books after step k (phase +1 approach, -1 retraction) to delta from
  * force f0.  A jump is also a snap of the contact: appearing or vanishing
  * more than five elements long in one small step (Newton may follow a
@@ -54,7 +99,7 @@ static void approach_note(run_ctx *r, approach_books *ab, int k, int phase,
     if (*jumped && !r->quiet) report_jump(r->m, phase, delta, f0, s->fn);
     if (*jumped && phase > 0 && isnan(ab->jump_in)) ab->jump_in = delta;
     if (*jumped && phase < 0) ab->jump_out = delta;
-    if (phase < 0 && s->fn < ab->pull) ab->pull = s->fn;
+    if (phase < 0) approach_bracket(ab, delta, s->fn, *jumped);
 }
 
 /* profile.dat, summary.dat and the result line of an APPROACH run. */
@@ -99,7 +144,7 @@ int approach_scene(run_ctx *r, const char *dir)
     sol_t *s = r->st.s;
     double dstep = d->dstep > 0 ? d->dstep : model_dstep_auto(m->mesh->h), delta = d->dmin;
     int nup = (int)ceil((d->dmax - d->dmin) / dstep - 1e-9), k, rc = 0, jumped = 0;
-    approach_books ab = { 0.0, NAN, NAN, 0.0 };
+    approach_books ab = { 0.0, NAN, NAN, 0.0, { 0 }, { 0 }, 0, 0, 0.0, 0.0 };
     char msg[NEWTON_MSG] = "";
     out_t o;
     if (out_open(&o, dir, "approach.dat")) return run_cannot_write(r, dir);
@@ -131,5 +176,6 @@ int approach_scene(run_ctx *r, const char *dir)
         return RUN_INTERRUPTED;
     }
     if (out_close(&o)) return run_cannot_write(r, dir);
+    ab.pull = approach_pull_vertex(&ab);
     return approach_summary(r, &ab, dir);
 }

@@ -31,26 +31,9 @@
 #     BALANCE TOL 1E-3 (about 1 s); SIGTERM raised at the end of time step
 #     300 (RECIP_TEST_RAISE), then --restart: every table identical but for the solver's counters.
 #
-# (d) W_hat_err bounds the error of W_hat (the cycles, the balance and,
-#     with CYCLE CHECK STEP, the step): mu_T = 1, F_hat -0.0047, stroke 60,
-#     MESH 0.5, at V_hat 0.1 and 1, the automatic step (one element) against
-#     steps of 0.0625 eps (whose own W_hat_err must be under a fifth of the
-#     error, so that it can stand as the reference).  Asserted: error <=
-#     W_hat_err <= 10 error.  The mesh's error is not in W_hat_err here
-#     (CHECK STEP only, the same mesh on both sides).
-# (e) W_hat_err with the mesh part (CYCLE CHECK MESH: the companion run
-#     on a mesh twice as coarse, into check-mesh/): the Fig. 5a scene
-#     (mu_T = 1, cutoff 10, F_hat -0.0047, V_hat 1.25, stroke 60) on the
-#     automatic mesh (h = eps/3, GROWTH 1.3) against h = eps/8, GROWTH
-#     1.15 at the same step (one element of the automatic mesh, 905 steps
-#     on both sides, so that the difference is the mesh's; EPSREL 1e-10,
-#     ETA 1e-11; the same cutoff: its truncation is not estimated).
-#     Asserted: error <= W_hat_err <= 10 error, and W_hat_err without its
-#     mesh part below the error (the part is what bounds it); W_hat_mesh
-#     is W_hat plus the difference of the companion's one cycle (on twice
-#     the element size) and this run's first.
+# The error bar W_hat_err against the true error: tests/check_accuracy.sh.
 # Each ok line prints what it measured beside its bound (doc/verification.md
-# secs. 9 and 11 report them).  (a) is most of the check's time.
+# sec. 9 reports them).  (a) is most of the check's time.
 . tests/lib.sh
 t0=$(date +%s)
 
@@ -113,59 +96,6 @@ awk -v wf="$(key "$tmp/full" W_hat)" -v ws="$(key "$tmp/surf" W_hat)" \
   card MESH 0.5; card ADAPT BALANCE 1E-3; echo END; } >"$tmp/rs.deck"
 interrupt_same "$tmp/rs.deck" 300 "(c)" &&
     ok "(c) SIGTERM in an adaptive leg ($(key "$tmp/whole" adapt_rejects) rejects in the run) + --restart: history, cycles, profile, summary identical"
-
-# ---------------------------------------------------------------- (d)
-for v in 0.1 1.0; do
-    for ds in 0 0.0625; do
-        n=err-$v-$ds
-        { base "$n"; card MESH 0.5; card ADHESION 1.0; card LOAD -0.0047
-          card SLIDING $v 60.0 12 $ds; card CYCLE ANDERSON 5 1E-4 "" "" STEP; echo END; } >"$tmp/$n.deck"
-    done
-done
-{ one err-0.1-0; one err-1.0-0; one err-1.0-0.0625; } &
-lane=$!
-one err-0.1-0.0625
-wait $lane
-for v in 0.1 1.0; do
-    c=$tmp/err-$v-0; f=$tmp/err-$v-0.0625
-    awk -v v=$v -v w="$(key "$c" W_hat)" -v e="$(key "$c" W_hat_err)" -v wc="$(key "$c" W_hat_check)"         -v wr="$(key "$f" W_hat)" -v er="$(key "$f" W_hat_err)" 'BEGIN {
-        t = w - wr; if (t < 0) t = -t
-        ok = (wr > 1e-4 && er < 0.2 * t && t <= e && e <= 10 * t)
-        printf "%s (d) W_hat_err at V_hat %s (steps of one element, 0.5 eps): W_hat %.6e, error %.3e against %.6e (steps of 0.0625 eps, its own W_hat_err %.1e), W_hat_err %.3e (%.1f times the error; bound and within 10 times), W_hat_check %.6e\n",
-            ok ? "ok  " : "FAIL", v, w, t, wr, er, e, (t > 0 ? e / t : 0), wc
-        exit !ok }' || bad=1
-done
-
-# ---------------------------------------------------------------- (e)
-fig5a() {
-    base "$1"; card ADHESION 1.0 10; card LOAD -0.0047; card SLIDING 1.25 60.0 5 "$2"
-}
-{ fig5a mesh ""; card CYCLE ANDERSON 5 1E-4 "" "" MESH; echo END; } >"$tmp/mesh.deck"
-{ fig5a mesh-ref 0.3328669; card MESH 0.125 0 0 1.15
-  card SOLVER SURFACE 1e-12 1e-10 "" "" 1e-11; echo END; } >"$tmp/mesh-ref.deck"
-{ one mesh; } &
-lane=$!
-one mesh-ref
-wait $lane
-for n in mesh mesh-ref; do
-    [ "$(cat "$tmp/$n.rc")" = 0 ] || { fail "(e) $n: recip exited with $(cat "$tmp/$n.rc")"
-        sed 's/^/    /' "$tmp/$n.err"; }
-done
-c=$tmp/mesh; f=$tmp/mesh-ref
-awk -v w="$(key "$c" W_hat)" -v e="$(key "$c" W_hat_err)" -v wm="$(key "$c" W_hat_mesh)" \
-    -v h="$(key "$c" h_eps)" -v n="$(key "$c" steps)" -v nr="$(key "$f" steps)" \
-    -v wmc="$(key "$c/check-mesh" W_hat)" -v hc="$(key "$c/check-mesh" h_eps)" \
-    -v w1="$(awk '!/^#/ && $1 == 1 { print $2 }' "$c/cycles.dat")" -v nc="$(key "$c/check-mesh" cycles_run)" \
-    -v wr="$(key "$f" W_hat)" 'BEGIN {
-    t = w - wr; if (t < 0) t = -t
-    pm = w - wm; if (pm < 0) pm = -pm
-    # to the digits of cycles.dat (10) that w1 is read from
-    x = wm - (w + wmc - w1); if (x < 0) x = -x
-    ok = (wr > 1e-4 && n == nr && t <= e && e <= 10 * t && e - pm < t && x <= 1e-9 * w && nc == 1 &&
-          hc > 1.9 * h && hc < 2.1 * h)
-    printf "%s (e) W_hat_err with CHECK MESH, Fig. 5a scene: W_hat %.6e, error %.3e against %.6e (h = eps/8, GROWTH 1.15, the same %d steps), W_hat_err %.3e (%.1f times the error; bound and within 10 times), of it the mesh part %.2e (companion h %.4g eps, %d cycle, W_hat %.6e against this first cycle %.6e: W_hat_mesh %.6e), the rest %.2e (below the error)\n",
-        ok ? "ok  " : "FAIL", w, t, wr, nr, e, (t > 0 ? e / t : 0), pm, hc, nc, wmc, w1, wm, e - pm
-    exit !ok }' || bad=1
 
 echo "check_adapt: $(( $(date +%s) - t0 )) s"
 exit $bad

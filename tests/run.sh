@@ -18,7 +18,7 @@ bin=${2:-bin/recip}
 # the build folder, where the checks find the programs the Makefile builds
 # for them ($build/hunter, $build/gstruct)
 RECIP_BUILD=$build; export RECIP_BUILD
-slow="check_adapt check_claims check_cycle check_elastic check_extremes check_hunter check_loadpath check_paths check_restart check_slurm check_valgrind"
+slow="check_accuracy check_adapt check_claims check_cycle check_elastic check_extremes check_hunter check_loadpath check_paths check_restart check_slurm check_valgrind"
 rm -f "$build"/sanitizer.*
 pass=0
 fail=0
