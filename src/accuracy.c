@@ -32,7 +32,9 @@ double accuracy_zone(double mu_t, double r, double v, int narm, const double *de
 double accuracy_h(double rtol, double a, int adhesion, double zone, double per)
 {
     double s = sqrt(rtol / 1e-2), h = s * a / 32;
-    if (adhesion) h = fmin(h, s * fmin(1.0 / 3.0, zone / per));
+    /* elements longer than eps/2 lose the force law's range: equilibria
+     * go missing near the pull-off and at high mu_T, whatever RTOL */
+    if (adhesion) h = fmin(fmin(h, s * fmin(1.0 / 3.0, zone / per)), ACCURACY_H_MAX);
     return h;
 }
 

@@ -46,10 +46,14 @@ double accuracy_zone(double mu_t, double r, double v, int narm, const double *de
 #define ACCURACY_ZONE_SLIDING 5.0
 #define ACCURACY_ZONE_STATIC  2.0
 
+/* The longest automatic element with adhesion, eps (at eps, RTOL 1e-1
+ * found no equilibrium near the pull-off and at mu_T 6.08). */
+#define ACCURACY_H_MAX 0.5
+
 /* The automatic element size of the fine zone, eps: a / 32 (a the
  * contact's half-width), with adhesion also at most eps/3 and zone / per
  * (per ACCURACY_ZONE_SLIDING or _STATIC), each scaled by sqrt(rtol /
- * 1e-2) (second order). */
+ * 1e-2) (second order), and at most ACCURACY_H_MAX. */
 double accuracy_h(double rtol, double a, int adhesion, double zone, double per);
 
 /* The automatic GROWTH: 1 + 0.3 (rtol / 1e-2)^(2/3), within [1.05, 1.6]. */
