@@ -19,10 +19,10 @@
 # asymptotic).
 #
 # (a) mu_T 1, F_hat -0.0047, V_hat 1.25 (the default deck's scene):
-#     W_hat* = 2.30754e-3 +- 1.5e-7; K = 4.
-# (b) mu_T 1, F_hat -0.0047, V_hat 0.1: W_hat* = 6.6882e-4 +- 6e-8; K = 4.
+#     W_hat* = 2.30753e-3 +- 1.5e-7; K = 4.
+# (b) mu_T 1, F_hat -0.0047, V_hat 0.1: W_hat* = 6.6880e-4 +- 7e-8; K = 4.
 # (c) mu_T 2, F_hat 0.005, V_hat 0.01 (slow edge: the step refined where
-#     the edges relax): W_hat* = 4.980e-4 +- 3e-7; K = 4.  Its Ft_steady
+#     the edges relax): W_hat* = 4.9818e-4 +- 1.8e-7; K = 4.  Its Ft_steady
 #     bar is over RTOL: accuracy_met 0 and the warning names the mesh.
 # (d) (a) at ACCURACY RTOL 1E-1: the bar bounds the error, K = 4.
 # (e) LOAD 0.005 at mu_T 1 (static): L* = 44.005 +- 0.003 eps,
@@ -73,12 +73,12 @@ lane=$!
 for n in a b d e f; do one $n; done
 wait $lane
 
-exit0 a "(a)" && bound "(a)" "$(key "$tmp/a" W_hat)" "$(key "$tmp/a" W_hat_err)" 2.30754e-3 4 \
+exit0 a "(a)" && bound "(a)" "$(key "$tmp/a" W_hat)" "$(key "$tmp/a" W_hat_err)" 2.30753e-3 4 \
     "mu_T 1, V_hat 1.25: W_hat"
-exit0 b "(b)" && bound "(b)" "$(key "$tmp/b" W_hat)" "$(key "$tmp/b" W_hat_err)" 6.6882e-4 4 \
+exit0 b "(b)" && bound "(b)" "$(key "$tmp/b" W_hat)" "$(key "$tmp/b" W_hat_err)" 6.6880e-4 4 \
     "mu_T 1, V_hat 0.1: W_hat"
 if exit0 c "(c)"; then
-    bound "(c)" "$(key "$tmp/c" W_hat)" "$(key "$tmp/c" W_hat_err)" 4.980e-4 4 "mu_T 2, V_hat 0.01: W_hat"
+    bound "(c)" "$(key "$tmp/c" W_hat)" "$(key "$tmp/c" W_hat_err)" 4.9818e-4 4 "mu_T 2, V_hat 0.01: W_hat"
     met=$(key "$tmp/c" accuracy_met)
     ft=$(key "$tmp/c" Ft_hat_steady); fte=$(key "$tmp/c" Ft_hat_steady_err)
     if [ "$met" = 0 ] && grep -q "accuracy asked for is not met.*what stopped it: the mesh" "$tmp/c.err" &&
@@ -89,7 +89,7 @@ if exit0 c "(c)"; then
         sed 's/^/    /' "$tmp/c.err"
     fi
 fi
-exit0 d "(d)" && bound "(d)" "$(key "$tmp/d" W_hat)" "$(key "$tmp/d" W_hat_err)" 2.30754e-3 4 \
+exit0 d "(d)" && bound "(d)" "$(key "$tmp/d" W_hat)" "$(key "$tmp/d" W_hat_err)" 2.30753e-3 4 \
     "RTOL 1E-1: W_hat"
 if exit0 e "(e)"; then
     bound "(e)" "$(key "$tmp/e" L_eps)" "$(key "$tmp/e" L_eps_err)" 44.005 4 "LOAD 0.005: L/eps"

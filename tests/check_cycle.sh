@@ -19,8 +19,9 @@
 #
 # (b) Adhesion alone gives no hysteresis: an elastic substrate (E0/Einf 1)
 #     at mu_T = 6.08 (short range), F_hat 0.012, V_hat 1, stroke 60 eps,
-#     one cycle, 0.5 eps a step, the automatic mesh (h 0.123 eps, half the
-#     cohesive zone), Newton to EPSREL 1e-9.  Reference: W_hat = 0 (a cycle
+#     one cycle, 0.5 eps a step, the automatic mesh (h 0.049 eps, a fifth
+#     of the cohesive zone), Newton to EPSREL 1e-9, no error estimate (the
+#     check is of the physics, W_hat = 0, not of the discretization).  Reference: W_hat = 0 (a cycle
 #     of the viscoelastic substrate at V_hat 0.01 loses 1e-2, the trapped
 #     edges of the coarse mesh below 5e-4).  Asserted: |W_hat| < 1e-8 and
 #     the cycle periodic (its balance judged against the floor CYCLE
@@ -71,6 +72,7 @@ scene brute 400 1E-6 0.5 "$(card CYCLE OFF)"
   card LOAD 0.012
   card SLIDING 1.0 60.0 1 0.5
   card SOLVER SURFACE "" 1E-9
+  card ACCURACY 1E-2 "" "" OFF
   echo END; } >"$tmp/elastic.deck"
 
 one elastic &

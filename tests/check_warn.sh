@@ -41,7 +41,7 @@ expect stroke 'SLIDING STROKE/EPS 1 is shorter than half the contact length.*set
 expect memory 'STROKE/EPS 10 is shorter than the relaxation length .* = 100 eps.*about 35 cycles.*raise SLIDING NCYCLES' "a stroke shorter than the material's memory, and how many cycles"
 expect dstep 'SLIDING DSTEP/EPS 0.5 is longer than the relaxation length .* = 0.1 eps.*at most 0.1' "a step longer than the memory"
 expect runin 'steady sliding not reached.*raise RUNIN TRAVEL/EPS' "an unsteady run-in, naming RUNIN TRAVEL"
-expect ncycles 'ncycles.deck: the cycles stopped at SLIDING NCYCLES 3 before they settled (cycle_err_est 0.3[0-9]* above CYCLE TOL 0.0001, W_change 0.1[0-9]* above WTOL 0.001).*raise NCYCLES' "cycles stopped at NCYCLES unsettled, naming cycle_err_est, CYCLE TOL and NCYCLES"
+expect ncycles 'ncycles.deck: the cycles stopped at SLIDING NCYCLES 3 before they settled (cycle_err_est 0.3[0-9]* above CYCLE TOL 0.001, W_change 0.1[0-9]* above WTOL 0.001).*raise NCYCLES' "cycles stopped at NCYCLES unsettled, naming cycle_err_est, CYCLE TOL and NCYCLES"
 if grep -q 'stopped at SLIDING NCYCLES' "$tmp/runin.err"; then
     fail "runin (NCYCLES 0, no cycles asked for): warned of cycles stopped at NCYCLES:"; grep 'NCYCLES' "$tmp/runin.err"
 else ok "runin (NCYCLES 0: no cycles asked for): no warning of the cycles"; fi
