@@ -164,6 +164,20 @@ static deck_t estimate_deck(const slide_run *sr, double h, double g, double ds)
     return dc;
 }
 
+/* The grading companion's GROWTH: this run's excess GROWTH - 1 doubled,
+ * at most 2. */
+static double estimate_grading_growth(double g)
+{
+    return fmin(2.0, 1 + 2 * (g - 1));
+}
+
+/* The ratio of the grading companion's excess to this run's (2 unless
+ * the companion's is capped): Richardson's ratio for the grading part. */
+static double estimate_grading_ratio(double g)
+{
+    return g > 1 ? (estimate_grading_growth(g) - 1) / (g - 1) : 2.0;
+}
+
 /* CYCLE CHECK MESH (or BOTH, AUTO): the run again, quiet, on a mesh of
  * twice the element size with this run's GROWTH, into DIR/check-mesh/,
  * and on that mesh with GROWTH's excess over 1 doubled (at most 2), into
@@ -190,7 +204,7 @@ static int estimate_mesh_at(slide_run *sr, double ratio, estimate_run out[2])
     const char *name[2] = { "check-mesh", "check-grading" };
     int k, bad = 0;
     for (k = 0; k < 2; k++) {
-        deck_t dc = estimate_deck(sr, h2, k == 0 ? g : fmin(2.0, 1 + 2 * (g - 1)), ds);
+        deck_t dc = estimate_deck(sr, h2, k == 0 ? g : estimate_grading_growth(g), ds);
         char dir[4200];
         int rc, one = b->steady && isfinite(b->w_first) && r->d->ncycles > 1 && b->refines == 0;
         if (one) dc.ncycles = 1;
@@ -288,6 +302,7 @@ void estimate_error(const slide_run *sr, slide_error *e)
     const slide_books *b = &st->sl;
     const double rtol = r->d->rtol, pm = ACCURACY_P_MESH, pg = ACCURACY_P_GRADING;
     const double fs = accuracy_richardson(estimate_step_order(b)), q = b->mesh_ratio;
+    const double gr = estimate_grading_ratio(r->m->mesh_growth);
     double state = st->cmap.q0 ? b->state_change / (1 - st->cmap.rho[0]) : NAN;
     double floor = r->d->cyc_wfloor * sol_compressive_force(st->s) / r->m->r;
     double scale = fmax(fabs(b->w_hat), floor), fc = sol_compressive_force(st->s);
@@ -299,7 +314,7 @@ void estimate_error(const slide_run *sr, slide_error *e)
     /* the mesh's and the grading's with their signs: the one a stiffness
      * too low, the other too high, they offset (doc/theory.md sec. 11) */
     e->mesh = estimate_signed(b->w_hat, b->w_mesh, pm, q);
-    e->grading = estimate_signed(b->w_mesh, b->w_grading, pg, 2.0);
+    e->grading = estimate_signed(b->w_mesh, b->w_grading, pg, gr);
     e->cutoff = NAN;
     if (r->m->tail && fc > 0) {
         double t = sol_tail_force(r->m, st->s) / fc;
@@ -308,12 +323,12 @@ void estimate_error(const slide_run *sr, slide_error *e)
     e->w_err = estimate_abs(e->cycles) + (isnan(e->step) ? e->balance : e->step) +
                estimate_abs(e->mesh + e->grading) + estimate_abs(e->cutoff);
     l0m = estimate_signed(b->len0, b->l0_mesh, pm, q);
-    l0g = estimate_signed(b->l0_mesh, b->l0_grading, pg, 2.0);
+    l0g = estimate_signed(b->l0_mesh, b->l0_grading, pg, gr);
     e->l0_err = (isnan(state) ? 0.0 : b->len0 * state) +
                 estimate_abs(fs * (b->l0_check - b->len0)) + estimate_abs(l0m + l0g);
     /* Ft_steady is the run-in's: its error is known where it was steady */
     ftm = estimate_signed(b->ft_steady, b->ft_mesh, pm, q);
-    ftg = estimate_signed(b->ft_mesh, b->ft_grading, pg, 2.0);
+    ftg = estimate_signed(b->ft_mesh, b->ft_grading, pg, gr);
     e->ft_err = b->steady ? estimate_abs(ftm + ftg) / r->m->r : NAN;
     e->met = e->w_err <= rtol * scale && e->l0_err <= rtol * b->len0 &&
              (isnan(e->ft_err) || e->ft_err <= rtol * fabs(b->ft_steady / r->m->r));
@@ -381,7 +396,7 @@ static int estimate_static_at(const run_ctx *r, const char *dir, double ratio,
         dc.nsweep = 0;
         dc.swept_blank = 0;
         dc.h = k < 2 ? ratio * r->m->mesh->h : r->m->mesh->h;
-        dc.growth = k == 1 ? fmin(2.0, 1 + 2 * (g - 1)) : g;
+        dc.growth = k == 1 ? estimate_grading_growth(g) : g;
         if (dc.approach) {
             double ds = r->d->dstep > 0 ? r->d->dstep : model_dstep_auto(r->m->mesh->h);
             dc.dstep = k == 2 ? 2 * ds : ds;
@@ -398,6 +413,7 @@ void estimate_static(run_ctx *r, const char *dir, scene_error *e)
 {
     const sol_t *s = r->st.s;
     const double rtol = r->d->rtol, pm = ACCURACY_P_MESH, pg = ACCURACY_P_GRADING;
+    const double gr = estimate_grading_ratio(r->m->mesh_growth);
     double l = sol_contact_length(s, r->m->adhesion), ratio = 2.0, cut = 0, fc;
     estimate_static_run out[3];
     int rc;
@@ -421,13 +437,13 @@ void estimate_static(run_ctx *r, const char *dir, scene_error *e)
         cut = t * t;
     }
     e->l_err = fabs(estimate_signed(l, out[0].l, pm, ratio) +
-                    estimate_signed(out[0].l, out[1].l, pg, 2.0)) + cut * l;
+                    estimate_signed(out[0].l, out[1].l, pg, gr)) + cut * l;
     e->delta_err = fabs(estimate_signed(s->delta, out[0].delta, pm, ratio) +
-                        estimate_signed(out[0].delta, out[1].delta, pg, 2.0)) +
+                        estimate_signed(out[0].delta, out[1].delta, pg, gr)) +
                    cut * fabs(s->delta);
     if (r->d->approach)
         e->pull_err = fabs(estimate_signed(r->pulloff, out[0].pull, pm, ratio) +
-                           estimate_signed(out[0].pull, out[1].pull, pg, 2.0)) +
+                           estimate_signed(out[0].pull, out[1].pull, pg, gr)) +
                       fabs(estimate_signed(r->pulloff, out[2].pull, ACCURACY_P_STEP, 2.0)) +
                       cut * fabs(r->pulloff);
     if (rc) {
