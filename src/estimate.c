@@ -270,12 +270,21 @@ static double estimate_abs(double x)
     return isnan(x) ? 0.0 : fabs(x);
 }
 
+/* The mesh's and the grading's parts together, m and g with their
+ * signs: they offset, but each is Richardson's under an assumed order, so
+ * where they cancel half the larger is kept (nan if either is). */
+static double estimate_offset(double m, double g)
+{
+    if (isnan(m) || isnan(g)) return NAN;
+    return fmax(fabs(m + g), 0.5 * fmax(fabs(m), fabs(g)));
+}
+
 /* What kept the estimate from its target, into e->why. */
 static void estimate_why(const slide_run *sr, slide_error *e, double scale)
 {
     const slide_books *b = &sr->r->st.sl;
     const double rtol = sr->r->d->rtol;
-    double step = estimate_abs(e->step), mesh = estimate_abs(e->mesh + e->grading);
+    double step = estimate_abs(e->step), mesh = estimate_abs(estimate_offset(e->mesh, e->grading));
     e->why[0] = '\0';
     if (e->met) return;
     if (!b->cycles_settled && estimate_abs(e->cycles) > ACCURACY_SHARE_CYCLES * rtol * scale)
@@ -321,15 +330,15 @@ void estimate_error(const slide_run *sr, slide_error *e)
         e->cutoff = fabs(b->w_hat) * t * t;
     }
     e->w_err = estimate_abs(e->cycles) + (isnan(e->step) ? e->balance : e->step) +
-               estimate_abs(e->mesh + e->grading) + estimate_abs(e->cutoff);
+               estimate_abs(estimate_offset(e->mesh, e->grading)) + estimate_abs(e->cutoff);
     l0m = estimate_signed(b->len0, b->l0_mesh, pm, q);
     l0g = estimate_signed(b->l0_mesh, b->l0_grading, pg, gr);
     e->l0_err = (isnan(state) ? 0.0 : b->len0 * state) +
-                estimate_abs(fs * (b->l0_check - b->len0)) + estimate_abs(l0m + l0g);
+                estimate_abs(fs * (b->l0_check - b->len0)) + estimate_abs(estimate_offset(l0m, l0g));
     /* Ft_steady is the run-in's: its error is known where it was steady */
     ftm = estimate_signed(b->ft_steady, b->ft_mesh, pm, q);
     ftg = estimate_signed(b->ft_mesh, b->ft_grading, pg, gr);
-    e->ft_err = b->steady ? estimate_abs(ftm + ftg) / r->m->r : NAN;
+    e->ft_err = b->steady ? estimate_abs(estimate_offset(ftm, ftg)) / r->m->r : NAN;
     e->met = e->w_err <= rtol * scale && e->l0_err <= rtol * b->len0 &&
              (isnan(e->ft_err) || e->ft_err <= rtol * fabs(b->ft_steady / r->m->r));
     if ((want_step && isnan(e->step)) || (want_mesh && isnan(e->mesh + e->grading))) {
@@ -436,14 +445,14 @@ void estimate_static(run_ctx *r, const char *dir, scene_error *e)
         double t = sol_tail_force(r->m, s) / fc;
         cut = t * t;
     }
-    e->l_err = fabs(estimate_signed(l, out[0].l, pm, ratio) +
-                    estimate_signed(out[0].l, out[1].l, pg, gr)) + cut * l;
-    e->delta_err = fabs(estimate_signed(s->delta, out[0].delta, pm, ratio) +
-                        estimate_signed(out[0].delta, out[1].delta, pg, gr)) +
+    e->l_err = estimate_offset(estimate_signed(l, out[0].l, pm, ratio),
+                               estimate_signed(out[0].l, out[1].l, pg, gr)) + cut * l;
+    e->delta_err = estimate_offset(estimate_signed(s->delta, out[0].delta, pm, ratio),
+                                   estimate_signed(out[0].delta, out[1].delta, pg, gr)) +
                    cut * fabs(s->delta);
     if (r->d->approach)
-        e->pull_err = fabs(estimate_signed(r->pulloff, out[0].pull, pm, ratio) +
-                           estimate_signed(out[0].pull, out[1].pull, pg, gr)) +
+        e->pull_err = estimate_offset(estimate_signed(r->pulloff, out[0].pull, pm, ratio),
+                                      estimate_signed(out[0].pull, out[1].pull, pg, gr)) +
                       fabs(estimate_signed(r->pulloff, out[2].pull, ACCURACY_P_STEP, 2.0)) +
                       cut * fabs(r->pulloff);
     if (rc) {
