@@ -8,6 +8,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 /* CYCLE CHECK STEP: one cycle more from the last one's end, every leg
  * step twice as long, outside the tables; its W_hat, W_hat_bulk and L0
@@ -111,9 +112,12 @@ static int estimate_companion(run_ctx *r, deck_t *dc, int full, const char *dir,
     int rc;
     out->w = out->l0 = out->ft = NAN;
     if (estimate_echo(dc, dir)) return -1;
-    if (!r->quiet)
-        fprintf(stderr, "recip: check-mesh: the run again on h = %g eps, GROWTH %g, %s into %s\n",
-                dc->h, dc->growth, *one ? "its first cycle" : "its cycles", dir);
+    if (!r->quiet) {
+        const char *name = strrchr(dir, '/');
+        fprintf(stderr, "recip: %s: the run again on h = %g eps, GROWTH %g, %s into %s\n",
+                name ? name + 1 : dir, dc->h, dc->growth, *one ? "its first cycle" : "its cycles",
+                dir);
+    }
     if (run_ctx_init(&c, dc, 1)) rc = RUN_NUMFAIL;
     else {
         c.need_steady = *one;

@@ -556,7 +556,8 @@ void report_warn_unsteady(const deck_t *d, const slide_books *b, double relax_le
     fprintf(stderr, "recip: warning: %s: steady sliding not reached after a run-in "
                     "of %g eps (relaxation length %g eps; summary key steady 0): "
                     "L0 and Ft_steady are not the steady values; raise RUNIN "
-                    "TRAVEL/EPS to %.4g or more (3 relaxation lengths), or MODE "
+                    "TRAVEL/EPS to %.4g or more (twice this run-in, and at least 3 "
+                    "relaxation lengths), or MODE "
                     "FULL to run it whole, or MODE STEADY to find it without travel "
                     "(adhesive contact)\n", d->path, b->travel, relax_len,
             fmax(3 * relax_len, 2 * b->travel));
