@@ -296,6 +296,7 @@ static void estimate_why(const slide_run *sr, slide_error *e, double scale)
                  "(raise SLIDING NCYCLES)", sr->r->ncycles);
     else if (step >= mesh && b->refine_stopped)
         snprintf(e->why, sizeof e->why, "the step: %s (DSTEP %g eps)",
+                 b->refine_stopped == 2 ? "a cycle at half the step failed" :
                  sr->r->d->budget > 0 && out_clock(1) > sr->r->d->budget ? "the time budget "
                  "(ACCURACY BUDGET/S) was spent" : "it was halved as often as it may be",
                  sr->dx);

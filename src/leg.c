@@ -152,7 +152,11 @@ static int leg_step(slide_run *sr)
         rc = leg_step_adapt(sr, &ddx, &dt);
     } else {
         leg_position(sr, &c, &ddx, &dt);
-        rc = step_take(r, c, st->s->delta, dt, sr->force_ctl, sr->target, 0, sr->msg);
+        if (!sr->checking && run_test_fail(st->steps + 1)) {
+            snprintf(sr->msg, sizeof sr->msg, "made to fail by RECIP_TEST_FAIL");
+            rc = RUN_NUMFAIL;
+        } else
+            rc = step_take(r, c, st->s->delta, dt, sr->force_ctl, sr->target, 0, sr->msg);
     }
     if (rc && sr->checking) return rc;
     if (rc && rc != NEWTON_INTERRUPTED && sr->can_roll) return cycle_rollback(sr);

@@ -86,6 +86,31 @@ void run_test_raise(long base, long steps)
     }
 }
 
+/* A test aid (doc/interface.md): RECIP_TEST_FAIL="N" makes the sliding's
+ * time step N fail, once, as a step that no bisection saves, so that a
+ * check reaches a failure's handling at a chosen step. */
+static long test_fail_step = -1;
+
+int run_test_fail(long step)
+{
+    if (test_fail_step < 0) {
+        const char *e = getenv("RECIP_TEST_FAIL");
+        char *end;
+        test_fail_step = 0;
+        if (e && *e) {
+            long n = strtol(e, &end, 10);
+            if (*end == '\0' && n > 0) test_fail_step = n;
+            else fprintf(stderr, "recip: warning: RECIP_TEST_FAIL='%s' ignored: expected a "
+                                 "step number, as in \"300\"\n", e);
+        }
+    }
+    if (test_fail_step > 0 && step == test_fail_step) {
+        test_fail_step = 0;
+        return 1;
+    }
+    return 0;
+}
+
 void run_signals(void)
 {
     struct sigaction sa;

@@ -129,6 +129,10 @@ int run_stop_requested(void);
  * count now. */
 void run_test_raise(long base, long steps);
 
+/* RECIP_TEST_FAIL's failure: 1 (once) when the sliding's time step about
+ * to be taken, step, is the one named, else 0. */
+int run_test_fail(long step);
+
 /* Free everything run_ctx_init (and the sliding driver) allocated. */
 void run_ctx_free(run_ctx *r);
 

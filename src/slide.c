@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* Write the checkpoint of the run's state; 0, or 1 having said why. */
 static int slide_checkpoint(slide_run *sr)
@@ -469,24 +470,113 @@ static const char *slide_refine_stop(const slide_run *sr)
     return "";
 }
 
+/* The run as it stood before the step control halved the step, to go
+ * back to when a cycle at the half step fails: a finer step never turns a
+ * run that succeeded into one that fails. */
+typedef struct {
+    step_keep state;
+    slide_books books;
+    long hist, cycles;    /* the tables' ends */
+    double *p;            /* [nsnap * ns] the snapshots' pressures */
+    run_snap *snap;       /* [nsnap] */
+    double dx;
+    int nleg;
+} slide_level;
+
+/* The buffers of lv for run r: 0, or -1 out of memory (slide_level_free
+ * frees what was made). */
+static int slide_level_alloc(run_ctx *r, slide_level *lv)
+{
+    const int ns = r->st.s->ns, n = r->st.nsnap;
+    memset(lv, 0, sizeof *lv);
+    if (step_keep_alloc(r, &lv->state)) return -1;
+    if (n == 0) return 0;
+    lv->snap = malloc((size_t)n * sizeof *lv->snap);
+    lv->p = malloc((size_t)n * (size_t)ns * sizeof(double));
+    return lv->snap && lv->p ? 0 : -1;
+}
+
+static void slide_level_free(slide_level *lv)
+{
+    step_keep_free(&lv->state);
+    free(lv->snap);
+    free(lv->p);
+    lv->snap = NULL;
+    lv->p = NULL;
+}
+
+/* The run into lv; -1 if the tables' ends cannot be read. */
+static int slide_level_save(slide_run *sr, slide_level *lv)
+{
+    run_state *st = &sr->r->st;
+    const int ns = st->s->ns;
+    int k;
+    step_keep_save(sr->r, &lv->state);
+    lv->books = st->sl;
+    for (k = 0; k < st->nsnap; k++) {
+        lv->snap[k] = st->snap[k];
+        memcpy(lv->p + (size_t)k * (size_t)ns, st->snap[k].p, (size_t)ns * sizeof(double));
+    }
+    lv->dx = sr->dx;
+    lv->nleg = sr->nleg;
+    if (fflush(st->hist.f) || fflush(st->cycles.f)) return -1;
+    lv->hist = ftell(st->hist.f);
+    lv->cycles = ftell(st->cycles.f);
+    return lv->hist < 0 || lv->cycles < 0 ? -1 : 0;
+}
+
+/* The run back from lv, the tables cut back to their ends then: RUN_OK,
+ * or RUN_NUMFAIL when they cannot be cut. */
+static int slide_level_restore(slide_run *sr, const slide_level *lv)
+{
+    run_ctx *r = sr->r;
+    run_state *st = &r->st;
+    const int ns = st->s->ns;
+    int k;
+    step_keep_restore(r, &lv->state);
+    st->sl = lv->books;
+    for (k = 0; k < st->nsnap; k++) {
+        double *p = st->snap[k].p;
+        st->snap[k] = lv->snap[k];
+        st->snap[k].p = p;
+        memcpy(p, lv->p + (size_t)k * (size_t)ns, (size_t)ns * sizeof(double));
+    }
+    sr->dx = lv->dx;
+    sr->nleg = lv->nleg;
+    if (st->cmap.acc) accel_clear(st->cmap.acc);
+    if (fflush(st->hist.f) || fflush(st->cycles.f) ||
+        ftruncate(fileno(st->hist.f), (off_t)lv->hist) || fseek(st->hist.f, lv->hist, SEEK_SET) ||
+        ftruncate(fileno(st->cycles.f), (off_t)lv->cycles) ||
+        fseek(st->cycles.f, lv->cycles, SEEK_SET))
+        return run_cannot_write(r, sr->dir);
+    return RUN_OK;
+}
+
 /* The step control of the accuracy target (CYCLE CHECK STEP, BOTH, AUTO;
  * doc/theory.md sec. 11): a check cycle at twice the step gives the step's
  * part of the estimate; under AUTO, while it is over its share of RTOL the
  * step is halved and the cycles run on from where they stand until they
  * settle again, the cycles before serving as the check of the ones after
- * (Anderson's pairs, of the map of the old step, dropped). */
+ * (Anderson's pairs, of the map of the old step, dropped).  A cycle at the
+ * half step that fails puts the run back where it stood before. */
 static int slide_step_control(slide_run *sr)
 {
     run_ctx *r = sr->r;
     run_state *st = &r->st;
     slide_books *b = &st->sl;
-    int rc = RUN_OK;
+    slide_level lv;
+    int rc = RUN_OK, have = 0;
     for (;;) {
-        if (isnan(b->w_check) && (rc = estimate_step(sr)) != RUN_OK) return rc;
-        if (slide_step_met(sr) || !sr->can_refine) return RUN_OK;
+        if (isnan(b->w_check) && (rc = estimate_step(sr)) != RUN_OK) break;
+        if (slide_step_met(sr) || !sr->can_refine) break;
         if (*slide_refine_stop(sr)) {
             b->refine_stopped = 1;
-            return RUN_OK;
+            break;
+        }
+        if (!have && slide_level_alloc(r, &lv) == 0) have = 1;
+        if (have && slide_level_save(sr, &lv)) {
+            rc = run_cannot_write(r, sr->dir);
+            break;
         }
         b->w_check2 = b->w_check;        /* at four times the new step */
         b->w_check = b->w_hat;
@@ -507,8 +597,18 @@ static int slide_step_control(slide_run *sr)
             fprintf(stderr, "recip: the step's part of the error is over its share of RTOL %g: "
                     "the step halved to %g eps\n", r->d->rtol, sr->dx);
         while (rc == RUN_OK && b->phase == SLIDE_CYCLES) rc = slide_cycle(sr);
-        if (rc != RUN_OK) return rc;
+        if (rc == RUN_NUMFAIL && have) {
+            fprintf(stderr, "recip: warning: %s: a cycle at the half step (%g eps) failed "
+                    "(%s); the run goes on from where it stood at %g eps\n",
+                    r->d->path, sr->dx, sr->msg, 2 * sr->dx);
+            rc = slide_level_restore(sr, &lv);
+            if (rc == RUN_OK) b->refine_stopped = 2;
+            break;
+        }
+        if (rc != RUN_OK) break;
     }
+    if (have) slide_level_free(&lv);
+    return rc;
 }
 
 /* The end of the run: the tables closed, the snapshots, the profile and

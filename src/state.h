@@ -86,7 +86,8 @@ typedef struct {
     int refines;          /* times the step was halved to meet RTOL */
     int level_cycles;     /* cycles closed at this step */
     int refine_stopped;   /* the step's part was over its share and the step
-                             could not be halved again */
+                             could not be halved again (1), or a cycle at
+                             the half step failed and the run went back (2) */
     int cycles_settled;   /* the cycles stopped settled (0: at NCYCLES) */
     /* the companions on coarser meshes (CYCLE CHECK MESH): set at the run's
      * end, not checkpointed; nan: none, or it failed */

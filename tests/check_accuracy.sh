@@ -36,6 +36,15 @@
 # (g) The issue's failing refinement: mu_T 6.08 (cutoff 4), F_hat -0.009,
 #     V_hat 100, DSTEP h/2, h/4, h/8 of the automatic h (2 cycles, no
 #     estimate): every run exits 0, and W_hat agrees within 1e-4 of itself.
+# (h) A cycle at the half step that fails puts the run back where it stood
+#     before the halving: (c)'s scene with CYCLE ACCEL OFF (so that no
+#     accelerated start's rollback catches the failure first) run whole
+#     (its step halved once: asserted), then again with its time step
+#     S - 10 made to fail (RECIP_TEST_FAIL, doc/interface.md; S the whole
+#     run's step count, within its last cycle, at the half step).
+#     Asserted: exit 0; W_hat = the whole run's W_hat_check (its value
+#     before the halving) to 1e-12; dstep_eps twice the whole run's;
+#     step_refines 0; accuracy_met 0, stderr naming the failed half step.
 . tests/lib.sh
 t0=$(date +%s)
 
@@ -120,6 +129,27 @@ if exit0 g "(g)"; then
             ok = (w8 > 1e-3 && hi - lo <= 1e-4 * w8)
             printf "%s (g) V_hat 100, DSTEP h/2, h/4, h/8 (h = %.4g eps): each exits 0, W_hat %.7e %.7e %.7e (spread %.1e of it, tol 1e-4)\n",
                 ok ? "ok  " : "FAIL", h, w2, w4, w8, (hi - lo) / w8
+            exit !ok }' || bad=1
+    fi
+fi
+# ---------------------------------------------------------------- (h)
+{ scene h; card ADHESION 2.0; card LOAD 0.005; card SLIDING 0.01 60.0 20
+  card CYCLE OFF "" "" "" "" AUTO; echo END; } >"$tmp/h.deck"
+cp "$tmp/h.deck" "$tmp/hf.deck"
+one h
+if exit0 h "(h)"; then
+    n=$(( $(key "$tmp/h" steps) - 10 ))
+    ( RECIP_TEST_FAIL=$n; export RECIP_TEST_FAIL; one hf )
+    if exit0 hf "(h)"; then
+        awk -v wc="$(key "$tmp/h" W_hat_check)" -v w="$(key "$tmp/hf" W_hat)" \
+            -v d="$(key "$tmp/h" dstep_eps)" -v df="$(key "$tmp/hf" dstep_eps)" \
+            -v r="$(key "$tmp/h" step_refines)" -v rf="$(key "$tmp/hf" step_refines)" \
+            -v m="$(key "$tmp/hf" accuracy_met)" -v n=$n \
+            -v said="$(grep -c 'a cycle at the half step .* failed' "$tmp/hf.err")" 'BEGIN {
+            e = (w - wc) / wc; if (e < 0) e = -e
+            ok = (r >= 1 && rf == 0 && e <= 1e-12 && df > 1.999 * d && df < 2.001 * d && m == 0 && said >= 1)
+            printf "%s (h) step %d made to fail at the half step: exit 0, W_hat %.10e against the whole run'"'"'s W_hat_check %.10e (%.1e, tol 1e-12), dstep %g against %g, step_refines %d (whole run %d), accuracy_met %d, stderr says so %d\n",
+                ok ? "ok  " : "FAIL", n, w, wc, e, df, d, rf, r, m, said
             exit !ok }' || bad=1
     fi
 fi
