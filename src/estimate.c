@@ -275,12 +275,15 @@ static double estimate_abs(double x)
 }
 
 /* The mesh's and the grading's parts together, m and g with their
- * signs: they offset, but each is Richardson's under an assumed order, so
- * where they cancel half the larger is kept (nan if either is). */
+ * signs (nan if either is).  Of opposite signs they offset, but each is
+ * Richardson's under an assumed order, so only a quarter of the smaller
+ * is taken off the larger (on M9 of doc/verification-accuracy.md the
+ * signed sum is 0.42 of the true error). */
 static double estimate_offset(double m, double g)
 {
+    double lo = fmin(fabs(m), fabs(g)), hi = fmax(fabs(m), fabs(g));
     if (isnan(m) || isnan(g)) return NAN;
-    return fmax(fabs(m + g), 0.5 * fmax(fabs(m), fabs(g)));
+    return (m < 0) == (g < 0) ? lo + hi : hi - 0.25 * lo;
 }
 
 /* What kept the estimate from its target, into e->why. */
