@@ -26,8 +26,9 @@ static const char *const w_runin[] = { "AUTO", "FULL", "STEADY" }; /* enum deck_
 static const char *const w_accel[] = { "OFF", "ANDERSON", "ON" }; /* enum deck_accel */
 static const char *const w_bbar[] = { "OFF", "ON" };        /* 0, 1 */
 static const char *const w_adapt[] = { "OFF", "BALANCE" };  /* enum deck_adapt */
-static const char *const w_check[] = { "OFF", "STEP", "MESH", "BOTH" }; /* enum deck_check */
+static const char *const w_check[] = { "OFF", "STEP", "MESH", "BOTH", "AUTO" }; /* enum deck_check */
 static const char *const w_what[] = { "SNAP", "EVERY", "VTK", "SNAPX" };
+static const char *const w_hist[] = { "LINEAR", "QUADRATIC" }; /* enum deck_history */
 
 /* the columns of the schema's rows */
 #define OFFSET(m)          ((int)offsetof(deck_t, m))
@@ -99,7 +100,7 @@ static const deck_field schema[] = {
     NO_OFFSET,             NO_WORDS,       "at most this many cycles after the run-in", "" },
 { "SLIDING",  4, "DSTEP/EPS",  DECK_REAL, OFFSET(sstep),         0.0,               AT_LEAST(0),       AUTO,
     NO_OFFSET,             NO_WORDS,       "travel per step", "eps" },
-{ "SLIDING",  5, "WTOL",       DECK_REAL, OFFSET(wtol),          1e-3,              ABOVE(0),          0,
+{ "SLIDING",  5, "WTOL",       DECK_REAL, OFFSET(wtol),          0.0,               ABOVE(0),          AUTO,
     NO_OFFSET,             NO_WORDS,       "stop when W changes by less than this (relative) in a cycle", "" },
 { "SLIDING",  6, "PROFILE",    DECK_WORD, OFFSET(velprof),       DECK_STEP,         ANY_FINITE,        0,
     NO_OFFSET,             WORDS(w_prof),  "velocity at a reversal", "" },
@@ -118,14 +119,14 @@ static const deck_field schema[] = {
     NO_OFFSET,             WORDS(w_accel), "acceleration of the cycle map", "" },
 { "CYCLE",    2, "DEPTH",      DECK_INT,  OFFSET(cyc_depth),     5,                 CLOSED(1, 10),     0,
     NO_OFFSET,             NO_WORDS,       "Anderson depth (pairs mixed: DEPTH + 1)", "" },
-{ "CYCLE",    3, "TOL",        DECK_REAL, OFFSET(cyc_tol),       1e-4,              ABOVE(0),          0,
-    NO_OFFSET,             NO_WORDS,       "accelerated: stop when the state's estimated error is below this (relative)", "" },
+{ "CYCLE",    3, "TOL",        DECK_REAL, OFFSET(cyc_tol),       0.0,               ABOVE(0),          AUTO,
+    NO_OFFSET,             NO_WORDS,       "stop when the state's estimated error is below this (relative)", "" },
 { "CYCLE",    4, "BETA",       DECK_REAL, OFFSET(cyc_beta),      0.0,               AT_LEAST(0),       AUTO,
     NO_OFFSET,             NO_WORDS,       "Anderson mixing parameter", "" },
 { "CYCLE",    5, "WFLOOR",     DECK_REAL, OFFSET(cyc_wfloor),    1e-6,              AT_LEAST(0),       0,
     NO_OFFSET,             NO_WORDS,       "floor of the energy balance's scale, relative to the compressive force", "" },
-{ "CYCLE",    6, "CHECK",      DECK_WORD, OFFSET(cyc_check),     0,                 ANY_FINITE,        0,
-    NO_OFFSET,             WORDS(w_check), "an estimate of the step's and the mesh's error in W_hat", "" },
+{ "CYCLE",    6, "CHECK",      DECK_WORD, OFFSET(cyc_check),     DECK_CHECK_AUTO,   ANY_FINITE,        0,
+    NO_OFFSET,             WORDS(w_check), "the error estimate's runs", "" },
 { "ADAPT",    1, "MODE",       DECK_WORD, OFFSET(adapt),         DECK_ADAPT_OFF,    ANY_FINITE,        0,
     NO_OFFSET,             WORDS(w_adapt), "step control of the sliding legs", "" },
 { "ADAPT",    2, "TOL",        DECK_REAL, OFFSET(adapt_tol),     5e-3,              OPEN(0, 1),        0,
@@ -140,7 +141,7 @@ static const deck_field schema[] = {
     NO_OFFSET,             NO_WORDS,       "substrate width", "eps" },
 { "MESH",     3, "DEPTH/EPS",  DECK_REAL, OFFSET(depth),         0.0,               AT_LEAST(0),       AUTO,
     NO_OFFSET,             NO_WORDS,       "substrate depth", "eps" },
-{ "MESH",     4, "GROWTH",     DECK_REAL, OFFSET(growth),        1.3,               CLOSED(1, 2),      0,
+{ "MESH",     4, "GROWTH",     DECK_REAL, OFFSET(growth),        0.0,               CLOSED(1, 2),      AUTO,
     NO_OFFSET,             NO_WORDS,       "ratio of neighbouring element sizes outside the fine zone", "" },
 { "MESH",     5, "FINE/EPS",   DECK_REAL, OFFSET(fine),          0.0,               AT_LEAST(0),       AUTO,
     NO_OFFSET,             NO_WORDS,       "half-width of the fine zone", "eps" },
@@ -160,6 +161,14 @@ static const deck_field schema[] = {
     NO_OFFSET,             NO_WORDS,       "inexact Newton forcing term", "" },
 { "SOLVER",   7, "PRODUCT",    DECK_WORD, OFFSET(product),       DECK_PROD_FFT,     ANY_FINITE,        0,
     NO_OFFSET,             WORDS(w_prod),  "the window's products with G", "" },
+{ "ACCURACY", 1, "RTOL",       DECK_REAL, OFFSET(rtol),          1e-2,              OPEN(0, 1),        0,
+    NO_OFFSET,             NO_WORDS,       "relative accuracy asked of the main results", "" },
+{ "ACCURACY", 2, "HISTORY",    DECK_WORD, OFFSET(history),       DECK_HIST_QUADRATIC, ANY_FINITE,      0,
+    NO_OFFSET,             WORDS(w_hist),  "the history's interpolant of u in time within a step", "" },
+{ "ACCURACY", 3, "BUDGET/S",   DECK_REAL, OFFSET(budget),        0.0,               AT_LEAST(0),       0,
+    NO_OFFSET,             NO_WORDS,       "CPU time the run may take to meet RTOL", "s" },
+{ "ACCURACY", 4, "ESTIMATE",   DECK_WORD, OFFSET(estimate),      1,                 ANY_FINITE,        0,
+    NO_OFFSET,             WORDS(w_bbar),  "the error estimate's runs", "" },
 /* OUTPUT WHAT says which of the fields after it the card holds */
 { "OUTPUT",   1, "WHAT",       DECK_WORD, NO_OFFSET,             0,                 ANY_FINITE,        REQ,
     NO_OFFSET,             WORDS(w_what),  "what the card gives", "" },
@@ -221,6 +230,7 @@ static const deck_card cards[] = {
     { "RUNIN",    0, NO_OFFSET,        OFFSET(sliding) },
     { "CYCLE",    0, NO_OFFSET,        OFFSET(sliding) },
     { "ADAPT",    0, NO_OFFSET,        OFFSET(sliding) },
+    { "ACCURACY", 0, NO_OFFSET,        NO_OFFSET },
     { "SOLID",    0, OFFSET(si_solid), OFFSET(si_solid) },
     { "ARM",      1, NO_OFFSET,        NO_OFFSET },
     { "CYLINDER", 0, OFFSET(si_cylinder), OFFSET(si_cylinder) },

@@ -29,11 +29,14 @@ enum deck_sweepmode { DECK_LIST = 0, DECK_LOG = 1, DECK_LIN = 2 };
 enum deck_velprof { DECK_STEP = 0, DECK_SINE = 1 };
 /* ADAPT MODE: the sliding legs' step control */
 enum deck_adapt { DECK_ADAPT_OFF = 0, DECK_ADAPT_BALANCE = 1 };
-/* CYCLE CHECK: bits of cyc_check (BOTH = STEP | MESH) */
+/* CYCLE CHECK: the estimate's parts run (AUTO: BOTH, the step halved
+ * while the step's part is over its share of RTOL) */
 enum deck_check { DECK_CHECK_OFF = 0, DECK_CHECK_STEP = 1, DECK_CHECK_MESH = 2,
-                  DECK_CHECK_BOTH = 3 };
+                  DECK_CHECK_BOTH = 3, DECK_CHECK_AUTO = 4 };
 /* CYCLE ACCEL: ON is a synonym of ANDERSON */
 enum deck_accel { DECK_ACC_OFF = 0, DECK_ACC_ANDERSON = 1, DECK_ACC_ON = 2 };
+/* ACCURACY HISTORY: the history's interpolant of u within a time step */
+enum deck_history { DECK_HIST_LINEAR = 0, DECK_HIST_QUADRATIC = 1 };
 
 typedef struct {
     char name[11];             /* field name as in doc/deck.md, e.g. "V_HAT" */
@@ -119,6 +122,13 @@ typedef struct {
                                   Newton residual (inexact Newton) */
     int product;               /* surface path: the window's products with G,
                                   enum deck_product */
+
+    /* ACCURACY  RTOL  HISTORY  BUDGET/S  ESTIMATE */
+    double rtol;               /* the relative accuracy asked of the main results */
+    int history;               /* enum deck_history */
+    double budget;             /* CPU seconds the run may take to meet RTOL; 0: no limit */
+    int estimate;              /* 1: the error estimate's runs (CYCLE CHECK for
+                                  sliding), 0: none */
 
     /* OUTPUT  what  values...   (repeatable) */
     int nsnap;                 /* OUTPUT SNAP t1 ...: t_hat after a reversal */
@@ -279,5 +289,19 @@ long deck_ntasks(const deck_t *d);
  * name fastest), and in a deck in physical units the groups made from
  * them.  Returns 0, or -1 if k is out of range. */
 int deck_task(deck_t *d, long k);
+
+/* The error estimate asks for the check cycle at twice the step (a
+ * sliding run's CYCLE CHECK STEP, BOTH, AUTO), for the companions on
+ * coarser meshes (CYCLE CHECK MESH, BOTH, AUTO; LOAD and APPROACH
+ * always); ACCURACY ESTIMATE OFF asks for neither. */
+static inline int deck_checks_step(const deck_t *d)
+{
+    return d->estimate && d->sliding &&
+           (d->cyc_check == DECK_CHECK_STEP || d->cyc_check >= DECK_CHECK_BOTH);
+}
+static inline int deck_checks_mesh(const deck_t *d)
+{
+    return d->estimate && (!d->sliding || d->cyc_check >= DECK_CHECK_MESH);
+}
 
 #endif

@@ -14,13 +14,13 @@
 #define CARD_COLUMNS 80    /* columns of a card */
 #define CARD_FIELDS  7     /* fields after the keyword */
 #define FIELD_WIDTH  10    /* width of the keyword and of each field */
-#define SCHEMA_ROWS  68    /* rows of deck_schema: every field of every card */
+#define SCHEMA_ROWS  72    /* rows of deck_schema: every field of every card */
 
 /* The cards, in the order the "unknown card" message lists them. */
 enum card_id {
     CARD_TITLE, CARD_MATERIAL, CARD_INDENTER, CARD_ADHESION, CARD_LOAD,
     CARD_APPROACH, CARD_SLIDING, CARD_MESH, CARD_SOLVER, CARD_OUTPUT,
-    CARD_PRONY, CARD_SWEEP, CARD_RUNIN, CARD_CYCLE, CARD_ADAPT,
+    CARD_PRONY, CARD_SWEEP, CARD_RUNIN, CARD_CYCLE, CARD_ADAPT, CARD_ACCURACY,
     /* in physical units, each in place of a card above (deck_si.c) */
     CARD_SOLID, CARD_ARM, CARD_CYLINDER, CARD_WORK, CARD_FORCE, CARD_MOTION,
     CARD_END, CARD_KINDS

@@ -21,6 +21,9 @@ static void leg_reverse(slide_run *sr)
     b->c_leg = st->s->c;
     b->leg_step = 1;
     b->leg_x = 0;
+    /* the velocity jumps: the history's interpolant does not reach back
+     * across it (a SINE profile's path is smooth) */
+    if (sr->r->d->velprof == DECK_STEP) visco_kink(st->vis);
 }
 
 /* Snapshots after the cycle's second reversal (-x to +x), by time (SNAP)
@@ -87,7 +90,7 @@ static int leg_step_adapt(slide_run *sr, double *ddx, double *dt)
     slide_books *b = &st->sl;
     const deck_t *d = r->d;
     /* the state before the step: a step taken again starts from it */
-    const double e0 = step_energy(r), fn0 = st->s->fn, d0 = st->s->delta;
+    const double e0 = step_energy(r), fn0 = st->s->fn - st->s->fn_tail, d0 = st->s->delta;
     const double wft0 = st->work_ft, wb0 = st->work_bulk;
     for (;;) {
         double left = sr->stroke - b->leg_x, step = ldexp(sr->dx, b->step_level);
@@ -100,7 +103,8 @@ static int leg_step_adapt(slide_run *sr, double *ddx, double *dt)
         if (rc) return rc;
         dwf = st->work_ft - wft0;
         dwb = st->work_bulk - wb0;
-        defect = dwf + 0.5 * (fn0 + st->s->fn) * (st->s->delta - d0) - (step_energy(r) - e0) - dwb;
+        defect = dwf + 0.5 * (fn0 + st->s->fn - st->s->fn_tail) * (st->s->delta - d0) -
+                 (step_energy(r) - e0) - dwb;
         /* the check cycle's steps twice as long: twice the base, twice TOL */
         tol = (sr->checking ? 2 : 1) * d->adapt_tol * (fabs(dwf) + fabs(dwb)) +
               d->cyc_wfloor * sol_compressive_force(st->s) * step;
@@ -148,7 +152,11 @@ static int leg_step(slide_run *sr)
         rc = leg_step_adapt(sr, &ddx, &dt);
     } else {
         leg_position(sr, &c, &ddx, &dt);
-        rc = step_take(r, c, st->s->delta, dt, sr->force_ctl, sr->target, 0, sr->msg);
+        if (!sr->checking && run_test_fail(st->steps + 1)) {
+            snprintf(sr->msg, sizeof sr->msg, "made to fail by RECIP_TEST_FAIL");
+            rc = RUN_NUMFAIL;
+        } else
+            rc = step_take(r, c, st->s->delta, dt, sr->force_ctl, sr->target, 0, sr->msg);
     }
     if (rc && sr->checking) return rc;
     if (rc && rc != NEWTON_INTERRUPTED && sr->can_roll) return cycle_rollback(sr);

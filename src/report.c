@@ -1,5 +1,6 @@
 /* report.c -- the tables and stderr lines of a run (see report.h). */
 #include "report.h"
+#include "accuracy.h"
 
 #include <math.h>
 #include <string.h>
@@ -50,8 +51,8 @@ const report_keydef report_keys[REPORT_NKEY] = {
     { "dstep_max_eps", 0, "SLIDING, ADAPT BALANCE: the longest, eps" },
     { "W_hat_err", 0, "SLIDING: estimated error of W_hat from the cycles, the balance and (CYCLE CHECK) the step and the mesh, W/(E0* R l0)" },
     { "W_hat_check", 0, "SLIDING, CYCLE CHECK STEP or BOTH: W_hat of a check cycle at twice the step (nan: it failed)" },
-    { "W_hat_mesh", 0, "SLIDING, CYCLE CHECK MESH or BOTH: W_hat of the companion run on a mesh twice as coarse (nan: it failed)" },
-    { "Fn_N_m", 0, "physical units: normal force at the end, F_n, N/m" },
+    { "W_hat_mesh", 0, "SLIDING, CYCLE CHECK MESH, BOTH or AUTO: W_hat of the companion run on a mesh of twice the element size (nan: it failed)" },
+        { "Fn_N_m", 0, "physical units: normal force at the end, F_n, N/m" },
     { "delta_m", 0, "physical units: indenter approach at the end, delta, m" },
     { "L_m", 0, "physical units: contact length at the end, L, m" },
     { "pmax_Pa", 0, "physical units: largest compressive pressure at the end, Pa" },
@@ -62,7 +63,23 @@ const report_keydef report_keys[REPORT_NKEY] = {
     { "W_bulk_J_m", 0, "physical units, SLIDING: the same from the bulk viscous dissipation, J/m" },
     { "W_err_J_m", 0, "physical units, SLIDING: estimated error of W_J_m (W_hat_err), J/m" },
     { "L0_m", 0, "physical units, SLIDING: steady contact length before the last reversal, m" },
-    { "Ft_steady_N_m", 0, "physical units, SLIDING: steady tangential force after the run-in, N/m" }
+    { "Ft_steady_N_m", 0, "physical units, SLIDING: steady tangential force after the run-in, N/m" },
+    { "W_hat_grading", 0, "SLIDING, CYCLE CHECK MESH, BOTH or AUTO: W_hat of the companion on that mesh with GROWTH's excess doubled (nan: it failed)" },
+    { "W_err_cycles", 0, "SLIDING: W_hat_err's part from the cycles, abs(W_hat) cycle_err_est" },
+    { "W_err_step", 0, "SLIDING, CYCLE CHECK STEP, BOTH or AUTO: W_hat_err's part from the step and the balance (Richardson, order 1.5)" },
+    { "W_err_balance", 0, "SLIDING: abs(W_hat_bulk - W_hat), W_hat_err's part when there is no step part" },
+    { "W_err_mesh", 0, "SLIDING, CYCLE CHECK MESH, BOTH or AUTO: the mesh's error of W_hat, signed (+: above the limit; Richardson, order 2)" },
+    { "W_err_grading", 0, "SLIDING, CYCLE CHECK MESH, BOTH or AUTO: the grading's error of W_hat, signed (Richardson, order 1.3 in GROWTH - 1)" },
+    { "W_err_cutoff", 0, "SLIDING, CUTOFF/EPS automatic: W_hat_err's part from the Lennard-Jones tail beyond the cutoff" },
+    { "L0_eps_err", 0, "SLIDING: estimated error of L0_eps, eps" },
+    { "Ft_hat_steady_err", 0, "SLIDING, CYCLE CHECK MESH, BOTH or AUTO: estimated error of Ft_hat_steady (the mesh and the grading)" },
+    { "dstep_eps", 0, "SLIDING: the legs' travel per step of the last cycle, eps" },
+    { "step_refines", 1, "SLIDING: times the step control halved the step to meet RTOL" },
+    { "rtol", 0, "the accuracy asked for (ACCURACY RTOL)" },
+    { "accuracy_met", 1, "1 if each main result's error estimate is within rtol of it (SLIDING: W_hat, L0_eps, Ft_hat_steady; LOAD: L_eps, delta_eps; APPROACH: also pulloff_Fn_hat)" },
+    { "L_eps_err", 0, "LOAD, APPROACH: estimated error of L_eps (the mesh and the grading), eps" },
+    { "delta_eps_err", 0, "LOAD, APPROACH: estimated error of delta_eps, eps" },
+    { "pulloff_Fn_hat_err", 0, "APPROACH: estimated error of pulloff_Fn_hat (the mesh, the grading and the increment)" }
 };
 
 /* Each SI key: the key it is made from and the scale it is multiplied by. */
@@ -128,19 +145,13 @@ void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
 {
     const slide_books *b = &st->sl;
     if (d->ncycles > 0) {
-        /* the cycles' part: the state's estimated distance to the periodic
-         * one, taken as W_hat's relative error */
-        double err = fabs(b->w_bulk - b->w_hat);
-        if (st->cmap.q0) err += fabs(b->w_hat) * b->state_change / (1 - st->cmap.rho[0]);
-        if ((d->cyc_check & DECK_CHECK_STEP) && !isnan(b->w_check))
-            err += fabs(b->w_hat - b->w_check);
-        if ((d->cyc_check & DECK_CHECK_MESH) && !isnan(b->w_mesh))
-            err += fabs(b->w_hat - b->w_mesh);
         report_put(sum, KEY_W_HAT, b->w_hat);
         report_put(sum, KEY_W_HAT_BULK, b->w_bulk);
-        report_put(sum, KEY_W_HAT_ERR, err);
-        if (d->cyc_check & DECK_CHECK_STEP) report_put(sum, KEY_W_HAT_CHECK, b->w_check);
-        if (d->cyc_check & DECK_CHECK_MESH) report_put(sum, KEY_W_HAT_MESH, b->w_mesh);
+        if (deck_checks_step(d)) report_put(sum, KEY_W_HAT_CHECK, b->w_check);
+        if (deck_checks_mesh(d)) {
+            report_put(sum, KEY_W_HAT_MESH, b->w_mesh);
+            report_put(sum, KEY_W_HAT_GRADING, b->w_grading);
+        }
     }
     report_put(sum, KEY_L0, b->len0);
     report_put(sum, KEY_FT_STEADY, b->ft_steady / m->r);
@@ -171,6 +182,68 @@ void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
         report_put(sum, KEY_DSTEP_MIN, ldexp(dstep, b->level_min));
         report_put(sum, KEY_DSTEP_MAX, ldexp(dstep, b->level_max));
     }
+}
+
+void report_put_error(report_sum *sum, const slide_error *e, const deck_t *d, double dstep,
+                      int refines)
+{
+    report_put(sum, KEY_RTOL, d->rtol);
+    report_put(sum, KEY_DSTEP, dstep);
+    report_put(sum, KEY_STEP_REFINES, refines);
+    if (d->ncycles == 0) return;
+    report_put(sum, KEY_W_HAT_ERR, e->w_err);
+    if (!isnan(e->cycles)) report_put(sum, KEY_W_ERR_CYCLES, e->cycles);
+    if (deck_checks_step(d)) report_put(sum, KEY_W_ERR_STEP, e->step);
+    report_put(sum, KEY_W_ERR_BALANCE, e->balance);
+    if (deck_checks_mesh(d)) {
+        report_put(sum, KEY_W_ERR_MESH, e->mesh);
+        report_put(sum, KEY_W_ERR_GRADING, e->grading);
+        report_put(sum, KEY_FT_STEADY_ERR, e->ft_err);
+    }
+    if (!isnan(e->cutoff)) report_put(sum, KEY_W_ERR_CUTOFF, e->cutoff);
+    report_put(sum, KEY_L0_ERR, e->l0_err);
+    report_put(sum, KEY_ACCURACY_MET, e->met);
+}
+
+void report_put_scene_error(report_sum *sum, const scene_error *e, const deck_t *d,
+                            const model_t *m)
+{
+    report_put(sum, KEY_RTOL, d->rtol);
+    if (!deck_checks_mesh(d)) return;
+    report_put(sum, KEY_L_ERR, e->l_err);
+    report_put(sum, KEY_DELTA_ERR, e->delta_err);
+    if (d->approach) report_put(sum, KEY_PULLOFF_ERR, e->pull_err / m->r);
+    report_put(sum, KEY_ACCURACY_MET, e->met);
+}
+
+void report_warn_static_end(const deck_t *d, const model_t *m, const sol_t *s, double pull)
+{
+    double l = sol_contact_length(s, m->adhesion);
+    if (0.5 * l > 0.2 * m->r)
+        fprintf(stderr, "recip: warning: %s: the contact is %.4g eps long, %.2g R: beyond the "
+                "small slopes of the model (its half-width over R at most about 0.2, where the "
+                "parabola differs from the circle by 1%%): the results are the parabola's, not "
+                "the cylinder's; a smaller load (or a larger R/EPS) stays within it\n",
+                d->path, l, l / m->r);
+    if (d->approach && l > 0)
+        fprintf(stderr, "recip: warning: %s: APPROACH: the retraction ends at DMIN/EPS %g still "
+                "in contact (%.4g eps long): its pull-off F_n/(E0* R) = %.6g is only a bound "
+                "(the contact has not let go); set DMIN/EPS lower, e.g. %g\n", d->path, d->dmin,
+                l, pull / m->r, d->dmin - 2 * (d->dmax - d->dmin));
+}
+
+void report_warn_scene_target(const deck_t *d, const model_t *m, const sol_t *s,
+                              const scene_error *e)
+{
+    if (d->approach)
+        fprintf(stderr, "recip: warning: the accuracy asked for (ACCURACY RTOL %g) is not met: "
+                        "the pull-off's error is estimated at %.2g; what stopped it: %s\n",
+                d->rtol, e->pull_err / m->r, e->why);
+    else
+        fprintf(stderr, "recip: warning: the accuracy asked for (ACCURACY RTOL %g) is not met: "
+                        "L/eps = %.6g +- %.2g, delta/eps = %.6g +- %.2g; what stopped it: %s\n",
+                d->rtol, sol_contact_length(s, m->adhesion), e->l_err, s->delta, e->delta_err,
+                e->why);
 }
 
 int report_summary(const char *dir, const char *what, const report_sum *sum)
@@ -348,11 +421,13 @@ void report_result_approach(double pulloff_hat, double jump_in, double jump_out,
             pulloff_hat, in, out, dir);
 }
 
-void report_result_slide(const deck_t *d, const slide_books *b, const char *dir)
+void report_result_slide(const deck_t *d, const slide_books *b, const slide_error *e,
+                         const char *dir)
 {
-    char wtxt[96] = "no cycles (NCYCLES 0)";
+    char wtxt[128] = "no cycles (NCYCLES 0)";
     if (d->ncycles > 0)
-        snprintf(wtxt, sizeof wtxt, "W_hat = %.6g (bulk %.6g)", b->w_hat, b->w_bulk);
+        snprintf(wtxt, sizeof wtxt, "W_hat = %.6g +- %.2g (bulk %.6g)", b->w_hat, e->w_err,
+                 b->w_bulk);
     fprintf(stderr, "recip: result: %s, L0/eps = %.6g, %d cycle%s run, %s "
             "(%s/summary.dat)\n", wtxt, b->len0, b->cycles_done,
             b->cycles_done == 1 ? "" : "s",
@@ -458,13 +533,14 @@ void report_warn_deck(const deck_t *d, const model_t *m)
     if (m->relax_len > d->stroke && d->ncycles > 0 && d->cyc_accel == DECK_ACC_OFF) {
         /* the cycle map contracts by about exp(-2 stroke / lambda) a cycle */
         double q = exp(-2 * d->stroke / m->relax_len);
-        double n = ceil(log(fmax(d->wtol, 1e-12)) / log(q));
+        double wtol = d->wtol > 0 ? d->wtol : accuracy_wtol(d->rtol);
+        double n = ceil(log(fmax(wtol, 1e-12)) / log(q));
         fprintf(stderr, "recip: warning: %s: SLIDING STROKE/EPS %g is shorter than the "
                 "relaxation length V tau Einf/E0 = %.4g eps: each cycle removes only "
                 "%.2g of the start-up transient, so about %.0f cycles are needed to settle "
                 "to WTOL %g (NCYCLES is %d); raise SLIDING NCYCLES, lengthen STROKE/EPS, or "
                 "accelerate the cycles (CYCLE ACCEL ANDERSON)\n",
-                d->path, d->stroke, m->relax_len, 1 - q, n, d->wtol, d->ncycles);
+                d->path, d->stroke, m->relax_len, 1 - q, n, wtol, d->ncycles);
     }
     /* under ADAPT BALANCE the legs' steps shorten where they must */
     if (d->sstep > 0 && m->relax_len > 0 && d->sstep > m->relax_len && !d->adapt)
@@ -480,34 +556,45 @@ void report_warn_unsteady(const deck_t *d, const slide_books *b, double relax_le
     fprintf(stderr, "recip: warning: %s: steady sliding not reached after a run-in "
                     "of %g eps (relaxation length %g eps; summary key steady 0): "
                     "L0 and Ft_steady are not the steady values; raise RUNIN "
-                    "TRAVEL/EPS to %.4g or more (3 relaxation lengths), or MODE "
+                    "TRAVEL/EPS to %.4g or more (twice this run-in, and at least 3 "
+                    "relaxation lengths), or MODE "
                     "FULL to run it whole, or MODE STEADY to find it without travel "
                     "(adhesive contact)\n", d->path, b->travel, relax_len,
             fmax(3 * relax_len, 2 * b->travel));
 }
 
-void report_warn_not_periodic(const deck_t *d, const slide_books *b)
-{
-    fprintf(stderr, "recip: warning: %s: the last cycle is not periodic yet: "
-                    "W_hat %.6g against the bulk dissipation %.6g; more "
-                    "cycles (NCYCLES) would settle it\n", d->path, b->w_hat, b->w_bulk);
-}
-
-void report_warn_ncycles(const deck_t *d, const slide_books *b, double err_est)
+void report_warn_ncycles(const deck_t *d, const slide_books *b, double err_est, double ctol,
+                         double wtol)
 {
     char why[256] = "";
     size_t n = 0;
-    if (!isnan(err_est) && err_est > d->cyc_tol)
+    if (!isnan(err_est) && err_est > ctol)
         n += (size_t)snprintf(why + n, sizeof why - n, "cycle_err_est %.3g above CYCLE TOL %g",
-                              err_est, d->cyc_tol);
+                              err_est, ctol);
     if (n < sizeof why && isnan(b->w_change))
         snprintf(why + n, sizeof why - n, "%sW_change unknown after one cycle", n ? ", " : "");
-    else if (n < sizeof why && fabs(b->w_change) > d->wtol)
+    else if (n < sizeof why && fabs(b->w_change) > wtol)
         snprintf(why + n, sizeof why - n, "%sW_change %.3g above WTOL %g", n ? ", " : "",
-                 b->w_change, d->wtol);
+                 b->w_change, wtol);
     if (!why[0]) return;
     fprintf(stderr, "recip: warning: %s: the cycles stopped at SLIDING NCYCLES %d before they "
                     "settled (%s): W_hat %.6g is not yet the periodic value; raise NCYCLES "
                     "(--restart with a larger NCYCLES goes on from this run's last cycle)\n",
             d->path, d->ncycles, why, b->w_hat);
+}
+
+void report_warn_target(const deck_t *d, const slide_books *b, const slide_error *e)
+{
+    fprintf(stderr, "recip: warning: %s: the accuracy asked for is not met: W_hat = %.6g +- %.2g "
+                    "(%.2g of it, ACCURACY RTOL %g), L0/eps +- %.2g; what stopped it: %s\n",
+            d->path, b->w_hat, e->w_err, b->w_hat != 0 ? e->w_err / fabs(b->w_hat) : 0.0,
+            d->rtol, e->l0_err, e->why[0] ? e->why : "the estimate is over the target");
+}
+
+void report_warn_imbalance(const deck_t *d, const slide_books *b)
+{
+    fprintf(stderr, "recip: note: %s: the cycle has settled but its work and its bulk "
+                    "dissipation differ by %.2g of W_hat: the step's (and the mesh's) error, "
+                    "which W_hat_err measures, not too few cycles\n", d->path,
+            b->w_hat != 0 ? (b->w_bulk - b->w_hat) / fabs(b->w_hat) : 0.0);
 }

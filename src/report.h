@@ -42,6 +42,9 @@ enum report_key {
     KEY_FN_SI, KEY_DELTA_SI, KEY_L_SI, KEY_PMAX_SI, KEY_PULLOFF_SI,
     KEY_JUMP_IN_SI, KEY_JUMP_OUT_SI, KEY_W_SI, KEY_W_BULK_SI, KEY_W_ERR_SI,
     KEY_L0_SI, KEY_FT_STEADY_SI,
+    KEY_W_HAT_GRADING, KEY_W_ERR_CYCLES, KEY_W_ERR_STEP, KEY_W_ERR_BALANCE, KEY_W_ERR_MESH,
+    KEY_W_ERR_GRADING, KEY_W_ERR_CUTOFF, KEY_L0_ERR, KEY_FT_STEADY_ERR, KEY_DSTEP,
+    KEY_STEP_REFINES, KEY_RTOL, KEY_ACCURACY_MET, KEY_L_ERR, KEY_DELTA_ERR, KEY_PULLOFF_ERR,
     REPORT_NKEY
 };
 
@@ -75,6 +78,30 @@ void report_put_solver(report_sum *sum, const model_t *m, const newton_work *w,
  * (eps; 0: the legs were not controlled, no step-control keys). */
 void report_put_slide(report_sum *sum, const run_state *st, const model_t *m,
                       const deck_t *d, double relax_len, double dstep);
+
+/* The keys of a sliding run's error estimate e (W_hat_err and its parts,
+ * L0_eps_err, Ft_hat_steady_err, accuracy_met), its legs' final step
+ * dstep (eps) and the step's halvings. */
+void report_put_error(report_sum *sum, const slide_error *e, const deck_t *d, double dstep,
+                      int refines);
+
+/* The keys of a LOAD's or an APPROACH's error estimate e (CYCLE CHECK not
+ * OFF): L_eps_err, delta_eps_err, pulloff_Fn_hat_err (APPROACH),
+ * accuracy_met (a LOAD's L and delta, an APPROACH's pull-off); rtol
+ * always.  m gives R. */
+void report_put_scene_error(report_sum *sum, const scene_error *e, const deck_t *d,
+                            const model_t *m);
+
+/* Warnings on a LOAD's or an APPROACH's end state s: a contact that
+ * leaves the small-slope range of the parabolic profile (half-width over R
+ * above 0.2: the parabola then differs from the circle by more than 1%),
+ * and an APPROACH whose retraction ends still in contact (its pull-off
+ * only a bound). */
+void report_warn_static_end(const deck_t *d, const model_t *m, const sol_t *s, double pull);
+
+/* A LOAD's or an APPROACH's estimate e is over the accuracy asked for. */
+void report_warn_scene_target(const deck_t *d, const model_t *m, const sol_t *s,
+                              const scene_error *e);
 
 /* A deck d in physical units (SOLID and CYLINDER): each key of sum that
  * has an SI counterpart (Fn_hat: Fn_N_m, L_eps: L_m, W_hat: W_J_m, ...)
@@ -120,7 +147,8 @@ int report_snapshots(const model_t *m, const sol_t *s, const run_snap *snap, int
 void report_result_static(const model_t *m, const sol_t *s, const char *dir);
 void report_result_approach(double pulloff_hat, double jump_in, double jump_out,
                             const char *dir);
-void report_result_slide(const deck_t *d, const slide_books *b, const char *dir);
+void report_result_slide(const deck_t *d, const slide_books *b, const slide_error *e,
+                         const char *dir);
 
 /* The result line in SI units of a deck in physical units (not with -q):
  * the SI keys of sum (report_put_si); nothing when sum has none. */
@@ -148,11 +176,19 @@ void report_progress(report_clock *ck, const char *phase, double done, double to
 void report_warn_deck(const deck_t *d, const model_t *m);
 /* The run-in ended before steady sliding. */
 void report_warn_unsteady(const deck_t *d, const slide_books *b, double relax_len);
-/* The last cycle is not periodic yet. */
-void report_warn_not_periodic(const deck_t *d, const slide_books *b);
 /* NCYCLES stopped the cycles while the state's estimated error err_est
- * (nan: none, an elastic run) was above CYCLE TOL, or W_change above WTOL
- * (or unknown: one cycle); nothing when neither. */
-void report_warn_ncycles(const deck_t *d, const slide_books *b, double err_est);
+ * (nan: none, an elastic run) was above CYCLE TOL ctol, or W_change above
+ * WTOL wtol (or unknown: one cycle); nothing when neither. */
+void report_warn_ncycles(const deck_t *d, const slide_books *b, double err_est, double ctol,
+                         double wtol);
+
+/* The estimate e is over the accuracy asked for, rtol: by how much, and
+ * what stopped it. */
+void report_warn_target(const deck_t *d, const slide_books *b, const slide_error *e);
+
+/* A settled cycle whose work and bulk dissipation disagree by more than
+ * 1%: the step's error, not too few cycles. */
+void report_warn_imbalance(const deck_t *d, const slide_books *b);
+
 
 #endif

@@ -82,12 +82,12 @@ void resume_cycles_done(slide_run *sr)
     const slide_books *b = &r->st.sl;
     char why[CKPT_MSG], path[4200];
     if (r->ncycles_full > 0) return;    /* a companion's run is not extended */
-    /* the cycle after the last closed was counted: NCYCLES, not the
-     * settling, stopped the cycles (slide_close_cycle) */
-    if (b->cycle > b->cycles_done) {
+    /* NCYCLES, not the settling, stopped the cycles (slide_close_cycle) */
+    if (!b->cycles_settled) {
         const cycle_map *cm = &r->st.cmap;
-        if (r->d->ncycles > 0 && visco_narm(r->st.vis) > 0)
-            report_warn_ncycles(r->d, b, cm->q0 ? b->state_change / (1 - cm->rho[0]) : NAN);
+        if (r->d->ncycles > 0 && b->cycles_done > 0 && visco_narm(r->st.vis) > 0)
+            report_warn_ncycles(r->d, b, cm->q0 ? b->state_change / (1 - cm->rho[0]) : NAN,
+                                sr->ctol, sr->wtol);
         if (ckpt_save(&r->st, r->d, sr->dir, CKPT_END, why))
             fprintf(stderr, "recip: warning: %s: the state after the last cycle, for "
                     "--restart with more NCYCLES: %s; the run goes on\n", r->d->path, why);

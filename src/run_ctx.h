@@ -67,6 +67,11 @@ typedef struct {
     sol_t *cyc_end_sol;   /*   its solution */
     step_keep undo;       /* ADAPT BALANCE: the state before a step, to take
                              it again halved */
+    double pulloff;       /* APPROACH: the most tensile force of the retraction */
+    double tail;          /* the LJ tail's force the solves of a time step use */
+    int tail_fixed;       /*   (set by step_take for its solves) */
+    double tail_used;     /* the tail the last force-controlled solve used */
+    int jumped_now;       /* the time step's solve under way jumped */
     int ncycles;          /* the cycles at most: NCYCLES, but see need_steady */
     int need_steady;      /* a one-cycle companion (estimate_mesh): without
                              steady sliding found, ncycles_full cycles instead */
@@ -85,7 +90,11 @@ typedef struct {
     double target;        /* the LOAD per length */
     double v;             /* V_hat */
     double stroke;        /* l0, eps */
-    double dx;            /* the travel of a step at speed V, eps */
+    double dx;            /* the travel of a step at speed V, eps (sl.dstep) */
+    double wtol;          /* WTOL, or the accuracy target's */
+    double ctol;          /* CYCLE TOL, or the accuracy target's */
+    int can_refine;       /* the step control may halve the step (CYCLE CHECK
+                             AUTO, DSTEP automatic, no ADAPT, viscoelastic) */
     double relax_len;     /* V T, T the slowest arm's retardation time, eps */
     double runin_max;     /* the run-in's longest travel, eps */
     double window;        /* the run-in's steadiness is judged over it, eps */
@@ -119,6 +128,10 @@ int run_stop_requested(void);
  * step count this process's sliding began (or resumed) at, steps the
  * count now. */
 void run_test_raise(long base, long steps);
+
+/* RECIP_TEST_FAIL's failure: 1 (once) when the sliding's time step about
+ * to be taken, step, is the one named, else 0. */
+int run_test_fail(long step);
 
 /* Free everything run_ctx_init (and the sliding driver) allocated. */
 void run_ctx_free(run_ctx *r);
@@ -273,11 +286,33 @@ void resume_reopen(slide_run *sr);
 /* ---- estimate.c ---- */
 
 /* CYCLE CHECK STEP: W_hat of one cycle more at twice the step into
- * sl.w_check.  RUN_OK, or RUN_NUMFAIL out of memory. */
+ * sl.w_check (W_hat_bulk and L0 into wb_check, l0_check).  RUN_OK, or
+ * RUN_NUMFAIL out of memory. */
 int estimate_step(slide_run *sr);
 
-/* CYCLE CHECK MESH: W_hat on a mesh twice as coarse into sl.w_mesh.
- * RUN_OK, or RUN_NUMFAIL when its folder cannot be written. */
+/* The step's part of W_hat's error estimate (with the balance's), from
+ * the cycles at this step and sl.w_check; nan when there is no check. */
+double estimate_step_part(const slide_books *b);
+
+/* The step's order the estimate takes: ACCURACY_P_STEP, or what the three
+ * steps of a step halved twice show (within ACCURACY_P_STEP and
+ * ACCURACY_P_STEP_MAX). */
+double estimate_step_order(const slide_books *b);
+
+/* CYCLE CHECK MESH: the companions on coarser meshes: their W_hat, L0
+ * and Ft_steady into sl.w_mesh, ... and sl.w_grading, ...  RUN_OK, or
+ * RUN_NUMFAIL when a folder cannot be written. */
 int estimate_mesh(slide_run *sr);
+
+/* The error estimate of the run's W_hat, L0 and Ft_steady from its books
+ * into e (doc/theory.md sec. 11): the parts, their sums, whether each is
+ * within RTOL and, if not, what kept it from it. */
+void estimate_error(const slide_run *sr, slide_error *e);
+
+/* LOAD and APPROACH under CYCLE CHECK MESH, BOTH or AUTO (the default):
+ * the scene again on coarser meshes (and for APPROACH at twice the
+ * increment) into DIR/check-*, and the errors of L, delta and the pull-off
+ * into e (doc/theory.md sec. 11). */
+void estimate_static(run_ctx *r, const char *dir, scene_error *e);
 
 #endif

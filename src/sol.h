@@ -17,6 +17,8 @@ typedef struct {
     double c;          /* indenter axis / eps */
     double delta;      /* approach / eps, down positive */
     double fn;         /* normal force / (E0* eps), compressive positive */
+    double fn_tail;    /*   of it, the LJ tail's beyond an automatic cutoff
+                          (sol_tail_force: on the indenter, not the substrate) */
     int iters;         /* Newton (active-set) iterations of the last solve */
 } sol_t;
 
@@ -45,6 +47,12 @@ double sol_tangential_force(const model_t *m, const sol_t *s);
 /* The compressive force of the contact per length, sum l_i max(p_i, 0)
  * (E0* eps). */
 double sol_compressive_force(const sol_t *s);
+
+/* With an automatic cutoff (m->tail), the force per length (E0* eps) of
+ * the part of the Lennard-Jones law the cutoff drops, from the state's
+ * gaps: on the fine zone's nodes, and beyond it with the indenter's own
+ * gap (doc/theory.md sec. 2, the tail); 0 otherwise. */
+double sol_tail_force(const model_t *m, const sol_t *s);
 
 /* The indenter's profile (x - c)^2 / (2R) at surface node i, eps. */
 static inline double sol_profile(const model_t *m, const sol_t *s, int i)
