@@ -19,7 +19,7 @@
 /* ---------------------------------------------------------------- schema */
 
 static const char *const w_path[] = { "SURFACE", "FULL" };  /* enum deck_path */
-static const char *const w_prod[] = { "DENSE", "FFT" };      /* enum deck_product */
+static const char *const w_prod[] = { "DENSE", "FFT", "COMPRESS", "AUTO" }; /* enum deck_product */
 static const char *const w_mode[] = { "LIST", "LOG", "LIN" }; /* enum deck_sweepmode */
 static const char *const w_prof[] = { "STEP", "SINE" };     /* enum deck_velprof */
 static const char *const w_runin[] = { "AUTO", "FULL", "STEADY" }; /* enum deck_runin */
@@ -131,8 +131,8 @@ static const deck_field schema[] = {
     NO_OFFSET,             NO_WORDS,       "step bisections before giving up", "" },
 { "SOLVER",   6, "ETA",        DECK_REAL, OFFSET(eta),           1e-4,              OPEN(0, 1),        0,
     NO_OFFSET,             NO_WORDS,       "inexact Newton forcing term", "" },
-{ "SOLVER",   7, "PRODUCT",    DECK_WORD, OFFSET(product),       DECK_PROD_FFT,     ANY_FINITE,        0,
-    NO_OFFSET,             WORDS(w_prod),  "the window's products with G", "" },
+{ "SOLVER",   7, "PRODUCT",    DECK_WORD, OFFSET(product),       DECK_PROD_AUTO,    ANY_FINITE,        0,
+    NO_OFFSET,             WORDS(w_prod),  "the window's products with G, and G's storage", "" },
 /* OUTPUT WHAT says which of the fields after it the card holds */
 { "OUTPUT",   1, "WHAT",       DECK_WORD, NO_OFFSET,             0,                 ANY_FINITE,        REQ,
     NO_OFFSET,             WORDS(w_what),  "what the card gives", "" },

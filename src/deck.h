@@ -20,7 +20,10 @@
 #define DECK_MAXERR    100  /* errors reported before giving up */
 
 enum deck_path { DECK_SURFACE = 0, DECK_FULL = 1 };
-enum deck_product { DECK_PROD_DENSE = 0, DECK_PROD_FFT = 1 };
+/* PRODUCT: DENSE dgemv on G dense; FFT by FFT, G dense; COMPRESS by FFT,
+ * G never formed (surf.h); AUTO compressed where that pays (model_deck.h) */
+enum deck_product { DECK_PROD_DENSE = 0, DECK_PROD_FFT = 1, DECK_PROD_COMPRESSED = 2,
+                    DECK_PROD_AUTO = 3 };
 enum deck_runin { DECK_RUNIN_AUTO = 0, DECK_RUNIN_FULL = 1, DECK_RUNIN_STEADY = 2 };
 enum deck_sweepmode { DECK_LIST = 0, DECK_LOG = 1, DECK_LIN = 2 };
 enum deck_velprof { DECK_STEP = 0, DECK_SINE = 1 };
@@ -114,8 +117,8 @@ typedef struct {
     int ncut;                  /* step bisections before giving up */
     double eta;                /* surface path: each linear solve to ETA times the
                                   Newton residual (inexact Newton) */
-    int product;               /* surface path: the window's products with G,
-                                  enum deck_product */
+    int product;               /* surface path: the window's products with G
+                                  and how G is held, enum deck_product */
 
     /* OUTPUT  what  values...   (repeatable) */
     int nsnap;                 /* OUTPUT SNAP t1 ...: t_hat after a reversal */

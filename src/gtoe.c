@@ -1,6 +1,6 @@
 /* gtoe.c -- products with G's columns of a window as Toeplitz plus low rank,
  * by FFT (see gtoe.h). */
-#include "gtoe.h"
+#include "gtoe_impl.h"
 #include "lapack.h"
 
 #include <math.h>
@@ -8,57 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define GTOE_COLS_FIRST 16   /* the range finder's first try: 16 columns without a
-                                power iteration, then twice as many with one */
-#define GTOE_COLS_SEGMENT 32 /* columns at most, the largest rank a segment may
-                                have + 1 (measured at tol 1e-10: 10 on the inner
-                                2056-node segments of a 4111-node fine zone, 21
-                                on the two at its ends) */
-#define GTOE_COLS_OUTSIDE 64 /* the same for the rows outside a segment (measured:
-                                23-26 at 1e-10, next to the segment); blocks of
-                                fewer rows stay dense */
-#define GTOE_MAX_LOG2 30
-
-/* A factorization's state: made when a window first needs it. */
-enum { GTOE_NOT_MADE, GTOE_MADE, GTOE_FAILED /* dgemv serves */ };
-
-/* A block of nrow x ncol ~ u v^T: u [nrow x rank], v [ncol x rank],
- * column-major. */
-typedef struct {
-    int rank;
-    int nrow, ncol;
-    double *u, *v;
-} gtoe_factors;
-
-/* A segment of seg_len nodes from s0: R = G - T on its block, and G on
- * the rows outside it (its columns). */
-typedef struct {
-    int s0;                  /* first node */
-    int state;               /* of remainder */
-    gtoe_factors remainder;  /* R(s0+i, s0+j) ~ sum_k u(i,k) v(j,k) */
-    int outside_state;       /* of before and after */
-    gtoe_factors before;     /* G(0:s0, seg), the rows before the segment */
-    gtoe_factors after;      /* G(s0+seg_len:ns, seg), the rows after it */
-} gtoe_seg;
-
-struct gtoe {
-    const surf_t *sf;
-    int ns, mid, dmax;       /* generator gen(d), 0 <= d <= dmax, about node mid */
-    int seg_len, seg_stride, nseg;
-    gtoe_seg *seg;
-    double tol, gmax;
-    double *gen;             /* [dmax+1] */
-    int nfft_window_max;     /* largest window FFT, nfft_window_max/2 <= dmax */
-    int nfft_all;            /* the all-rows FFT, 2 nfft_window_max > 2 dmax */
-    gtoe_cpx *twiddle;       /* [nfft_all/2] twiddles of nfft_all points */
-    gtoe_cpx *twiddle_stage; /* [nfft_all] [h + j] = exp(-i pi j/h), j < h: each stage's own */
-    int *bitrev[GTOE_MAX_LOG2 + 1];             /* [2^k] bit reversal of k bits */
-    double *spectrum[GTOE_MAX_LOG2 + 1];        /* [N] the circulant's (real) spectrum, N = 2^k */
-    double *spectrum_bitrev[GTOE_MAX_LOG2 + 1]; /* the same in bit-reversed order */
-    double *spectrum_band;   /* [nfft_all] that of gen(d) for d <= dmax and 0 beyond */
-    gtoe_cpx *fft_buf;       /* [nfft_all] */
-    long nmv_window, nmv_all, nmv_back; /* gtoe_stats */
-};
 
 /* FFT of n points with the twiddles of an FFT stride times as long. */
 static void gtoe_fft_stride(gtoe_cpx *a, int n, const gtoe_cpx *w, int stride, int inv)
@@ -129,7 +78,7 @@ static void gtoe_ifft_dit(gtoe_cpx *a, int n, const gtoe_cpx *twiddle_stage)
 }
 
 /* log2 of n = 2^k. */
-static int gtoe_log2(int n)
+int gtoe_log2(int n)
 {
     int k = 0;
     while ((1 << k) < n) k++;
@@ -150,15 +99,13 @@ static const int *gtoe_bitrev(gtoe_t *t, int lg)
     return t->bitrev[lg];
 }
 
-gtoe_t *gtoe_alloc(const surf_t *sf, double tol)
+gtoe_t *gtoe_layout(int ns, double tol)
 {
     gtoe_t *t;
     int d, k;
-    if (!sf || !sf->by_propagation || !(tol > 0) || sf->ns < 64) return NULL;
     if (!(t = calloc(1, sizeof *t))) return NULL;
-    t->sf = sf;
-    t->ns = sf->ns;
-    t->mid = sf->ns / 2;
+    t->ns = ns;
+    t->mid = ns / 2;
     t->dmax = t->ns - 1 - t->mid < t->mid ? t->ns - 1 - t->mid : t->mid;
     t->seg_len = t->dmax + 1;
     t->seg_stride = t->seg_len / 4 > 0 ? t->seg_len / 4 : 1;
@@ -191,8 +138,16 @@ gtoe_t *gtoe_alloc(const surf_t *sf, double tol)
     return t;
 }
 
+gtoe_t *gtoe_alloc(const surf_t *sf, double tol)
+{
+    gtoe_t *t;
+    if (!sf || !sf->by_propagation || !(tol > 0) || sf->ns < 64) return NULL;
+    if ((t = gtoe_layout(sf->ns, tol))) t->sf = sf;
+    return t;
+}
+
 /* Free f's factors (f itself is the caller's). */
-static void gtoe_factors_free(gtoe_factors *f)
+void gtoe_factors_free(gtoe_factors *f)
 {
     free(f->u);
     free(f->v);
@@ -215,6 +170,9 @@ gtoe_t *gtoe_free(gtoe_t *t)
         free(t->bitrev[k]);
     }
     free(t->twiddle_stage);
+    free(t->col_y);
+    free(t->col_x);
+    free(t->col_z);
     free(t->seg);
     free(t->gen);
     free(t->twiddle);
@@ -230,300 +188,13 @@ void gtoe_stats(const gtoe_t *t, long *nwindow, long *nall, long *nback)
     *nback = t ? t->nmv_back : 0;
 }
 
-/* Uniform numbers in [-1, 1) from a seeded xorshift: the same segments
- * from the same G, run after run. */
-static double gtoe_rand(uint64_t *s)
-{
-    *s ^= *s << 13;
-    *s ^= *s >> 7;
-    *s ^= *s << 17;
-    return (double)(*s >> 11) * (2.0 / 9007199254740992.0) - 1.0;
-}
-
-/* q = an orthonormal basis of the columns of q (L x p), by QR.  0 or -1. */
-static int gtoe_orth(double *q, int L, int p)
-{
-    double wq, *tau = malloc((size_t)p * sizeof(double)), *wk;
-    int lwork = -1, info;
-    if (!tau) return -1;
-    dgeqrf_(&L, &p, q, &L, tau, &wq, &lwork, &info);
-    lwork = (int)wq > p * 64 ? (int)wq : p * 64;
-    if (!(wk = malloc((size_t)lwork * sizeof(double)))) { free(tau); return -1; }
-    dgeqrf_(&L, &p, q, &L, tau, wk, &lwork, &info);
-    if (!info) dorgqr_(&L, &p, &p, q, &L, tau, wk, &lwork, &info);
-    free(wk);
-    free(tau);
-    return info ? -1 : 0;
-}
-
-/* The generator from G's middle column, once G is whole.  0, or 1 when
- * its columns are not all made yet. */
-static int gtoe_generator(gtoe_t *t)
-{
-    const surf_t *sf = t->sf;
-    int d;
-    if (t->gen[0] >= 0) return 0;
-    for (d = 0; d < t->ns; d++)
-        if (!sf->done[d]) return 1;
-    t->gmax = 0;
-    for (d = 0; d <= t->dmax; d++) {
-        t->gen[d] = 0.5 * (sf->col[t->mid][t->mid + d] + sf->col[t->mid][t->mid - d]);
-        t->gmax = fmax(t->gmax, fabs(t->gen[d]));
-    }
-    for (d = 0; d < t->ns; d++) t->gmax = fmax(t->gmax, fabs(sf->col[d][d]));
-    return 0;
-}
-
-/* A block of G to factor: nrow x ncol at a (leading dimension lda), the
- * singular values (|eigenvalues|) above bound kept, the random vectors
- * from *seed. */
-typedef struct {
-    const double *a;
-    int lda, nrow, ncol;
-    int symmetric;     /* a = a^T (nrow = ncol): factors with u v^T symmetric */
-    double bound;
-    uint64_t *seed;
-} gtoe_block;
-
-/* gtoe_lowrank's work for ncols random columns (a sketch of the block). */
-typedef struct {
-    int ncols;
-    double *omega;     /* [big*ncols] the random columns; the general case's Uc after */
-    double *q;         /* [big*ncols] the range's orthonormal basis Q */
-    double *c;         /* [big*ncols] A Q or A^T Q; then the check's vectors */
-    double *sv;        /* [ncols] singular values (eigenvalues) */
-    double *vt;        /* [ncols^2] Vt of the SVD (symmetric: Q^T A Q, its eigenvectors) */
-    int *iw;           /* [8 ncols] dgesdd's (symmetric: the eigenpairs kept) */
-} gtoe_sketch;         /* big = max(nrow, ncol) */
-
-static void gtoe_sketch_free(gtoe_sketch *sk)
-{
-    free(sk->omega);
-    free(sk->sv);
-    free(sk->vt);
-    free(sk->iw);
-}
-
-/* sk's room for ncols columns on blk.  0 or -1 (then sk freed). */
-static int gtoe_sketch_alloc(gtoe_sketch *sk, const gtoe_block *blk, int ncols)
-{
-    const int big = blk->nrow > blk->ncol ? blk->nrow : blk->ncol;
-    const int p = ncols;
-    sk->ncols = ncols;
-    sk->omega = malloc(3 * (size_t)big * (size_t)p * sizeof(double));
-    sk->sv = malloc((size_t)p * sizeof(double));
-    sk->vt = malloc((size_t)p * (size_t)p * sizeof(double));
-    sk->iw = malloc(8 * (size_t)p * sizeof(int));
-    if (!sk->omega || !sk->sv || !sk->vt || !sk->iw) {
-        gtoe_sketch_free(sk);
-        return -1;
-    }
-    sk->q = sk->omega + (size_t)big * (size_t)p;
-    sk->c = sk->q + (size_t)big * (size_t)p;
-    return 0;
-}
-
-/* Q = orth(A Omega), or with power orth(A A^T orth(A Omega)): the
- * randomized range finder.  0 or -1. */
-static int gtoe_range(const gtoe_block *blk, gtoe_sketch *sk, int power)
-{
-    const double one = 1.0, zero = 0.0;
-    const int m = blk->nrow, L = blk->ncol, p = sk->ncols;
-    int k;
-    for (k = 0; k < L * p; k++) sk->omega[k] = gtoe_rand(blk->seed);
-    dgemm_("N", "N", &m, &p, &L, &one, blk->a, &blk->lda, sk->omega, &L, &zero, sk->q, &m);
-    if (gtoe_orth(sk->q, m, p)) return -1;
-    if (power) {
-        dgemm_("T", "N", &L, &p, &m, &one, blk->a, &blk->lda, sk->q, &m, &zero, sk->c, &L);
-        dgemm_("N", "N", &m, &p, &L, &one, blk->a, &blk->lda, sk->c, &L, &zero, sk->q, &m);
-        if (gtoe_orth(sk->q, m, p)) return -1;
-    }
-    return 0;
-}
-
-/* u and v of f for rank r (at least one column each).  0 or -1. */
-static int gtoe_factors_alloc(gtoe_factors *f, int r)
-{
-    f->u = malloc((size_t)f->nrow * (size_t)(r > 0 ? r : 1) * sizeof(double));
-    f->v = malloc((size_t)f->ncol * (size_t)(r > 0 ? r : 1) * sizeof(double));
-    return f->u && f->v ? 0 : -1;
-}
-
-/* A symmetric A ~ Q B Q^T, B = Q^T A Q = W Lambda W^T: u = Q W Lambda,
- * v = Q W on the eigenpairs above bound, so that u v^T is symmetric as A
- * is (a non-symmetric compliance would make an elastic contact lose
- * energy around a cycle: 1e-8 of W_hat at 1e-10 of max|G|).  The rank,
- * or -1 (a rank of ncols - 1 or more, no room). */
-static int gtoe_factor_symmetric(const gtoe_block *blk, gtoe_sketch *sk, gtoe_factors *f)
-{
-    const double one = 1.0, zero = 0.0;
-    const int m = blk->nrow, L = blk->ncol, p = sk->ncols;
-    double *b = sk->vt, *q = sk->q, *wk, wq;
-    int *ord = sk->iw, i, j, k, r, info, lwork = -1;
-    dgemm_("N", "N", &m, &p, &L, &one, blk->a, &blk->lda, q, &m, &zero, sk->c, &m);
-    dgemm_("T", "N", &p, &p, &m, &one, q, &m, sk->c, &m, &zero, b, &p);
-    for (j = 0; j < p; j++)
-        for (i = 0; i < j; i++)
-            b[(size_t)i + (size_t)j * (size_t)p] = b[(size_t)j + (size_t)i * (size_t)p] =
-                0.5 * (b[(size_t)i + (size_t)j * (size_t)p] + b[(size_t)j + (size_t)i * (size_t)p]);
-    dsyev_("V", "U", &p, b, &p, sk->sv, &wq, &lwork, &info);
-    lwork = (int)wq;
-    if (!(wk = malloc((size_t)lwork * sizeof(double)))) return -1;
-    dsyev_("V", "U", &p, b, &p, sk->sv, wk, &lwork, &info);
-    free(wk);
-    if (info) return -1;
-    for (k = 0, r = 0; k < p; k++)     /* the eigenpairs above bound */
-        if (fabs(sk->sv[k]) > blk->bound) ord[r++] = k;
-    if (r >= p - 1 || gtoe_factors_alloc(f, r)) return -1;
-    for (k = 0; k < r; k++)
-        for (i = 0; i < m; i++) {
-            double s = 0;
-            for (j = 0; j < p; j++)
-                s += q[(size_t)j * (size_t)m + (size_t)i] * b[(size_t)j + (size_t)ord[k] * (size_t)p];
-            f->v[(size_t)k * (size_t)L + (size_t)i] = s;
-            f->u[(size_t)k * (size_t)m + (size_t)i] = s * sk->sv[ord[k]];
-        }
-    return r;
-}
-
-/* A ~ Q Q^T A = Q C^T with C = A^T Q = Uc S Vt: A ~ (Q Vt^T) S Uc^T, u =
- * Q Vt^T and v = Uc S on the singular values above bound.  The rank, or
- * -1 (a rank of ncols, no room). */
-static int gtoe_factor_general(const gtoe_block *blk, gtoe_sketch *sk, gtoe_factors *f)
-{
-    const double one = 1.0, zero = 0.0;
-    const int m = blk->nrow, L = blk->ncol, p = sk->ncols;
-    double *q = sk->q, *c = sk->c, *uc = sk->omega, *vt = sk->vt, *wk, wq;
-    int i, j, k, r, info, lwork = -1;
-    dgemm_("T", "N", &L, &p, &m, &one, blk->a, &blk->lda, q, &m, &zero, c, &L);
-    dgesdd_("S", &L, &p, c, &L, sk->sv, uc, &L, vt, &p, &wq, &lwork, sk->iw, &info);
-    lwork = (int)wq;
-    if (!(wk = malloc((size_t)lwork * sizeof(double)))) return -1;
-    dgesdd_("S", &L, &p, c, &L, sk->sv, uc, &L, vt, &p, wk, &lwork, sk->iw, &info);
-    free(wk);
-    for (k = 0; k < p && sk->sv[k] > blk->bound; k++) {}
-    if (info || k == p || gtoe_factors_alloc(f, k)) return -1;
-    for (r = 0; r < k; r++) {
-        for (i = 0; i < m; i++) {
-            double s = 0;
-            for (j = 0; j < p; j++) s += q[(size_t)j * (size_t)m + (size_t)i] * vt[(size_t)r + (size_t)j * (size_t)p];
-            f->u[(size_t)r * (size_t)m + (size_t)i] = s;
-        }
-        for (i = 0; i < L; i++)
-            f->v[(size_t)r * (size_t)L + (size_t)i] = sk->sv[r] * uc[(size_t)r * (size_t)L + (size_t)i];
-    }
-    return k;
-}
-
-/* f checked on two random x: max |A x - u v^T x| <= 2 bound |x|_2 (the
- * truncation alone gives s_r |x|_2 <= bound |x|_2).  0, or -1 when it
- * fails (the second x not drawn then). */
-static int gtoe_factors_check(const gtoe_block *blk, gtoe_sketch *sk, const gtoe_factors *f)
-{
-    const double one = 1.0, zero = 0.0;
-    const int m = blk->nrow, L = blk->ncol, r = f->rank;
-    int pass, i, j, k;
-    for (pass = 0; pass < 2; pass++) {
-        double *x = sk->c, *y = sk->c + L, x2 = 0, e;
-        for (i = 0; i < L; i++) { x[i] = gtoe_rand(blk->seed); x2 += x[i] * x[i]; }
-        dgemv_("N", &m, &L, &one, blk->a, &blk->lda, x, &(int){1}, &zero, y, &(int){1});
-        for (k = 0; k < r; k++) {
-            double ck = 0;
-            for (j = 0; j < L; j++) ck += f->v[(size_t)k * (size_t)L + (size_t)j] * x[j];
-            for (i = 0; i < m; i++) y[i] -= f->u[(size_t)k * (size_t)m + (size_t)i] * ck;
-        }
-        for (e = 0, i = 0; i < m; i++) e = fmax(e, fabs(y[i]));
-        if (!(e <= 2 * blk->bound * sqrt(x2))) return -1;
-    }
-    return 0;
-}
-
-/* blk ~ f->u f->v^T from ncols random columns (with one power iteration
- * if power): a randomized range finder, then the SVD of A^T Q, or for a
- * symmetric block the eigenvectors of Q^T A Q; the singular values above
- * blk->bound kept, then checked on two random x.  Returns the rank r,
- * also in f->rank (f->u, f->v allocated), or -1: a rank of ncols or
- * more, a failed check, no room (f->u = f->v = NULL). */
-static int gtoe_lowrank(const gtoe_block *blk, int ncols, int power, gtoe_factors *f)
-{
-    gtoe_sketch sk;
-    int r = -1;
-    f->u = f->v = NULL;
-    f->nrow = blk->nrow;
-    f->ncol = blk->ncol;
-    if (blk->nrow >= ncols && blk->ncol >= ncols && !gtoe_sketch_alloc(&sk, blk, ncols)) {
-        if (!gtoe_range(blk, &sk, power))
-            r = blk->symmetric ? gtoe_factor_symmetric(blk, &sk, f)
-                               : gtoe_factor_general(blk, &sk, f);
-        f->rank = r;
-        if (r >= 0 && gtoe_factors_check(blk, &sk, f)) r = -1;
-        gtoe_sketch_free(&sk);
-    }
-    if (r < 0) gtoe_factors_free(f);
-    f->rank = r;
-    return r;
-}
-
-/* gtoe_lowrank with GTOE_COLS_FIRST columns, then twice as many with a
- * power iteration, up to max_cols: the rank, or -1. */
-static int gtoe_lowrank_adapt(const gtoe_block *blk, int max_cols, gtoe_factors *f)
-{
-    int p, r = -1;
-    for (p = GTOE_COLS_FIRST; p <= max_cols && r < 0; p *= 2)
-        r = gtoe_lowrank(blk, p, p > GTOE_COLS_FIRST, f);
-    return r;
-}
-
-/* Segment sg's factors of R = G - T on its block; state GTOE_FAILED if
- * they fail (no room, a rank of GTOE_COLS_SEGMENT or more, the check):
- * dgemv serves its windows. */
-static void gtoe_make_remainder(gtoe_t *t, gtoe_seg *sg)
-{
-    const int L = t->seg_len, s0 = sg->s0;
-    uint64_t seed = (uint64_t)0x9e3779b97f4a7c15 ^ (uint64_t)(unsigned)s0;
-    double *rm = malloc((size_t)L * (size_t)L * sizeof(double));
-    gtoe_block blk;
-    int i, j;
-    sg->state = GTOE_FAILED;
-    if (!rm) return;
-    for (j = 0; j < L; j++)
-        for (i = 0; i < L; i++)
-            rm[(size_t)j * (size_t)L + (size_t)i] =
-                t->sf->col[s0 + j][s0 + i] - t->gen[i > j ? i - j : j - i];
-    blk = (gtoe_block){ rm, L, L, L, 1, t->tol * t->gmax, &seed };
-    if (gtoe_lowrank_adapt(&blk, GTOE_COLS_SEGMENT, &sg->remainder) >= 0) sg->state = GTOE_MADE;
-    free(rm);
-}
-
-/* Segment sg's factors of G on the rows outside it (its columns): smooth
- * there, of low rank even next to the segment.  Blocks of fewer rows than
- * GTOE_COLS_OUTSIDE stay dense (rank 0, dgemv on them).  outside_state
- * GTOE_MADE, or GTOE_FAILED. */
-static void gtoe_make_outside(gtoe_t *t, gtoe_seg *sg)
-{
-    const int L = t->seg_len, s0 = sg->s0, nafter = t->ns - s0 - L;
-    uint64_t seed = (uint64_t)0x7f4a7c159e3779b9 ^ (uint64_t)(unsigned)s0;
-    const double bound = t->tol * t->gmax, *g = t->sf->g;
-    gtoe_block blk;
-    sg->outside_state = GTOE_FAILED;
-    sg->before.rank = sg->after.rank = 0;
-    blk = (gtoe_block){ g + (size_t)s0 * (size_t)t->ns, t->ns, s0, L, 0, bound, &seed };
-    if (s0 >= GTOE_COLS_OUTSIDE && gtoe_lowrank_adapt(&blk, GTOE_COLS_OUTSIDE, &sg->before) < 0)
-        return;
-    blk = (gtoe_block){ g + (size_t)s0 * (size_t)t->ns + (size_t)(s0 + L), t->ns, nafter, L, 0,
-                        bound, &seed };
-    if (nafter >= GTOE_COLS_OUTSIDE &&
-        gtoe_lowrank_adapt(&blk, GTOE_COLS_OUTSIDE, &sg->after) < 0)
-        return;
-    sg->outside_state = GTOE_MADE;
-}
 
 /* The circular convolution of a real x of n = 2^lg points with a real,
  * even kernel of spectrum sp (natural order), by an FFT of n/2 points
  * (rv: its bit reversal): a holds x packed as a[k] = x[2k] + i x[2k+1]
  * (k < n/2) on entry, the result packed so on return, unscaled (n
  * times). */
-static void gtoe_conv_real(const gtoe_t *t, gtoe_cpx *a, int n, const double *sp, const int *rv)
+void gtoe_conv_real(const gtoe_t *t, gtoe_cpx *a, int n, const double *sp, const int *rv)
 {
     const int m = n / 2;
     int k;
@@ -593,7 +264,7 @@ static int gtoe_spectrum(gtoe_t *t, int lg)
 /* The spectrum of the circulant of nfft_all points c(k) = gen(k),
  * c(nfft_all-k) = gen(k) for k <= dmax, 0 between: the all-rows
  * products'.  0 or -1. */
-static int gtoe_spectrum_band(gtoe_t *t)
+int gtoe_spectrum_band(gtoe_t *t)
 {
     const int n = t->nfft_all;
     gtoe_cpx *a = t->fft_buf;
@@ -613,7 +284,7 @@ static int gtoe_spectrum_band(gtoe_t *t)
 
 /* The usable segment centred nearest the window i0..i0+n-1, its factors
  * made; NULL if none. */
-static gtoe_seg *gtoe_pick(gtoe_t *t, int i0, int n)
+gtoe_seg *gtoe_pick(gtoe_t *t, int i0, int n)
 {
     gtoe_seg *sg = NULL;
     int k, best = -1;
@@ -631,7 +302,7 @@ static gtoe_seg *gtoe_pick(gtoe_t *t, int i0, int n)
 }
 
 /* y += u (v(off:off+n, :)^T x) for the factors f; c has f->rank doubles. */
-static void gtoe_factors_mv(const gtoe_factors *f, int off, int n, const double *x, double *c,
+void gtoe_factors_mv(const gtoe_factors *f, int off, int n, const double *x, double *c,
                             double *y)
 {
     const double one = 1.0, zero = 0.0;
@@ -651,47 +322,152 @@ static void gtoe_dense_rows(const gtoe_t *t, int first, int nrows, int i0, int n
     dgemv_("N", &nrows, &n, &one, t->sf->col[i0] + first, &t->ns, x, &inc, &zero, y, &inc);
 }
 
-int gtoe_mv_all(gtoe_t *t, int i0, int n, const double *x, double *y)
+void gtoe_toeplitz_seg(gtoe_t *t, int off, int n, const double *x, double *y)
 {
-    gtoe_seg *sg;
-    double cf[GTOE_COLS_OUTSIDE];
-    int j, off, s0, nafter;
-    const int ns = t ? t->ns : 0, len = t ? t->seg_len : 0, nn = t ? t->nfft_all : 0;
-    if (n <= 0) {
-        if (t) memset(y, 0, (size_t)t->ns * sizeof(double));
-        return t ? 0 : 1;
-    }
-    if (!t || !(sg = gtoe_pick(t, i0, n))) goto back;
-    if (sg->outside_state == GTOE_NOT_MADE) gtoe_make_outside(t, sg);
-    if (sg->outside_state != GTOE_MADE || gtoe_spectrum_band(t)) goto back;
-    s0 = sg->s0;
-    off = i0 - s0;
-    nafter = ns - s0 - len;
+    const int nn = t->nfft_all;
+    double *ar = (double *)t->fft_buf;     /* x[j] at off + j, as nfft_all/2 complex pairs */
+    int j;
+    memset(ar, 0, (size_t)nn * sizeof(double));
+    memcpy(ar + off, x, (size_t)n * sizeof(double));
+    gtoe_conv_real(t, t->fft_buf, nn, t->spectrum_band, t->bitrev[gtoe_log2(nn) - 1]);
+    for (j = 0; j < t->seg_len; j++) y[j] = ar[j] / nn;
+}
+
+void gtoe_seg_mv_all(gtoe_t *t, const gtoe_seg *sg, int i0, int n, const double *x, double *y)
+{
+    double cf[GTOE_RANK_MAX];
+    const int ns = t->ns, len = t->seg_len, s0 = sg->s0, off = i0 - s0;
+    const int nafter = ns - s0 - len;
     /* the segment's rows: T by the FFT, then R's factors */
-    {
-        double *ar = (double *)t->fft_buf; /* x[j] at off + j, as nfft_all/2 complex pairs */
-        memset(ar, 0, (size_t)nn * sizeof(double));
-        memcpy(ar + off, x, (size_t)n * sizeof(double));
-        gtoe_conv_real(t, t->fft_buf, nn, t->spectrum_band, t->bitrev[gtoe_log2(nn) - 1]);
-        for (j = 0; j < len; j++) y[s0 + j] = ar[j] / nn;
-    }
+    gtoe_toeplitz_seg(t, off, n, x, y + s0);
     gtoe_factors_mv(&sg->remainder, off, n, x, cf, y + s0);
     /* the rows outside: G's factors, or G itself on a few rows */
-    if (s0 >= GTOE_COLS_OUTSIDE) {
+    if (sg->before.u) {
         memset(y, 0, (size_t)s0 * sizeof(double));
         gtoe_factors_mv(&sg->before, off, n, x, cf, y);
     } else if (s0 > 0)
         gtoe_dense_rows(t, 0, s0, i0, n, x, y);
-    if (nafter >= GTOE_COLS_OUTSIDE) {
+    if (sg->after.u) {
         memset(y + s0 + len, 0, (size_t)nafter * sizeof(double));
         gtoe_factors_mv(&sg->after, off, n, x, cf, y + s0 + len);
     } else if (nafter > 0)
         gtoe_dense_rows(t, s0 + len, nafter, i0, n, x, y + s0 + len);
+}
+
+/* The segment that reaches farthest right among those that hold column c
+ * (a built t: every segment made). */
+static const gtoe_seg *gtoe_reach(const gtoe_t *t, int c)
+{
+    const gtoe_seg *best = NULL;
+    int k;
+    for (k = 0; k < t->nseg; k++)
+        if (t->seg[k].s0 <= c && c < t->seg[k].s0 + t->seg_len &&
+            (!best || t->seg[k].s0 > best->s0))
+            best = t->seg + k;
+    return best;
+}
+
+/* y = G(:, c0:c0+n) x on all ns rows for a built t, any columns: by
+ * pieces, each within the segment that reaches farthest (gtoe_reach);
+ * t->col_y holds each piece (y must be another array). */
+static void gtoe_cols_mv(gtoe_t *t, int c0, int n, const double *x, double *y)
+{
+    int c = c0, i;
+    memset(y, 0, (size_t)t->ns * sizeof(double));
+    while (c < c0 + n) {
+        const gtoe_seg *sg = gtoe_reach(t, c);
+        const int end = sg->s0 + t->seg_len < c0 + n ? sg->s0 + t->seg_len : c0 + n;
+        gtoe_seg_mv_all(t, sg, c, end - c, x + (c - c0), t->col_y);
+        for (i = 0; i < t->ns; i++) y[i] += t->col_y[i];
+        c = end;
+    }
+}
+
+int gtoe_mv_all(gtoe_t *t, int i0, int n, const double *x, double *y)
+{
+    gtoe_seg *sg;
+    if (n <= 0) {
+        if (t) memset(y, 0, (size_t)t->ns * sizeof(double));
+        return t ? 0 : 1;
+    }
+    if (t && t->built) {              /* every segment made: by pieces if none covers */
+        if (!(sg = gtoe_pick(t, i0, n))) gtoe_cols_mv(t, i0, n, x, y);
+        else gtoe_seg_mv_all(t, sg, i0, n, x, y);
+        t->nmv_all++;
+        return 0;
+    }
+    if (!t || !(sg = gtoe_pick(t, i0, n))) goto back;
+    if (sg->outside_state == GTOE_NOT_MADE) gtoe_make_outside(t, sg);
+    if (sg->outside_state != GTOE_MADE || gtoe_spectrum_band(t)) goto back;
+    gtoe_seg_mv_all(t, sg, i0, n, x, y);
     t->nmv_all++;
     return 0;
 back:
     if (t) t->nmv_back++;
     return 1;
+}
+
+int gtoe_cols(gtoe_t *t, int c0, int n, const double *x, double *y)
+{
+    if (!t || !t->built) return 1;
+    if (n <= 0) memset(y, 0, (size_t)t->ns * sizeof(double));
+    else gtoe_cols_mv(t, c0, n, x, y);
+    t->nmv_all++;
+    return 0;
+}
+
+/* y = G(i0:i0+n, i0:i0+n) x for a built t where the window's FFT does
+ * not serve: the band FFT of a segment that covers it, else by pieces on
+ * all rows. */
+static void gtoe_mv_built(gtoe_t *t, int i0, int n, const double *x, double *y)
+{
+    gtoe_seg *sg = gtoe_pick(t, i0, n);
+    double cf[GTOE_RANK_MAX];
+    if (sg) {
+        const int off = i0 - sg->s0;
+        gtoe_toeplitz_seg(t, off, n, x, t->col_y);
+        gtoe_factors_mv(&sg->remainder, off, n, x, cf, t->col_y);
+        memcpy(y, t->col_y + off, (size_t)n * sizeof(double));
+        return;
+    }
+    memcpy(t->col_x, x, (size_t)n * sizeof(double));   /* y may be x */
+    gtoe_cols_mv(t, i0, n, t->col_x, t->col_z);
+    memcpy(y, t->col_z + i0, (size_t)n * sizeof(double));
+}
+
+/* Column j's entries on rows r0..r0+nr-1 from segment sg, which holds
+ * column j: T + R on its rows, its outside factors (or dense rows) beyond. */
+static void gtoe_seg_column(const gtoe_t *t, const gtoe_seg *sg, int j, int r0, int nr, double *a)
+{
+    const int s0 = sg->s0, len = t->seg_len, jj = j - s0;
+    const gtoe_factors *f[3] = { &sg->before, &sg->remainder, &sg->after };
+    const int first[3] = { 0, s0, s0 + len }, last[3] = { s0, s0 + len, t->ns };
+    int part, i, k;
+    for (part = 0; part < 3; part++) {
+        const int lo = r0 > first[part] ? r0 : first[part];
+        const int hi = r0 + nr < last[part] ? r0 + nr : last[part];
+        const gtoe_factors *fp = f[part];
+        for (i = lo; i < hi; i++) {
+            double s = part == 1 ? t->gen[abs(i - j)] : 0.0;
+            for (k = 0; k < fp->rank; k++)
+                s += fp->u[(size_t)k * (size_t)fp->nrow + (size_t)(i - first[part])] *
+                     fp->v[(size_t)k * (size_t)fp->ncol + (size_t)jj];
+            a[i - r0] = s;
+        }
+    }
+}
+
+int gtoe_entries(gtoe_t *t, int r0, int nr, int c0, int nc, double *a, int lda)
+{
+    const gtoe_seg *sg;
+    int j;
+    if (!t || !t->built) return 1;
+    sg = gtoe_pick(t, c0, nc);
+    for (j = c0; j < c0 + nc; j++) {
+        const gtoe_seg *sj = sg ? sg : gtoe_reach(t, j);
+        gtoe_seg_column(t, sj, j, r0, nr, a + (size_t)(j - c0) * (size_t)lda);
+    }
+    return 0;
 }
 
 int gtoe_covers(gtoe_t *t, int i0, int n)
@@ -742,7 +518,7 @@ static void gtoe_toeplitz_mv(gtoe_t *t, int lg, int n, const double *x, double *
 int gtoe_mv(gtoe_t *t, int i0, int n, const double *x, double *y, const double *x2, double *y2)
 {
     gtoe_seg *sg;
-    double cf[GTOE_COLS_SEGMENT], cf2[GTOE_COLS_SEGMENT];
+    double cf[GTOE_RANK_MAX], cf2[GTOE_RANK_MAX];
     const int nv = x2 ? 2 : 1;
     const double one = 1.0, zero = 0.0;
     const int inc = 1;
@@ -750,6 +526,12 @@ int gtoe_mv(gtoe_t *t, int i0, int n, const double *x, double *y, const double *
     int lg, off;
     if (n <= 0) return 0;
     for (lg = 1; (1 << lg) < 2 * n - 1; lg++) {}
+    if (t && t->built && ((1 << lg) > t->nfft_window_max || !gtoe_pick(t, i0, n))) {
+        gtoe_mv_built(t, i0, n, x, y);
+        if (x2) gtoe_mv_built(t, i0, n, x2, y2);
+        t->nmv_window += nv;
+        return 0;
+    }
     if (!t || (1 << lg) > t->nfft_window_max || !(sg = gtoe_pick(t, i0, n)) ||
         gtoe_spectrum(t, lg))
         goto back;

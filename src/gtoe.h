@@ -26,6 +26,9 @@
 
 #include "surf.h"
 
+#include <stddef.h>
+#include <stdio.h>
+
 typedef struct { double re, im; } gtoe_cpx;
 
 typedef struct gtoe gtoe_t;
@@ -56,6 +59,47 @@ int gtoe_covers(gtoe_t *t, int i0, int n);
  * segment), made with the segment's first such product.  Returns 0; 1 as
  * gtoe_mv (y untouched). */
 int gtoe_mv_all(gtoe_t *t, int i0, int n, const double *x, double *y);
+
+/* y = G x for p vectors x (G of the fine zone), x and y [ns * p]
+ * column-major: the products a build needs (surf.c: banded solves with
+ * K1's factor).  0, or -1 out of memory, or > 0 (an error of the
+ * operator's own, written into msg of GTOE_MSG chars). */
+#define GTOE_MSG 400
+typedef int (*gtoe_apply)(void *arg, int p, const double *x, double *y, char *msg);
+
+#define GTOE_NO_BUILD (-2)   /* gtoe_build: no factors within tol (or ns below
+                                GTOE_BUILD_MIN): the caller keeps G dense */
+#define GTOE_BUILD_MIN 256
+
+/* Every factor of a fine zone of ns nodes made now without G, from
+ * products G X by apply (gtoe_build.c): the generator from the middle
+ * column, each segment from two rounds of products, every block checked
+ * on two random vectors against G x before it serves (max error <= 2 tol
+ * max|G| |x|_2), a segment that fails built again with twice the columns,
+ * up to 128.  A built t serves every window and column range (none is
+ * handed back) and gives G's entries (gtoe_entries).  Returns t; NULL with
+ * *info -1 out of memory, GTOE_NO_BUILD (msg says why), or apply's
+ * error. */
+gtoe_t *gtoe_build(int ns, double tol, gtoe_apply apply, void *arg, int *info, char *msg);
+
+/* A built t to fp (0, or 1 on an I/O error), and back for a fine zone of
+ * ns nodes at tolerance tol (NULL if fp holds another or is damaged). */
+int gtoe_write(const gtoe_t *t, FILE *fp);
+gtoe_t *gtoe_read(int ns, double tol, FILE *fp);
+
+/* Bytes a built t holds (its factors, generator and buffers). */
+size_t gtoe_bytes(const gtoe_t *t);
+
+/* Sketch columns tried by gtoe_build (the segments' p, summed). */
+long gtoe_build_cols(const gtoe_t *t);
+
+/* y = G(:, c0:c0+n) x on all ns rows, any columns, for a built t (by
+ * pieces, each within a segment).  0, or 1 if t is not built. */
+int gtoe_cols(gtoe_t *t, int c0, int n, const double *x, double *y);
+
+/* a(0:nr, 0:nc) = G(r0:r0+nr, c0:c0+nc), leading dimension lda, from a
+ * built t's factors (nr nc r flops).  0, or 1 if t is not built. */
+int gtoe_entries(gtoe_t *t, int r0, int nr, int c0, int nc, double *a, int lda);
 
 /* Vectors multiplied here by window (gtoe_mv) and on all rows
  * (gtoe_mv_all), and the products handed back (returned 1). */

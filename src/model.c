@@ -157,6 +157,14 @@ void model_echo_auto(const deck_t *d, FILE *out)
     mesh_free(me);
 }
 
+int model_g_compressed(const deck_t *d, int ns)
+{
+    if (d->solver == DECK_FULL || d->product == DECK_PROD_DENSE || d->product == DECK_PROD_FFT ||
+        !(d->epsrel > 0) || (d->sliding && d->runin_mode == DECK_RUNIN_STEADY))
+        return 0;
+    return d->product == DECK_PROD_COMPRESSED || ns >= MODEL_G_AUTO_NS;
+}
+
 int model_check(const deck_t *d, FILE *err)
 {
     model_t m;
@@ -217,22 +225,16 @@ model_t *model_free(model_t *m)
     if (!m) return NULL;
     mesh_free(m->mesh);
     band_free(m->k1);
-    band_free(m->k1f);
+    if (m->k1f != m->k1) band_free(m->k1f);
     free(m);
     return NULL;
 }
 
-int model_factor(model_t *m, char *msg)
+/* m->k1f factored (a copy of K1, or K1 itself): its INFO, with msg. */
+static int model_factor_here(model_t *m, char *msg)
 {
     int info;
     const mesh_t *me = m->mesh;
-    if (m->k1f) return 0;
-    m->k1f = band_alloc(m->k1->n, m->k1->kd, 0);
-    if (!m->k1f) {
-        snprintf(msg, MODEL_MSG, "out of memory for the factor of K1 (%d unknowns)", m->k1->n);
-        return -1;
-    }
-    memcpy(m->k1f->ab, m->k1->ab, (size_t)m->k1->ldab * (size_t)m->k1->n * sizeof(double));
     info = band_factor(m->k1f);
     if (info > 0) {
         int node = (info - 1) / 2, i, j;
@@ -241,7 +243,38 @@ int model_factor(model_t *m, char *msg)
         snprintf(msg, MODEL_MSG, "dpbtrf: K1 is not positive definite at node %d "
                  "(x = %g, y = %g), direction %c (INFO = %d)",
                  node, me->x[i], me->y[j], (info - 1) % 2 ? 'y' : 'x', info);
+        if (m->k1f == m->k1) m->k1 = NULL;
         m->k1f = band_free(m->k1f);
     }
     return info;
+}
+
+int model_factor(model_t *m, char *msg)
+{
+    if (m->k1f) return 0;
+    if (!m->k1) {
+        snprintf(msg, MODEL_MSG, "K1's factor was released (the compressed G needs it no more)");
+        return -1;
+    }
+    m->k1f = band_alloc(m->k1->n, m->k1->kd, 0);
+    if (!m->k1f) {
+        snprintf(msg, MODEL_MSG, "out of memory for the factor of K1 (%d unknowns)", m->k1->n);
+        return -1;
+    }
+    memcpy(m->k1f->ab, m->k1->ab, (size_t)m->k1->ldab * (size_t)m->k1->n * sizeof(double));
+    return model_factor_here(m, msg);
+}
+
+int model_factor_in_place(model_t *m, char *msg)
+{
+    if (m->k1f) return 0;
+    if (!m->k1) return model_factor(m, msg);
+    m->k1f = m->k1;
+    return model_factor_here(m, msg);
+}
+
+void model_release(model_t *m)
+{
+    if (m->k1 == m->k1f) m->k1 = NULL;
+    m->k1f = band_free(m->k1f);
 }

@@ -53,6 +53,14 @@ model_t *model_free(model_t *m);
  * in msg (MODEL_MSG chars).  m->k1f stays NULL on failure. */
 int model_factor(model_t *m, char *msg);
 
+/* The same, K1 factored in its own storage (half the memory): for the
+ * SURFACE path, which never applies K1 itself; m->k1 and m->k1f are then
+ * the factor.  model_release frees the factor (and K1 with it after
+ * model_factor_in_place) once nothing needs it; model_factor then returns
+ * -1 ("released").  Same returns as model_factor. */
+int model_factor_in_place(model_t *m, char *msg);
+void model_release(model_t *m);
+
 /* The automatic fine element size of the scene of m (what MESH H/EPS 0
  * gives), whatever the deck set. */
 double model_h_auto(const model_t *m);

@@ -21,6 +21,14 @@ model_t *model_alloc(const deck_t *d, FILE *log, FILE *err);
  * err; returns the number of problems. */
 int model_check(const deck_t *d, FILE *err);
 
+/* 1 if the SURFACE path holds G compressed (surf.h) on a fine zone of ns
+ * nodes for deck d: SOLVER PRODUCT COMPRESS, or AUTO on a fine zone of
+ * MODEL_G_AUTO_NS nodes or more (below it the dense G is the cheaper);
+ * never with PRODUCT DENSE or FFT (G dense: the reference) or EPSREL 0,
+ * nor with RUNIN STEADY (its history sweep factors G whole). */
+#define MODEL_G_AUTO_NS 4096
+int model_g_compressed(const deck_t *d, int ns);
+
 /* The values the scene of deck d runs with where the deck leaves them to
  * the code (0 = auto), and the mesh as laid out, as `$` comment lines on
  * out: a deck echo followed by them reads back as the same deck. */

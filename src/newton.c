@@ -15,6 +15,11 @@ static size_t newton_gmres_size(int nn)
     return (2 * m + 1) * (size_t)(nn + 1) + (m + 1) * (m + 4) + 3 * (size_t)(nn + 1);
 }
 
+double newton_g_tol(double epsrel)
+{
+    return NEWTON_FFT_TOL_PER_EPSREL * epsrel;
+}
+
 newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
 {
     newton_work *w = calloc(1, sizeof *w);
@@ -38,14 +43,31 @@ newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
     w->lj_vectors = malloc(8 * (size_t)(ns + 1) * sizeof(double));
     w->single_vec = malloc(2 * (size_t)(ns + 1) * sizeof(float));
     if (sf) w->gmres_work = malloc(newton_gmres_size(ns + 1) * sizeof(double));
-    /* NULL when G is not made whole: then dgemv, as with PRODUCT DENSE */
-    if (sf && opt->product && opt->epsrel > 0)
+    /* NULL when G is not made whole: then dgemv, as with PRODUCT DENSE;
+     * a compressed G's form is sf's, taken at the first solve */
+    if (sf && !sf->compressed && opt->product && opt->epsrel > 0) {
         w->toeplitz = gtoe_alloc(sf, NEWTON_FFT_TOL_PER_EPSREL * opt->epsrel);
+        w->toeplitz_owned = 1;
+    }
+    if (sf) w->g_column = malloc((size_t)(ns + 1) * sizeof(double));
     if (!w->rhs_pair || !w->res_pair || !w->k1_operand || !w->tangent_diag || !w->u_entry ||
         !w->active || !w->mark || !w->nodes || !w->ipiv || !w->lj_vectors || !w->single_vec ||
-        (sf && !w->gmres_work))
+        (sf && (!w->gmres_work || !w->g_column)))
         return newton_free(w);
     return w;
+}
+
+int newton_g_ready(newton_work *w, char *msg)
+{
+    int info;
+    if (!w->sf || w->toeplitz_owned || (w->toeplitz && w->sf->compressed)) return 0;
+    if ((info = surf_need_compressed(w->sf, msg))) return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
+    if (w->sf->compressed) w->toeplitz = w->sf->cg;
+    else if (w->opt.product && w->opt.epsrel > 0) {   /* G dense after all */
+        w->toeplitz = gtoe_alloc(w->sf, NEWTON_FFT_TOL_PER_EPSREL * w->opt.epsrel);
+        w->toeplitz_owned = 1;
+    }
+    return 0;
 }
 
 void newton_stats(const newton_work *w, long *nfactor, long *ngmres, long *ngmres_iters)
@@ -82,7 +104,8 @@ newton_work *newton_free(newton_work *w)
     free(w->lj_vectors);
     free(w->gmres_work);
     free(w->single_vec);
-    gtoe_free(w->toeplitz);
+    if (w->toeplitz_owned) gtoe_free(w->toeplitz);
+    free(w->g_column);
     free(w);
     return NULL;
 }

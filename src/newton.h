@@ -68,6 +68,11 @@ typedef struct {
 
 typedef struct newton_work newton_work;
 
+/* The truncation of G's compressed form and of the FFT products,
+ * relative to max|G|, for Newton's EPSREL: 1e-2 EPSREL (newton_impl.h's
+ * NEWTON_FFT_TOL_PER_EPSREL). */
+double newton_g_tol(double epsrel);
+
 /* Workspace for model m (allocated once, outside the stepping loop) with
  * the options *opt (copied); sf is the surface cache for the SURFACE
  * solvers (may be NULL for FULL).  Returns NULL if out of memory. */

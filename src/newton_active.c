@@ -172,6 +172,37 @@ static double newton_g_at(const surf_t *sf, int i, int k)
     return sf->col[k][i];
 }
 
+/* Compressed G: G on the active nodes w->nodes[0..nact-1] (increasing)
+ * into w->g_active, column by column from the form. */
+static void newton_active_g_form(newton_work *w, int nact)
+{
+    const int lo = w->nodes[0], span = w->nodes[nact - 1] - lo + 1;
+    int i, k;
+    for (k = 0; k < nact; k++) {
+        gtoe_entries(w->toeplitz, lo, span, w->nodes[k], 1, w->g_column, span);
+        for (i = 0; i < nact; i++) w->g_active[i + (long)k * nact] = w->g_column[w->nodes[i] - lo];
+    }
+}
+
+/* Compressed G: uy everywhere, e uy + h = G(:, A) f with f = f_prof +
+ * delta f_unit on the active nodes, by the form's products on their span
+ * (zero forces between them); p cleared. */
+static void newton_active_uy_form(newton_work *w, int nact, const double *f_prof,
+                                  const double *f_unit, double delta, double e, const double *h,
+                                  sol_t *s)
+{
+    const int lo = w->nodes[0], span = w->nodes[nact - 1] - lo + 1, ns = s->ns;
+    double *x = w->lj_vectors + 2 * (size_t)(ns + 1), *y = x + (size_t)(ns + 1);
+    int i, k;
+    memset(x, 0, (size_t)span * sizeof(double));
+    for (k = 0; k < nact; k++) x[w->nodes[k] - lo] = f_prof[k] + delta * f_unit[k];
+    gtoe_cols(w->toeplitz, lo, span, x, y);
+    for (i = 0; i < ns; i++) {
+        s->uy[i] = (y[i] - (h ? h[i] : 0.0)) / e;
+        s->p[i] = 0;
+    }
+}
+
 int newton_unilateral_surface(newton_work *w, double e, const double *h,
                               int force_ctl, double target, sol_t *s,
                               char *msg)
@@ -203,15 +234,18 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
             snprintf(msg, NEWTON_MSG, "out of memory for G on %d active nodes", nact);
             return NEWTON_NOMEM;
         }
-        if ((info = surf_need(sf, w->nodes, nact, msg)))
+        if ((info = newton_g_ready(w, msg))) return info;
+        if (!newton_compressed(w) && (info = surf_need(sf, w->nodes, nact, msg)))
             return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
         w->lu_order = 0;
         f_unit = f_prof + nact;
         /* G_AA f = e ubar + h_A, ubar = profile - delta: two right-hand sides */
+        if (newton_compressed(w)) newton_active_g_form(w, nact);
         for (k = 0; k < nact; k++) {
             int ik = w->nodes[k];
-            for (i = 0; i < nact; i++)
-                w->g_active[i + (long)k * nact] = newton_g_at(sf, w->nodes[i], ik);
+            if (!newton_compressed(w))
+                for (i = 0; i < nact; i++)
+                    w->g_active[i + (long)k * nact] = newton_g_at(sf, w->nodes[i], ik);
             f_prof[k] = e * sol_profile(m, s, ik) + (h ? h[ik] : 0.0);
             f_unit[k] = -e;
         }
@@ -230,13 +264,15 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
         }
         tol = o->epsabs + o->epsrel * fabs(delta);
         /* uy everywhere from the active forces */
-        for (i = 0; i < ns; i++) {
-            double gf = 0;
-            for (k = 0; k < nact; k++)
-                gf += newton_g_at(sf, i, w->nodes[k]) * (f_prof[k] + delta * f_unit[k]);
-            s->uy[i] = (gf - (h ? h[i] : 0.0)) / e;
-            s->p[i] = 0;
-        }
+        if (newton_compressed(w)) newton_active_uy_form(w, nact, f_prof, f_unit, delta, e, h, s);
+        else
+            for (i = 0; i < ns; i++) {
+                double gf = 0;
+                for (k = 0; k < nact; k++)
+                    gf += newton_g_at(sf, i, w->nodes[k]) * (f_prof[k] + delta * f_unit[k]);
+                s->uy[i] = (gf - (h ? h[i] : 0.0)) / e;
+                s->p[i] = 0;
+            }
         s->fn = 0;
         for (k = 0; k < nact; k++) {
             int ik = w->nodes[k];

@@ -53,7 +53,10 @@ struct newton_work {
     double *gmres_work;   /* [newton_gmres_size(ns + 1)] */
     int gmres_single;     /* GMRES applies G in single precision (sf->g_single) */
     float *single_vec;    /* [2*(ns+1)] a vector and its product with g_single */
-    gtoe_t *toeplitz;     /* the window's products by FFT (NULL: dgemv) */
+    gtoe_t *toeplitz;     /* the window's products by FFT (NULL: dgemv); G's
+                             compressed form itself when sf holds it so */
+    int toeplitz_owned;   /* toeplitz is this workspace's (dense G), not sf's */
+    double *g_column;     /* [ns+1] a column of G from the compressed form */
     long nfactor, ngmres; /* factorizations and GMRES solves done */
     long ngmres_iters;    /* GMRES iterations, all solves */
     int gmres_last_iters; /* iterations of the last GMRES solve */
@@ -145,6 +148,18 @@ typedef struct {
     int (*retry)(newton_work *w, newton_lj *lj, sol_t *s);
     int empty_solved;     /* no interacting node: finish solves the (linear) equations */
 } lj_path;
+
+/* 1 if G is held compressed (no dense G: the products, entries and
+ * columns come from w->toeplitz). */
+static inline int newton_compressed(const newton_work *w)
+{
+    return w->sf && w->sf->compressed;
+}
+
+/* G ready for a SURFACE solve: a compressed G's form made (or, where it
+ * could not be, G dense from here on with this workspace's own FFT
+ * products).  0, or NEWTON_NOMEM / NEWTON_SINGULAR with msg (newton.c). */
+int newton_g_ready(newton_work *w, char *msg);
 
 /* Room for an n-by-n single-precision LU factor.  0, or -1 out of memory
  * (newton_window.c). */

@@ -15,11 +15,12 @@ static void newton_surface_g_window(const newton_work *w, int n, const double *x
                                 const double *x2, double *y2)
 {
     const surf_t *sf = w->sf;
-    const double *ga = sf->g + (size_t)w->window_first * (size_t)sf->ns + (size_t)w->window_first;
+    const double *ga;
     const double one = 1.0, zero = 0.0;
     const int inc = 1;
     char tr = 'N';
     if (!gtoe_mv(w->toeplitz, w->window_first, n, x, y, x2, y2)) return;
+    ga = sf->g + (size_t)w->window_first * (size_t)sf->ns + (size_t)w->window_first;
     dgemv_(&tr, &n, &n, &one, ga, &sf->ns, x, &inc, &zero, y, &inc);
     if (x2) dgemv_(&tr, &n, &n, &one, ga, &sf->ns, x2, &inc, &zero, y2, &inc);
 }
@@ -35,6 +36,11 @@ static int newton_surface_begin(newton_work *w, newton_lj *lj, char *msg)
     if (newton_reserve_lu(w, lj->order > 0 ? lj->order : 1)) {
         snprintf(msg, NEWTON_MSG, "out of memory for the tangent of %d nodes", lj->n);
         return NEWTON_NOMEM;
+    }
+    if ((info = newton_g_ready(w, msg))) return info;
+    if (newton_compressed(w)) {     /* every product from the form, in double */
+        w->gmres_single = 0;
+        return 0;
     }
     if ((info = surf_need(w->sf, w->nodes, lj->n, msg)))
         return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;

@@ -52,7 +52,6 @@ static void newton_tangent_mv(const newton_work *w, const newton_lj *lj, const d
     int i, k;
     double v_delta = force ? v[n] : 0.0, force_row = 0;
     const size_t first = (size_t)w->window_first;
-    const double *g_win = sf->g + first * (size_t)sf->ns + first;
     const double mone = -1.0, pone = 1.0;
     const int inc = 1;
     char tr = 'N';
@@ -71,7 +70,8 @@ static void newton_tangent_mv(const newton_work *w, const newton_lj *lj, const d
         sgemv_(&tr, &n, &n, &fone, gf_win, &sf->ns, t_single, &inc, &fzero, out_single, &inc);
         for (i = 0; i < n; i++) out[i] -= (double)out_single[i];
     } else
-        dgemv_(&tr, &n, &n, &mone, g_win, &sf->ns, t, &inc, &pone, out, &inc);
+        dgemv_(&tr, &n, &n, &mone, sf->g + first * (size_t)sf->ns + first, &sf->ns, t, &inc, &pone,
+               out, &inc);
     if (force) out[n] = force_row - lj->dforce_sum * v_delta;
 }
 
@@ -163,9 +163,13 @@ static int newton_surface_factor(newton_work *w, const newton_lj *lj, const sol_
     const int n = lj->n, nn = lj->order;
     int i, k, info;
     for (k = 0; k < n; k++) {
-        const double *ck = sf->col[w->nodes[k]];
+        const double *ck = sf->compressed ? w->g_column : sf->col[w->nodes[k]];
         float *jk = w->lu + (long)k * nn;
-        for (i = 0; i < n; i++) jk[i] = (float)(-ck[w->nodes[i]] * lj->dforce[k]);
+        /* compressed: the window's column k from the form (its nodes are
+         * contiguous), at row offset 0 */
+        const int off = sf->compressed ? w->nodes[0] : 0;
+        if (sf->compressed) gtoe_entries(w->toeplitz, w->nodes[0], n, w->nodes[k], 1, w->g_column, n);
+        for (i = 0; i < n; i++) jk[i] = (float)(-ck[w->nodes[i] - off] * lj->dforce[k]);
         jk[k] += (float)(lj->e + lj->prox);
         if (lj->force_ctl) jk[n] = (float)-lj->dforce[k];
     }

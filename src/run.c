@@ -168,7 +168,11 @@ int run_ctx_init(run_ctx *r, const deck_t *d, int quiet)
     if (!r->m) return -1;
     r->e = r->m->e0;
     nh = r->path->nunknowns(r->m);
-    if (r->path->surface) r->sf = surf_alloc(r->m);
+    if (r->path->surface) {
+        const int ns = r->m->mesh->fine_last - r->m->mesh->fine_first + 1;
+        const surf_opts so = { model_g_compressed(d, ns), newton_g_tol(d->epsrel) };
+        r->sf = surf_alloc(r->m, &so);
+    }
     st->s = sol_alloc(r->m, !r->path->surface);
     st->ndof = r->m->mesh->ndof;
     r->step_start = sol_alloc(r->m, !r->path->surface);

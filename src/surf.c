@@ -1,6 +1,9 @@
-/* surf.c -- surface compliance cache (see surf.h). */
+/* surf.c -- surface compliance cache (see surf.h): G dense (block
+ * propagation, banded solves) or compressed (gtoe_build over banded
+ * solves), kept on disk per mesh. */
 #include "surf.h"
 
+#include "gtoe.h"
 #include "hash.h"
 #include "lapack.h"
 #include "out.h"
@@ -32,6 +35,16 @@ static unsigned long long surf_key(const model_t *m)
     return h;
 }
 
+/* The compressed form's key: the mesh's and the truncation (a form of
+ * another tol, or dense columns, is another file; and the loaded start
+ * kept beside G, keyed by it, differs too). */
+static unsigned long long surf_key_compressed(unsigned long long key, double tol)
+{
+    const char tag[] = "compressed";
+    key = hash_fnv(key, tag, sizeof tag);
+    return hash_fnv(key, &tol, sizeof tol);
+}
+
 /* g_single's column j from g's, once g_single is made (surf_need_single). */
 static void surf_single_column(surf_t *s, int j)
 {
@@ -47,6 +60,7 @@ int surf_need_single(surf_t *s)
 {
     int j;
     if (s->g_single) return 0;
+    if (!s->g) return -1;           /* compressed: no dense G to copy */
     if (!(s->g_single = calloc((size_t)s->ns * (size_t)s->ns, sizeof(float)))) return -1;
     for (j = 0; j < s->ns; j++)
         if (s->done[j]) surf_single_column(s, j);
@@ -60,24 +74,21 @@ const char *surf_dir(void)
     return d && *d ? d : "output/.gcache";
 }
 
-/* Load the columns a cache file holds for this mesh (a missing or foreign
- * file is no error: the columns are computed). */
-static void surf_load(surf_t *s)
+/* The cache file of s: its folder (NULL: no cache) and path. */
+static const char *surf_cache_path(const surf_t *s, char *path, size_t n)
 {
     const char *dir = surf_dir();
-    char path[4200];
-    FILE *f;
-    unsigned long long key = 0;
-    int ns = 0, j, ok = 1;
-    char *done;
-    if (!dir) return;
-    snprintf(path, sizeof path, "%s/G-%016llx.bin", dir, s->key);
-    if (!(f = fopen(path, "rb"))) return;
-    done = calloc((size_t)s->ns, 1);
-    if (fread(&key, sizeof key, 1, f) != 1 || fread(&ns, sizeof ns, 1, f) != 1 ||
-        key != s->key || ns != s->ns || !done ||
-        fread(done, 1, (size_t)ns, f) != (size_t)ns)
-        ok = 0;
+    if (dir) snprintf(path, n, "%s/G-%016llx.bin", dir, s->key);
+    return dir;
+}
+
+/* The columns a dense cache file holds after its key and ns (a damaged
+ * file leaves none). */
+static void surf_read_dense(surf_t *s, FILE *f)
+{
+    const int ns = s->ns;
+    char *done = calloc((size_t)ns, 1);
+    int j, ok = done && fread(done, 1, (size_t)ns, f) == (size_t)ns;
     for (j = 0; ok && j < ns; j++)
         if (done[j]) {
             if (fread(s->col[j], sizeof(double), (size_t)ns, f) != (size_t)ns) ok = 0;
@@ -88,7 +99,47 @@ static void surf_load(surf_t *s)
         s->nload = 0;
     }
     free(done);
+}
+
+/* The compressed form a cache file holds after its key and ns: the
+ * banded solves its build took, then gtoe_write's layout. */
+static void surf_read_compressed(surf_t *s, FILE *f)
+{
+    long ncol = 0;
+    if (fread(&ncol, sizeof ncol, 1, f) != 1 || ncol < 0) return;
+    if ((s->cg = gtoe_read(s->ns, s->tol, f))) s->nload = ncol;
+}
+
+/* Load what a cache file holds for this mesh (a missing or foreign file
+ * is no error: G is computed). */
+static void surf_load(surf_t *s)
+{
+    char path[4200];
+    FILE *f;
+    unsigned long long key = 0;
+    int ns = 0;
+    if (!surf_cache_path(s, path, sizeof path) || !(f = fopen(path, "rb"))) return;
+    if (fread(&key, sizeof key, 1, f) == 1 && fread(&ns, sizeof ns, 1, f) == 1 &&
+        key == s->key && ns == s->ns) {
+        if (s->compressed) surf_read_compressed(s, f);
+        else surf_read_dense(s, f);
+    }
     fclose(f);
+}
+
+/* The dense columns held, or the compressed form, after the key and ns.
+ * 0, or nonzero on a write error. */
+static int surf_write_body(const surf_t *s, FILE *f)
+{
+    int j, bad = 0;
+    if (s->compressed) {
+        const long ncol = s->ncol + s->nload;
+        return fwrite(&ncol, sizeof ncol, 1, f) != 1 || gtoe_write(s->cg, f);
+    }
+    bad |= fwrite(s->done, 1, (size_t)s->ns, f) != (size_t)s->ns;
+    for (j = 0; j < s->ns && !bad; j++)
+        if (s->done[j]) bad |= fwrite(s->col[j], sizeof(double), (size_t)s->ns, f) != (size_t)s->ns;
+    return bad;
 }
 
 /* Every column held (loaded ones included) into the cache, through a
@@ -99,8 +150,8 @@ int surf_save(const surf_t *s, char *msg)
     const char *dir = surf_dir();
     out_t o;
     char name[64];
-    int j, bad = 0;
-    if (!dir || s->ncol == 0) return 0;
+    int bad = 0;
+    if (!dir || s->ncol == 0 || (s->compressed && !s->cg)) return 0;
     snprintf(name, sizeof name, "G-%016llx.bin", s->key);
     if (out_mkdir(dir) || out_open(&o, dir, name)) {
         snprintf(msg, MODEL_MSG, "cannot write the cache of G (RECIP_GCACHE): %s", out_error());
@@ -109,9 +160,7 @@ int surf_save(const surf_t *s, char *msg)
     errno = 0;
     bad |= fwrite(&s->key, sizeof s->key, 1, o.f) != 1;
     bad |= fwrite(&s->ns, sizeof s->ns, 1, o.f) != 1;
-    bad |= fwrite(s->done, 1, (size_t)s->ns, o.f) != (size_t)s->ns;
-    for (j = 0; j < s->ns && !bad; j++)
-        if (s->done[j]) bad |= fwrite(s->col[j], sizeof(double), (size_t)s->ns, o.f) != (size_t)s->ns;
+    bad |= surf_write_body(s, o.f);
     if (bad) {
         snprintf(msg, MODEL_MSG, "cannot write the cache of G (RECIP_GCACHE): %.300s: %s",
                  o.dst, strerror(errno ? errno : EIO));
@@ -289,25 +338,35 @@ static int surf_can_propagate(const surf_t *s)
     return 1;
 }
 
-surf_t *surf_alloc(model_t *m)
+/* The dense G's arrays: g, col.  0 or -1. */
+static int surf_dense_arrays(surf_t *s)
+{
+    int j;
+    s->col = calloc((size_t)s->ns, sizeof *s->col);
+    /* one ns-by-ns matrix: pages of columns never asked for stay untouched */
+    s->g = calloc((size_t)s->ns * (size_t)s->ns, sizeof(double));
+    if (!s->col || !s->g) return -1;
+    for (j = 0; j < s->ns; j++) s->col[j] = s->g + (size_t)j * (size_t)s->ns;
+    return 0;
+}
+
+surf_t *surf_alloc(model_t *m, const surf_opts *o)
 {
     surf_t *s;
-    int j;
     s = calloc(1, sizeof *s);
     if (!s) return NULL;
     s->m = m;
     s->ns = m->mesh->fine_last - m->mesh->fine_first + 1;
+    s->compressed = o && o->compressed && o->tol > 0 && s->ns >= GTOE_BUILD_MIN;
+    s->tol = s->compressed ? o->tol : 0;
     /* right-hand sides per banded solve: each solve streams the factor
      * once (band.h), so as many as 128 fit in 256 MiB of work */
     s->nrhs = (int)fmin(SURF_NRHS_MAX, fmax(4.0, 32.0 * 1048576.0 / (double)m->mesh->ndof));
-    s->col = calloc((size_t)s->ns, sizeof *s->col);
     s->done = calloc((size_t)s->ns, 1);
-    /* one ns-by-ns matrix: pages of columns never asked for stay untouched */
-    s->g = calloc((size_t)s->ns * (size_t)s->ns, sizeof(double));
     s->work = malloc((size_t)m->mesh->ndof * (size_t)s->nrhs * sizeof(double));
-    if (!s->col || !s->done || !s->g || !s->work) return surf_free(s);
-    for (j = 0; j < s->ns; j++) s->col[j] = s->g + (size_t)j * (size_t)s->ns;
+    if (!s->done || !s->work || (!s->compressed && surf_dense_arrays(s))) return surf_free(s);
     s->key = surf_key(m);
+    if (s->compressed) s->key = surf_key_compressed(s->key, s->tol);
     s->by_propagation = surf_can_propagate(s);
     surf_load(s);
     return s;
@@ -321,14 +380,97 @@ surf_t *surf_free(surf_t *s)
     free(s->g);
     free(s->g_single);
     free(s->work);
+    gtoe_free(s->cg);
     free(s);
     return NULL;
+}
+
+/* gtoe_apply for the build: y = G x, p vectors, by banded solves with
+ * K1's factor, nrhs at a time (loads on the surface y dofs of the fine
+ * zone, displacements read there). */
+static int surf_apply(void *arg, int p, const double *x, double *y, char *msg)
+{
+    surf_t *s = arg;
+    const mesh_t *me = s->m->mesh;
+    const int nd = me->ndof, ns = s->ns;
+    int c, b, i, nb, info;
+    if ((info = model_factor_in_place(s->m, msg))) return info;
+    for (c = 0; c < p; c += nb) {
+        nb = p - c < s->nrhs ? p - c : s->nrhs;
+        memset(s->work, 0, (size_t)nd * (size_t)nb * sizeof(double));
+        for (b = 0; b < nb; b++)
+            for (i = 0; i < ns; i++)
+                s->work[(size_t)b * (size_t)nd + (size_t)mesh_sdof(me, me->fine_first + i, 1)] =
+                    x[(size_t)(c + b) * (size_t)ns + (size_t)i];
+        if (band_solve(s->m->k1f, s->work, nb)) {
+            snprintf(msg, MODEL_MSG, "out of memory in the banded solves for the compressed G");
+            return -1;
+        }
+        for (b = 0; b < nb; b++)
+            for (i = 0; i < ns; i++)
+                y[(size_t)(c + b) * (size_t)ns + (size_t)i] =
+                    s->work[(size_t)b * (size_t)nd + (size_t)mesh_sdof(me, me->fine_first + i, 1)];
+        s->ncol += nb;
+    }
+    return 0;
+}
+
+int surf_need_compressed(surf_t *s, char *msg)
+{
+    char why[GTOE_MSG] = "";
+    int info;
+    if (!s->compressed || s->cg) return 0;
+    s->cg = gtoe_build(s->ns, s->tol, surf_apply, s, &info, why);
+    if (s->cg) {
+        model_release(s->m);       /* the form is all the run needs of K1 */
+        return 0;
+    }
+    snprintf(msg, MODEL_MSG, "%s", why);
+    if (info != GTOE_NO_BUILD) return info;
+    /* no form within tol: G dense from here on, slower, never wrong */
+    s->compressed = 0;
+    s->key = surf_key(s->m);
+    s->ncol = 0;
+    if (surf_dense_arrays(s)) {
+        snprintf(msg, MODEL_MSG, "out of memory for G dense (%d nodes) after %.300s", s->ns, why);
+        return -1;
+    }
+    return 0;
+}
+
+double surf_compressed_bytes(int ns)
+{
+    /* the generator, 3 FFT buffers, about 6 segments of ns/2 nodes with
+     * three blocks each at rank 64 (u and v) */
+    return 8.0 * (4.5 * ns + 6 * 3 * 64 * 2 * (0.5 * ns));
+}
+
+/* Compressed, the form made: columns idx[0..n-1] of G from it (g's room
+ * made the first time: a caller that wants columns wants G).  0 or -1
+ * (msg). */
+static int surf_need_from_form(surf_t *s, const int *idx, int n, char *msg)
+{
+    int k;
+    if (!s->g && surf_dense_arrays(s)) {
+        snprintf(msg, MODEL_MSG, "out of memory for G's columns (%d nodes)", s->ns);
+        return -1;
+    }
+    for (k = 0; k < n; k++)
+        if (!s->done[idx[k]]) {
+            gtoe_entries(s->cg, 0, s->ns, idx[k], 1, s->col[idx[k]], s->ns);
+            s->done[idx[k]] = 1;
+        }
+    return 0;
 }
 
 int surf_need(surf_t *s, const int *idx, int n, char *msg)
 {
     const mesh_t *me = s->m->mesh;
     int nd = me->ndof, k = 0, want[SURF_NRHS_MAX], nw, b, i, lo = s->ns, hi = -1, dd, info;
+    if (s->compressed) {
+        if ((info = surf_need_compressed(s, msg))) return info;
+        if (s->compressed) return surf_need_from_form(s, idx, n, msg);
+    }
     for (k = 0; k < n; k++) {
         lo = idx[k] < lo ? idx[k] : lo;
         hi = idx[k] > hi ? idx[k] : hi;

@@ -12,6 +12,16 @@
  * file per mesh in $RECIP_GCACHE (default output/.gcache; "off" disables),
  * keyed by the node coordinates, nu, the element and the code version,
  * written whole through a rename.
+ *
+ * Compressed (surf_opts.compressed): G is never formed.  gtoe.h's form,
+ * the Toeplitz part's generator and the segments' low-rank factors, is
+ * built at the first surf_need_compressed from products G X made by
+ * banded solves with K1's factor (K1 factored in place, the factor freed
+ * once the form is built: memory linear in ns), checked against those
+ * solves before it serves; the cache file holds that form instead of the
+ * columns.  A form that cannot be made within tol (gtoe_build's
+ * GTOE_NO_BUILD) leaves G dense: slower, never wrong.  surf_need still
+ * gives columns (from the form, for the callers that need them whole).
  */
 #ifndef RECIP_SURF_H
 #define RECIP_SURF_H
@@ -19,6 +29,13 @@
 #include "model.h"
 
 #define SURF_NRHS_MAX 128   /* right-hand sides per banded solve, at most */
+
+/* How G is held: dense (the reference) or compressed, at a truncation
+ * tol relative to max|G| (newton_g_tol). */
+typedef struct {
+    int compressed;
+    double tol;
+} surf_opts;
 
 typedef struct {
     model_t *m;
@@ -36,15 +53,31 @@ typedef struct {
                           0: column by column by banded solves */
     int nrhs;          /* right-hand sides per banded solve, <= SURF_NRHS_MAX */
     double *work;      /* [ndof * nrhs] */
+    int compressed;    /* 1 while G is held compressed (cg; g NULL until a
+                          caller asks for columns), 0 dense */
+    double tol;        /* the compressed form's truncation (surf_opts) */
+    struct gtoe *cg;   /* the compressed form (NULL until made or read) */
 } surf_t;
 
 /* Errors as in newton.h: surf prints nothing; a routine that fails writes
  * what and where into its caller's msg (MODEL_MSG chars). */
 
-/* Cache for model m, with the columns the cache file of its mesh holds
- * (K1 is factored later, by surf_need, when a column must be computed).
- * NULL if out of memory. */
-surf_t *surf_alloc(model_t *m);
+/* Cache for model m, G held as o says (NULL: dense), with the columns
+ * (or the compressed form) the cache file of its mesh holds (K1 is
+ * factored later, by surf_need or surf_need_compressed, when G must be
+ * computed).  NULL if out of memory. */
+surf_t *surf_alloc(model_t *m, const surf_opts *o);
+
+/* Compressed: make sure s->cg exists (built, or read at surf_alloc).
+ * Returns 0 (also when s is dense: then nothing to do; and when the form
+ * could not be made within tol: s is dense from here on, s->compressed
+ * 0); -1 out of memory; > 0 K1 not positive definite (INFO); msg says
+ * which. */
+int surf_need_compressed(surf_t *s, char *msg);
+
+/* Bytes the compressed form of a fine zone of ns nodes is expected to
+ * take (for model_check's estimate: ranks at most 64 on each block). */
+double surf_compressed_bytes(int ns);
 
 /* Write the columns held (when some were computed here) into the cache
  * file of the mesh, through a rename.  Returns 0; or -1 when it cannot be

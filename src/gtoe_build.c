@@ -1,0 +1,434 @@
+/* gtoe_build.c -- gtoe's factors built without G (see gtoe.h): the middle
+ * column by one product, then each segment from two rounds of products
+ * G X (banded solves with K1's factor, the caller's), a randomized range
+ * finder without forming any block; and the built form's file format.
+ *
+ * A segment from s0, of len nodes, has three blocks: R = G - T on its own
+ * rows (symmetric), and G on the rows before and after it.  Round one:
+ * Y = G Omega for p random columns on the segment gives every block's
+ * sketch at once (R's less T Omega, by FFT); their ranges Q by QR.  Round
+ * two, one batch: G Q_R (R's projection Q_R^T R Q_R, hence its symmetric
+ * factors), G^T Q_B = G Q_B on the segment's rows for each outside block
+ * (G is symmetric: an SVD of it gives the block's factors), unit loads on
+ * the few rows of a block too short to factor (kept dense), and two random
+ * vectors on the segment that check all three blocks against G x before
+ * the segment serves.  A segment that fails (a rank of p - 1 or more, or
+ * the check) is built again with twice the columns, up to GTOE_RANK_MAX;
+ * past that the build fails and the caller keeps G dense.
+ */
+#include "gtoe_impl.h"
+#include "lapack.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define GTOE_BUILD_COLS 32    /* the first sketch's columns: the ranks measured at
+                                 1e-10 are 10-21 (R) and 23-26 (outside) */
+#define GTOE_FORMAT 1         /* gtoe_write's layout */
+#define GTOE_RETRY (-3)       /* a segment to build again with more columns */
+
+/* The two rounds' work for one segment with p columns. */
+typedef struct {
+    int p, nq;          /* sketch columns; round two's columns */
+    double *x, *y;      /* [ns * (3p + 2)] products' operands and results */
+    double *q[3];       /* [rows * p] the blocks' ranges: before, remainder, after */
+    double *tq;         /* [len] T times a column */
+} gtoe_round;
+
+static void gtoe_round_free(gtoe_round *r)
+{
+    int b;
+    free(r->x);
+    free(r->y);
+    for (b = 0; b < 3; b++) free(r->q[b]);
+    free(r->tq);
+}
+
+/* The rows of block b (0 before, 1 the segment's, 2 after) of segment sg. */
+static void gtoe_rows(const gtoe_t *t, const gtoe_seg *sg, int b, int *first, int *n)
+{
+    *first = b == 0 ? 0 : b == 1 ? sg->s0 : sg->s0 + t->seg_len;
+    *n = b == 0 ? sg->s0 : b == 1 ? t->seg_len : t->ns - sg->s0 - t->seg_len;
+}
+
+/* A block factored from its range (else kept dense: its rows are few). */
+static int gtoe_factored(int nrow, int p)
+{
+    return nrow >= GTOE_COLS_OUTSIDE && nrow >= p;
+}
+
+/* A symmetric A ~ Q B Q^T from Q (m x p) and A Q: B = Q^T A Q = W Lambda
+ * W^T, u = Q W Lambda, v = Q W on the eigenvalues above bound (u v^T
+ * symmetric as A is).  The rank, or -1 (p - 1 or more, no room). */
+static int gtoe_sym_from(const double *q, const double *aq, int m, int p, double bound,
+                         gtoe_factors *f)
+{
+    const double one = 1.0, zero = 0.0;
+    double *b = malloc((size_t)p * (size_t)p * sizeof(double)), *ev = malloc((size_t)p * sizeof(double));
+    double *wk = NULL, wq;
+    int *ord = malloc((size_t)p * sizeof(int)), i, j, k, r = -1, info = 1, lwork = -1;
+    if (b && ev && ord) {
+        dgemm_("T", "N", &p, &p, &m, &one, q, &m, aq, &m, &zero, b, &p);
+        for (j = 0; j < p; j++)
+            for (i = 0; i < j; i++)
+                b[(size_t)i + (size_t)j * (size_t)p] = b[(size_t)j + (size_t)i * (size_t)p] =
+                    0.5 * (b[(size_t)i + (size_t)j * (size_t)p] + b[(size_t)j + (size_t)i * (size_t)p]);
+        dsyev_("V", "U", &p, b, &p, ev, &wq, &lwork, &info);
+        lwork = (int)wq;
+        if (!info && (wk = malloc((size_t)lwork * sizeof(double))))
+            dsyev_("V", "U", &p, b, &p, ev, wk, &lwork, &info);
+        else info = 1;
+    }
+    if (!info) {
+        for (k = 0, r = 0; k < p; k++)
+            if (fabs(ev[k]) > bound) ord[r++] = k;
+        f->nrow = f->ncol = m;
+        if (r >= p - 1 || gtoe_factors_alloc(f, r)) r = -1;
+        for (k = 0; r > 0 && k < r; k++) {
+            const double *wcol = b + (size_t)ord[k] * (size_t)p;
+            dgemv_("N", &m, &p, &one, q, &m, wcol, &(int){1}, &zero, f->v + (size_t)k * (size_t)m,
+                   &(int){1});
+            for (i = 0; i < m; i++) f->u[(size_t)k * (size_t)m + (size_t)i] = f->v[(size_t)k * (size_t)m + (size_t)i] * ev[ord[k]];
+        }
+    }
+    free(b); free(ev); free(ord); free(wk);
+    return r;
+}
+
+/* A (m x L) ~ Q Q^T A = Q C^T from Q (m x p) and C = A^T Q (L x p) =
+ * Uc S Vt: u = Q Vt^T, v = Uc S on the singular values above bound.  C is
+ * overwritten.  The rank, or -1 (p, no room). */
+static int gtoe_gen_from(const double *q, double *c, int m, int L, int p, double bound,
+                         gtoe_factors *f)
+{
+    const double one = 1.0, zero = 0.0;
+    double *sv = malloc((size_t)p * sizeof(double)), *uc = malloc((size_t)L * (size_t)p * sizeof(double));
+    double *vt = malloc((size_t)p * (size_t)p * sizeof(double)), *wk = NULL, wq;
+    int *iw = malloc(8 * (size_t)p * sizeof(int)), i, k = -1, r, info = 1, lwork = -1;
+    if (sv && uc && vt && iw) {
+        dgesdd_("S", &L, &p, c, &L, sv, uc, &L, vt, &p, &wq, &lwork, iw, &info);
+        lwork = (int)wq;
+        if (!info && (wk = malloc((size_t)lwork * sizeof(double))))
+            dgesdd_("S", &L, &p, c, &L, sv, uc, &L, vt, &p, wk, &lwork, iw, &info);
+        else info = 1;
+    }
+    if (!info) {
+        for (k = 0; k < p && sv[k] > bound; k++) {}
+        f->nrow = m;
+        f->ncol = L;
+        if (k == p || gtoe_factors_alloc(f, k)) k = -1;
+        for (r = 0; r < k; r++) {     /* u(:, r) = Q Vt(r, :)^T */
+            dgemv_("N", &m, &p, &one, q, &m, vt + r, &p, &zero, f->u + (size_t)r * (size_t)m,
+                   &(int){1});
+            for (i = 0; i < L; i++) f->v[(size_t)r * (size_t)L + (size_t)i] = sv[r] * uc[(size_t)r * (size_t)L + (size_t)i];
+        }
+    }
+    free(sv); free(uc); free(vt); free(iw); free(wk);
+    return k;
+}
+
+/* A short block (nrow rows) kept whole as factors u = I, v = A^T, from
+ * round two's unit loads on its rows: A(i, j) = G(row i, s0 + j) =
+ * G(s0 + j, row i).  0 or -1. */
+static int gtoe_dense_from(const gtoe_t *t, const gtoe_seg *sg, const double *y, int nrow,
+                           gtoe_factors *f)
+{
+    const int L = t->seg_len, ns = t->ns;
+    int i, j;
+    f->nrow = nrow;
+    f->ncol = L;
+    if (gtoe_factors_alloc(f, nrow)) return -1;
+    memset(f->u, 0, (size_t)nrow * (size_t)nrow * sizeof(double));
+    for (i = 0; i < nrow; i++) {
+        f->u[(size_t)i * (size_t)nrow + (size_t)i] = 1.0;
+        for (j = 0; j < L; j++)
+            f->v[(size_t)i * (size_t)L + (size_t)j] = y[(size_t)i * (size_t)ns + (size_t)(sg->s0 + j)];
+    }
+    f->rank = nrow;
+    return nrow;
+}
+
+/* Round one: Y = G Omega on the segment's columns; the blocks' ranges.
+ * 0, -1 out of memory, or the operator's error. */
+static int gtoe_round_one(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, uint64_t *seed,
+                          gtoe_apply apply, void *arg, char *msg)
+{
+    const int ns = t->ns, L = t->seg_len, p = r->p;
+    int b, k, i, rc;
+    memset(r->x, 0, (size_t)ns * (size_t)p * sizeof(double));
+    for (k = 0; k < p; k++)
+        for (i = 0; i < L; i++) r->x[(size_t)k * (size_t)ns + (size_t)(sg->s0 + i)] = gtoe_rand(seed);
+    if ((rc = apply(arg, p, r->x, r->y, msg))) return rc;
+    for (b = 0; b < 3; b++) {
+        int first, n;
+        gtoe_rows(t, sg, b, &first, &n);
+        if (n == 0 || (b != 1 && !gtoe_factored(n, p))) continue;
+        if (!(r->q[b] = malloc((size_t)n * (size_t)p * sizeof(double)))) return -1;
+        for (k = 0; k < p; k++) {
+            double *qk = r->q[b] + (size_t)k * (size_t)n;
+            memcpy(qk, r->y + (size_t)k * (size_t)ns + (size_t)first, (size_t)n * sizeof(double));
+            if (b == 1) {                         /* R Omega = G Omega - T Omega */
+                gtoe_toeplitz_seg(t, 0, L, r->x + (size_t)k * (size_t)ns + (size_t)sg->s0, r->tq);
+                for (i = 0; i < n; i++) qk[i] -= r->tq[i];
+            }
+        }
+        if (gtoe_orth(r->q[b], n, p)) return -1;
+    }
+    return 0;
+}
+
+/* Round two's operands: Q_R on the segment, each outside block's Q (or
+ * unit loads on its rows), two check vectors on the segment; r->nq set,
+ * col[b] where block b's columns start. */
+static void gtoe_round_two_x(gtoe_t *t, const gtoe_seg *sg, gtoe_round *r, uint64_t *seed,
+                             int col[4])
+{
+    const int ns = t->ns, p = r->p;
+    int b, k, i, c = 0;
+    for (b = 0; b < 3; b++) {
+        int first, n, nc;
+        gtoe_rows(t, sg, b, &first, &n);
+        col[b] = c;
+        nc = n == 0 ? 0 : r->q[b] ? p : n;
+        memset(r->x + (size_t)c * (size_t)ns, 0, (size_t)nc * (size_t)ns * sizeof(double));
+        for (k = 0; k < nc; k++) {
+            double *xk = r->x + (size_t)(c + k) * (size_t)ns + (size_t)first;
+            if (r->q[b]) memcpy(xk, r->q[b] + (size_t)k * (size_t)n, (size_t)n * sizeof(double));
+            else xk[k] = 1.0;
+        }
+        c += nc;
+    }
+    col[3] = c;
+    memset(r->x + (size_t)c * (size_t)ns, 0, 2 * (size_t)ns * sizeof(double));
+    for (k = 0; k < 2; k++)
+        for (i = 0; i < t->seg_len; i++) r->x[(size_t)(c + k) * (size_t)ns + (size_t)(sg->s0 + i)] = gtoe_rand(seed);
+    r->nq = c + 2;
+}
+
+/* The segment's factors from round two's products.  0, or -1 (a rank too
+ * high for p, no room). */
+static int gtoe_round_two_factors(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, const int col[4])
+{
+    const int ns = t->ns, L = t->seg_len, p = r->p;
+    const double bound = t->tol * t->gmax;
+    gtoe_factors *f[3] = { &sg->before, &sg->remainder, &sg->after };
+    int b, k, i;
+    for (b = 0; b < 3; b++) {
+        int first, n;
+        double *yb = r->y + (size_t)col[b] * (size_t)ns;
+        gtoe_rows(t, sg, b, &first, &n);
+        f[b]->rank = 0;
+        if (n == 0) continue;
+        if (!r->q[b]) { if (gtoe_dense_from(t, sg, yb, n, f[b]) < 0) return -1; continue; }
+        /* the products' segment rows, packed: [L x p] */
+        for (k = 0; k < p; k++) {
+            double *ck = r->x + (size_t)k * (size_t)L;     /* round two's x is spent */
+            memcpy(ck, yb + (size_t)k * (size_t)ns + (size_t)sg->s0, (size_t)L * sizeof(double));
+            if (b == 1) {                                  /* R Q = G Q - T Q */
+                gtoe_toeplitz_seg(t, 0, L, r->q[1] + (size_t)k * (size_t)L, r->tq);
+                for (i = 0; i < L; i++) ck[i] -= r->tq[i];
+            }
+        }
+        f[b]->rank = b == 1 ? gtoe_sym_from(r->q[1], r->x, L, p, bound, f[b])
+                            : gtoe_gen_from(r->q[b], r->x, n, L, p, bound, f[b]);
+        if (f[b]->rank < 0) return -1;
+    }
+    return 0;
+}
+
+/* The check: G x (round two's last two products) against the segment's
+ * products on every row, max |error| <= 2 bound |x|_2.  0, or -1. */
+static int gtoe_round_check(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, const int col[4])
+{
+    const int ns = t->ns, L = t->seg_len;
+    const double bound = t->tol * t->gmax;
+    int k, i;
+    for (k = 0; k < 2; k++) {
+        const double *gx = r->y + (size_t)(col[3] + k) * (size_t)ns;
+        double *x = r->x, x2 = 0, e = 0;          /* round two's x is spent */
+        for (i = 0; i < L; i++) {
+            x[i] = r->x[(size_t)(col[3] + k) * (size_t)ns + (size_t)(sg->s0 + i)];
+            x2 += x[i] * x[i];
+        }
+        sg->outside_state = GTOE_MADE;
+        t->built = 1;                              /* every block's factors, none dense */
+        gtoe_seg_mv_all(t, sg, sg->s0, L, x, t->col_y);
+        for (i = 0; i < ns; i++) e = fmax(e, fabs(t->col_y[i] - gx[i]));
+        if (!(e <= 2 * bound * sqrt(x2))) return -1;
+    }
+    return 0;
+}
+
+/* Segment sg's factors with p columns.  0; GTOE_RETRY a rank too high
+ * for p or a failed check (sg's factors freed); -1 out of memory; or the
+ * operator's error (msg). */
+static int gtoe_build_seg(gtoe_t *t, gtoe_seg *sg, int p, gtoe_apply apply, void *arg, char *msg)
+{
+    const size_t ns = (size_t)t->ns;
+    uint64_t seed = (uint64_t)0x9e3779b97f4a7c15 ^ (uint64_t)(unsigned)sg->s0 ^ ((uint64_t)p << 40);
+    gtoe_round r;
+    int col[4], rc;
+    /* round two: at most 3 max(p, the rows of a block kept dense) + 2 columns */
+    const size_t ncol = 3 * (size_t)(p > GTOE_COLS_OUTSIDE ? p : GTOE_COLS_OUTSIDE) + 2;
+    memset(&r, 0, sizeof r);
+    r.p = p;
+    r.x = malloc(ns * ncol * sizeof(double));
+    r.y = malloc(ns * ncol * sizeof(double));
+    r.tq = malloc((size_t)t->seg_len * sizeof(double));
+    if (!r.x || !r.y || !r.tq) rc = -1;
+    else if (!(rc = gtoe_round_one(t, sg, &r, &seed, apply, arg, msg))) {
+        gtoe_round_two_x(t, sg, &r, &seed, col);
+        if (!(rc = apply(arg, r.nq, r.x, r.y, msg)))
+            rc = gtoe_round_two_factors(t, sg, &r, col) || gtoe_round_check(t, sg, &r, col) ? GTOE_RETRY : 0;
+    }
+    gtoe_round_free(&r);
+    if (rc) {
+        gtoe_factors_free(&sg->remainder);
+        gtoe_factors_free(&sg->before);
+        gtoe_factors_free(&sg->after);
+    }
+    sg->state = sg->outside_state = rc ? GTOE_FAILED : GTOE_MADE;
+    return rc;
+}
+
+/* The generator from G's middle column, one product.  0 or its error. */
+static int gtoe_build_generator(gtoe_t *t, gtoe_apply apply, void *arg, char *msg)
+{
+    double *x = calloc((size_t)t->ns, sizeof(double)), *y = malloc((size_t)t->ns * sizeof(double));
+    int d, rc = -1;
+    if (x && y) {
+        x[t->mid] = 1.0;
+        if (!(rc = apply(arg, 1, x, y, msg))) {
+            t->gmax = 0;
+            for (d = 0; d <= t->dmax; d++) {
+                t->gen[d] = 0.5 * (y[t->mid + d] + y[t->mid - d]);
+                t->gmax = fmax(t->gmax, fabs(t->gen[d]));
+            }
+        }
+    }
+    free(x);
+    free(y);
+    return rc;
+}
+
+/* The built t's own buffers and spectra.  0 or -1. */
+static int gtoe_built_ready(gtoe_t *t)
+{
+    t->col_x = malloc((size_t)t->ns * sizeof(double));
+    t->col_y = malloc((size_t)t->ns * sizeof(double));
+    t->col_z = malloc((size_t)t->ns * sizeof(double));
+    return t->col_x && t->col_y && t->col_z && !gtoe_spectrum_band(t) ? 0 : -1;
+}
+
+gtoe_t *gtoe_build(int ns, double tol, gtoe_apply apply, void *arg, int *info, char *msg)
+{
+    gtoe_t *t;
+    int k, p, rc = 0;
+    *info = -1;
+    if (!(tol > 0) || ns < GTOE_BUILD_MIN) { *info = GTOE_NO_BUILD; return NULL; }
+    if (!(t = gtoe_layout(ns, tol))) return NULL;
+    if ((rc = gtoe_build_generator(t, apply, arg, msg)) || (rc = gtoe_built_ready(t))) {
+        *info = rc;
+        return gtoe_free(t);
+    }
+    for (k = 0; k < t->nseg && !rc; k++)
+        for (p = GTOE_BUILD_COLS, rc = GTOE_RETRY; rc == GTOE_RETRY && p <= GTOE_RANK_MAX; p *= 2) {
+            rc = gtoe_build_seg(t, t->seg + k, p, apply, arg, msg);
+            t->nbuild_cols += p;
+        }
+    t->built = 1;
+    if (rc == GTOE_RETRY)
+        snprintf(msg, GTOE_MSG, "the compressed G: segment %d (nodes %d-%d) has no factors "
+                 "of rank below %d within %.3g of max|G|", k, t->seg[k - 1].s0,
+                 t->seg[k - 1].s0 + t->seg_len - 1, GTOE_RANK_MAX, tol);
+    *info = rc == GTOE_RETRY ? GTOE_NO_BUILD : rc;
+    return rc ? gtoe_free(t) : t;
+}
+
+/* The built form's file: a header (format, ns, tol, gmax), the generator,
+ * then each segment's three factors (rank, rows, columns, u, v). */
+static int gtoe_write_factors(const gtoe_factors *f, FILE *fp)
+{
+    int h[3] = { f->rank, f->nrow, f->ncol }, bad;
+    size_t r = f->rank > 0 ? (size_t)f->rank : 0;
+    bad = fwrite(h, sizeof h, 1, fp) != 1;
+    if (!bad && r) {
+        bad |= fwrite(f->u, sizeof(double), (size_t)f->nrow * r, fp) != (size_t)f->nrow * r;
+        bad |= fwrite(f->v, sizeof(double), (size_t)f->ncol * r, fp) != (size_t)f->ncol * r;
+    }
+    return bad;
+}
+
+static int gtoe_read_factors(gtoe_factors *f, int nrow, int ncol, FILE *fp)
+{
+    int h[3];
+    size_t r;
+    if (fread(h, sizeof h, 1, fp) != 1 || h[0] < 0 || h[0] > GTOE_RANK_MAX || h[1] != nrow ||
+        h[2] != ncol)
+        return 1;
+    f->nrow = nrow;
+    f->ncol = ncol;
+    f->rank = h[0];
+    if (nrow == 0) return h[0] != 0;
+    if (gtoe_factors_alloc(f, h[0])) return 1;
+    r = (size_t)h[0];
+    return fread(f->u, sizeof(double), (size_t)nrow * r, fp) != (size_t)nrow * r ||
+           fread(f->v, sizeof(double), (size_t)ncol * r, fp) != (size_t)ncol * r;
+}
+
+int gtoe_write(const gtoe_t *t, FILE *fp)
+{
+    int h[2] = { GTOE_FORMAT, t->ns }, k, bad;
+    double v[2] = { t->tol, t->gmax };
+    if (!t->built) return 1;
+    bad = fwrite(h, sizeof h, 1, fp) != 1 || fwrite(v, sizeof v, 1, fp) != 1 ||
+          fwrite(t->gen, sizeof(double), (size_t)t->dmax + 1, fp) != (size_t)t->dmax + 1;
+    for (k = 0; k < t->nseg && !bad; k++)
+        bad = gtoe_write_factors(&t->seg[k].before, fp) ||
+              gtoe_write_factors(&t->seg[k].remainder, fp) ||
+              gtoe_write_factors(&t->seg[k].after, fp);
+    return bad;
+}
+
+gtoe_t *gtoe_read(int ns, double tol, FILE *fp)
+{
+    int h[2], k, bad;
+    double v[2];
+    gtoe_t *t;
+    if (fread(h, sizeof h, 1, fp) != 1 || fread(v, sizeof v, 1, fp) != 1 || h[0] != GTOE_FORMAT ||
+        h[1] != ns || v[0] != tol || !(t = gtoe_layout(ns, tol)))
+        return NULL;
+    t->gmax = v[1];
+    bad = fread(t->gen, sizeof(double), (size_t)t->dmax + 1, fp) != (size_t)t->dmax + 1 ||
+          gtoe_built_ready(t);
+    for (k = 0; k < t->nseg && !bad; k++) {
+        gtoe_seg *sg = t->seg + k;
+        const int L = t->seg_len;
+        bad = gtoe_read_factors(&sg->before, sg->s0, L, fp) ||
+              gtoe_read_factors(&sg->remainder, L, L, fp) ||
+              gtoe_read_factors(&sg->after, ns - sg->s0 - L, L, fp);
+        sg->state = sg->outside_state = GTOE_MADE;
+    }
+    t->built = 1;
+    return bad ? gtoe_free(t) : t;
+}
+
+size_t gtoe_bytes(const gtoe_t *t)
+{
+    size_t b = 0;
+    int k, j;
+    if (!t) return 0;
+    b += ((size_t)t->dmax + 1 + 3 * (size_t)t->nfft_all + 3 * (size_t)t->ns) * sizeof(double);
+    for (k = 0; k < t->nseg; k++) {
+        const gtoe_factors *f[3] = { &t->seg[k].before, &t->seg[k].remainder, &t->seg[k].after };
+        for (j = 0; j < 3; j++)
+            if (f[j]->rank > 0) b += (size_t)f[j]->rank * (size_t)(f[j]->nrow + f[j]->ncol) * sizeof(double);
+    }
+    return b;
+}
+
+long gtoe_build_cols(const gtoe_t *t)
+{
+    return t ? t->nbuild_cols : 0;
+}

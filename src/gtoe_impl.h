@@ -1,0 +1,119 @@
+/* gtoe_impl.h -- the gtoe module's private parts, shared by gtoe.c (the
+ * layout, the FFTs, the products, the blocks) and gtoe_make.c (the
+ * factors: from G whole, made when a window first needs them, or built
+ * without G from products with it; their file format).  Only gtoe*.c
+ * include it.
+ */
+#ifndef RECIP_GTOE_IMPL_H
+#define RECIP_GTOE_IMPL_H
+
+#include "gtoe.h"
+
+#include <stdint.h>
+
+#define GTOE_COLS_FIRST 16   /* the range finder's first try: 16 columns without a
+                                power iteration, then twice as many with one */
+#define GTOE_COLS_SEGMENT 32 /* columns at most, the largest rank a segment may
+                                have + 1 (measured at tol 1e-10: 10 on the inner
+                                2056-node segments of a 4111-node fine zone, 21
+                                on the two at its ends) */
+#define GTOE_COLS_OUTSIDE 64 /* the same for the rows outside a segment (measured:
+                                23-26 at 1e-10, next to the segment); blocks of
+                                fewer rows stay dense */
+#define GTOE_MAX_LOG2 30
+#define GTOE_RANK_MAX 128    /* the largest rank any factor has (gtoe_build's widest sketch) */
+
+/* A factorization's state: made when a window first needs it. */
+enum { GTOE_NOT_MADE, GTOE_MADE, GTOE_FAILED /* dgemv serves */ };
+
+/* A block of nrow x ncol ~ u v^T: u [nrow x rank], v [ncol x rank],
+ * column-major. */
+typedef struct {
+    int rank;
+    int nrow, ncol;
+    double *u, *v;
+} gtoe_factors;
+
+/* A segment of seg_len nodes from s0: R = G - T on its block, and G on
+ * the rows outside it (its columns). */
+typedef struct {
+    int s0;                  /* first node */
+    int state;               /* of remainder */
+    gtoe_factors remainder;  /* R(s0+i, s0+j) ~ sum_k u(i,k) v(j,k) */
+    int outside_state;       /* of before and after */
+    gtoe_factors before;     /* G(0:s0, seg), the rows before the segment */
+    gtoe_factors after;      /* G(s0+seg_len:ns, seg), the rows after it */
+} gtoe_seg;
+
+struct gtoe {
+    const surf_t *sf;
+    int ns, mid, dmax;       /* generator gen(d), 0 <= d <= dmax, about node mid */
+    int seg_len, seg_stride, nseg;
+    gtoe_seg *seg;
+    double tol, gmax;
+    double *gen;             /* [dmax+1] */
+    int nfft_window_max;     /* largest window FFT, nfft_window_max/2 <= dmax */
+    int nfft_all;            /* the all-rows FFT, 2 nfft_window_max > 2 dmax */
+    gtoe_cpx *twiddle;       /* [nfft_all/2] twiddles of nfft_all points */
+    gtoe_cpx *twiddle_stage; /* [nfft_all] [h + j] = exp(-i pi j/h), j < h: each stage's own */
+    int *bitrev[GTOE_MAX_LOG2 + 1];             /* [2^k] bit reversal of k bits */
+    double *spectrum[GTOE_MAX_LOG2 + 1];        /* [N] the circulant's (real) spectrum, N = 2^k */
+    double *spectrum_bitrev[GTOE_MAX_LOG2 + 1]; /* the same in bit-reversed order */
+    double *spectrum_band;   /* [nfft_all] that of gen(d) for d <= dmax and 0 beyond */
+    gtoe_cpx *fft_buf;       /* [nfft_all] */
+    long nmv_window, nmv_all, nmv_back; /* gtoe_stats */
+    int built;               /* 1: made whole without G (gtoe_build, gtoe_read): every
+                                segment made, no G behind it; the products no
+                                segment's FFT serves go by segments' columns */
+    double *col_x, *col_y, *col_z; /* [ns] each: the products by pieces' work
+                                (built only) */
+    long nbuild_cols;        /* sketch columns the build tried, all segments */
+};
+
+/* The layout of a fine zone of ns nodes (segments, generator, FFTs), no
+ * factor made.  NULL if out of memory. */
+gtoe_t *gtoe_layout(int ns, double tol);
+
+/* Free f's factors (f itself is the caller's). */
+void gtoe_factors_free(gtoe_factors *f);
+
+/* u and v of f for rank r (at least one column each).  0 or -1. */
+int gtoe_factors_alloc(gtoe_factors *f, int r);
+
+/* y += u (v(off:off+n, :)^T x) for the factors f; c has f->rank doubles. */
+void gtoe_factors_mv(const gtoe_factors *f, int off, int n, const double *x, double *c,
+                     double *y);
+
+/* Uniform numbers in [-1, 1) from a seeded xorshift. */
+double gtoe_rand(uint64_t *s);
+
+/* q = an orthonormal basis of the columns of q (L x p), by QR.  0 or -1. */
+int gtoe_orth(double *q, int L, int p);
+
+/* The generator from G's middle column, once G is whole.  0, or 1 when
+ * its columns are not all made yet (a built t: 0). */
+int gtoe_generator(gtoe_t *t);
+
+/* A segment's factors from G whole, made when a window needs them. */
+void gtoe_make_remainder(gtoe_t *t, gtoe_seg *sg);
+void gtoe_make_outside(gtoe_t *t, gtoe_seg *sg);
+
+/* log2 of n = 2^k. */
+int gtoe_log2(int n);
+
+/* The spectrum of the band circulant of nfft_all points.  0 or -1. */
+int gtoe_spectrum_band(gtoe_t *t);
+
+/* y = T x on the seg_len rows of a segment for x on its columns off..
+ * off+n-1, by the band circulant's FFT (gtoe_spectrum_band made). */
+void gtoe_toeplitz_seg(gtoe_t *t, int off, int n, const double *x, double *y);
+
+/* y = G(:, i0:i0+n) x on all ns rows with segment sg, which covers the
+ * columns (its outside factors made, the band spectrum made). */
+void gtoe_seg_mv_all(gtoe_t *t, const gtoe_seg *sg, int i0, int n, const double *x, double *y);
+
+/* The usable segment centred nearest the window i0..i0+n-1, its factors
+ * made; NULL if none. */
+gtoe_seg *gtoe_pick(gtoe_t *t, int i0, int n);
+
+#endif
