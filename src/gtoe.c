@@ -435,37 +435,48 @@ static void gtoe_mv_built(gtoe_t *t, int i0, int n, const double *x, double *y)
     memcpy(y, t->col_z + i0, (size_t)n * sizeof(double));
 }
 
-/* Column j's entries on rows r0..r0+nr-1 from segment sg, which holds
- * column j: T + R on its rows, its outside factors (or dense rows) beyond. */
-static void gtoe_seg_column(const gtoe_t *t, const gtoe_seg *sg, int j, int r0, int nr, double *a)
+/* a = G(r0:r0+nr, c0:c0+nc) (leading dimension lda) from segment sg,
+ * which holds the columns: T + R on its rows, its outside factors (a
+ * block kept dense is factors too) beyond, one dgemm a part. */
+static void gtoe_seg_entries(const gtoe_t *t, const gtoe_seg *sg, int r0, int nr, int c0, int nc,
+                             double *a, int lda)
 {
-    const int s0 = sg->s0, len = t->seg_len, jj = j - s0;
+    const int s0 = sg->s0, len = t->seg_len;
     const gtoe_factors *f[3] = { &sg->before, &sg->remainder, &sg->after };
     const int first[3] = { 0, s0, s0 + len }, last[3] = { s0, s0 + len, t->ns };
-    int part, i, k;
+    const double one = 1.0, zero = 0.0;
+    int part, i, j;
     for (part = 0; part < 3; part++) {
         const int lo = r0 > first[part] ? r0 : first[part];
-        const int hi = r0 + nr < last[part] ? r0 + nr : last[part];
+        const int hi = r0 + nr < last[part] ? r0 + nr : last[part], m = hi - lo;
         const gtoe_factors *fp = f[part];
-        for (i = lo; i < hi; i++) {
-            double s = part == 1 ? t->gen[abs(i - j)] : 0.0;
-            for (k = 0; k < fp->rank; k++)
-                s += fp->u[(size_t)k * (size_t)fp->nrow + (size_t)(i - first[part])] *
-                     fp->v[(size_t)k * (size_t)fp->ncol + (size_t)jj];
-            a[i - r0] = s;
-        }
+        double *ap = a + (lo - r0);
+        if (m <= 0) continue;
+        if (fp->rank > 0)
+            dgemm_("N", "T", &m, &nc, &fp->rank, &one, fp->u + (lo - first[part]), &fp->nrow,
+                   fp->v + (c0 - s0), &fp->ncol, &zero, ap, &lda);
+        else
+            for (j = 0; j < nc; j++) memset(ap + (size_t)j * (size_t)lda, 0, (size_t)m * sizeof(double));
+        if (part == 1)
+            for (j = 0; j < nc; j++)
+                for (i = lo; i < hi; i++) ap[(size_t)j * (size_t)lda + (size_t)(i - lo)] += t->gen[abs(i - (c0 + j))];
     }
 }
 
 int gtoe_entries(gtoe_t *t, int r0, int nr, int c0, int nc, double *a, int lda)
 {
     const gtoe_seg *sg;
-    int j;
+    int c = c0;
     if (!t || !t->built) return 1;
-    sg = gtoe_pick(t, c0, nc);
-    for (j = c0; j < c0 + nc; j++) {
-        const gtoe_seg *sj = sg ? sg : gtoe_reach(t, j);
-        gtoe_seg_column(t, sj, j, r0, nr, a + (size_t)(j - c0) * (size_t)lda);
+    if ((sg = gtoe_pick(t, c0, nc))) {
+        gtoe_seg_entries(t, sg, r0, nr, c0, nc, a, lda);
+        return 0;
+    }
+    while (c < c0 + nc) {           /* by pieces, as gtoe_cols_mv */
+        const gtoe_seg *sj = gtoe_reach(t, c);
+        const int end = sj->s0 + t->seg_len < c0 + nc ? sj->s0 + t->seg_len : c0 + nc;
+        gtoe_seg_entries(t, sj, r0, nr, c, end - c, a + (size_t)(c - c0) * (size_t)lda, lda);
+        c = end;
     }
     return 0;
 }

@@ -219,6 +219,8 @@ static int gtoe_round_two_factors(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, const 
         double *yb = r->y + (size_t)col[b] * (size_t)ns;
         gtoe_rows(t, sg, b, &first, &n);
         f[b]->rank = 0;
+        f[b]->nrow = n;
+        f[b]->ncol = L;
         if (n == 0) continue;
         if (!r->q[b]) { if (gtoe_dense_from(t, sg, yb, n, f[b]) < 0) return -1; continue; }
         /* the products' segment rows, packed: [L x p] */

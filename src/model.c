@@ -119,6 +119,43 @@ static const char *model_how(double given)
     return given > 0 ? "set" : "auto";
 }
 
+int model_g_compressed(const deck_t *d, int ns);
+
+/* The memory a run of deck d on mesh me needs, about, in bytes, and
+ * whether G is compressed (model_g_compressed).  Dense: the band of K1
+ * twice (K1 and its factor), G in double and single precision and, at
+ * worst, a dense tangent on every fine-zone node.  Compressed: the band
+ * once (factored in place), the banded solves' work (at most 256 MiB),
+ * the build's two rounds of products at its widest sketch, the form
+ * (about six segments of ns/2 nodes, three blocks each, rank 64 at most)
+ * and the window's tangent, its LU and G on it, for a window 1.2 times
+ * the contact's estimated width with the cutoff's reach. */
+static double model_need(const model_t *m, const mesh_t *me, const deck_t *d, int *compressed)
+{
+    const double ns = (double)(me->fine_last - me->fine_first + 1), nd = (double)me->ndof;
+    double win;
+    *compressed = model_g_compressed(d, (int)ns);
+    if (!*compressed) return 16.0 * (me->kd + 1.0) * nd + 20.0 * ns * ns;
+    win = fmin(ns, 2.4 * (m->a_est + m->cutoff) / me->h + 128.0);
+    return 8.0 * (me->kd + 1.0) * nd + fmin(256.0 * 1048576.0, 8.0 * 128.0 * nd) +
+           2 * 8.0 * ns * (3 * 128 + 2) + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) + 12.0 * win * win +
+           8.0 * 64 * ns;
+}
+
+double model_need_gib(const deck_t *d, int *compressed)
+{
+    model_t m;
+    mesh_t *me;
+    double need;
+    memset(&m, 0, sizeof m);
+    model_setup(&m, d);
+    *compressed = 0;
+    if (!(2 * m.mesh_fine < m.mesh_width) || !(me = model_lay_mesh(&m, d))) return 0;
+    need = model_need(&m, me, d, compressed);
+    mesh_free(me);
+    return need / 1073741824.0;
+}
+
 void model_echo_auto(const deck_t *d, FILE *out)
 {
     model_t m;
@@ -138,6 +175,15 @@ void model_echo_auto(const deck_t *d, FILE *out)
             depth, model_how(d->depth), fine, model_how(d->fine));
     fprintf(out, "$             %d x %d nodes, %d unknowns, half-bandwidth %d\n", me->nnx, me->nny,
             me->ndof, me->kd);
+    if (d->solver != DECK_FULL) {
+        int compressed;
+        double need = model_need(&m, me, d, &compressed);
+        fprintf(out, "$   SOLVER    G %s (PRODUCT %s), about %.3g GiB in all (at most 16)\n",
+                compressed ? "compressed" : "dense",
+                d->product == DECK_PROD_AUTO ? "AUTO" : d->product == DECK_PROD_COMPRESSED
+                ? "COMPRESS" : d->product == DECK_PROD_FFT ? "FFT" : "DENSE",
+                need / 1073741824.0);
+    }
     if (d->adhesion)
         fprintf(out, "$   ADHESION  CUTOFF/EPS %.6g (%s)\n", m.cutoff, model_how(d->cutoff));
     if (d->approach)
@@ -169,7 +215,8 @@ int model_check(const deck_t *d, FILE *err)
 {
     model_t m;
     mesh_t *me;
-    double need, ns;
+    double need;
+    int compressed;
     memset(&m, 0, sizeof m);
     model_setup(&m, d);
     if (!(2 * m.mesh_fine < m.mesh_width)) {
@@ -179,19 +226,16 @@ int model_check(const deck_t *d, FILE *err)
                 2 * m.mesh_fine);
         return 1;
     }
-    /* the mesh itself is cheap to lay out: the band of K1 (twice: K1 and
-     * its factor), G in double and single precision and, at worst, a dense
-     * tangent on every fine-zone node */
     me = model_lay_mesh(&m, d);
     if (!me) return 0;              /* model_alloc names the MESH error */
-    ns = (double)(me->fine_last - me->fine_first + 1);
-    need = 16.0 * (me->kd + 1.0) * me->ndof + 20.0 * ns * ns;
+    need = model_need(&m, me, d, &compressed);
     mesh_free(me);
     if (need > 16.0 * 1073741824.0) {
         fprintf(err, "%s: MESH: about %.0f GiB would be needed (element size %g "
-                     "eps over a fine zone %g eps wide), expected at most 16 GiB: "
+                     "eps over a fine zone %g eps wide, G %s), expected at most 16 GiB: "
                      "use a coarser H/EPS or a shorter stroke\n", d->path,
-                need / 1073741824.0, m.mesh_h, 2 * m.mesh_fine);
+                need / 1073741824.0, m.mesh_h, 2 * m.mesh_fine,
+                compressed ? "compressed" : "dense");
         return 1;
     }
     return 0;

@@ -29,6 +29,10 @@ int model_check(const deck_t *d, FILE *err);
 #define MODEL_G_AUTO_NS 4096
 int model_g_compressed(const deck_t *d, int ns);
 
+/* model_check's estimate of the memory deck d needs, in GiB (0 if it
+ * cannot be meshed), and in *compressed whether G is compressed. */
+double model_need_gib(const deck_t *d, int *compressed);
+
 /* The values the scene of deck d runs with where the deck leaves them to
  * the code (0 = auto), and the mesh as laid out, as `$` comment lines on
  * out: a deck echo followed by them reads back as the same deck. */

@@ -50,9 +50,11 @@ newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
         w->toeplitz_owned = 1;
     }
     if (sf) w->g_column = malloc((size_t)(ns + 1) * sizeof(double));
+    if (sf && sf->compressed)
+        w->g_block = malloc((size_t)(ns + 1) * NEWTON_G_BLOCK * sizeof(double));
     if (!w->rhs_pair || !w->res_pair || !w->k1_operand || !w->tangent_diag || !w->u_entry ||
         !w->active || !w->mark || !w->nodes || !w->ipiv || !w->lj_vectors || !w->single_vec ||
-        (sf && (!w->gmres_work || !w->g_column)))
+        (sf && (!w->gmres_work || !w->g_column || (sf->compressed && !w->g_block))))
         return newton_free(w);
     return w;
 }
@@ -106,6 +108,7 @@ newton_work *newton_free(newton_work *w)
     free(w->single_vec);
     if (w->toeplitz_owned) gtoe_free(w->toeplitz);
     free(w->g_column);
+    free(w->g_block);
     free(w);
     return NULL;
 }

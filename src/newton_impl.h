@@ -57,6 +57,7 @@ struct newton_work {
                              compressed form itself when sf holds it so */
     int toeplitz_owned;   /* toeplitz is this workspace's (dense G), not sf's */
     double *g_column;     /* [ns+1] a column of G from the compressed form */
+    double *g_block;      /* [(ns+1) NEWTON_G_BLOCK] the window's columns from it */
     long nfactor, ngmres; /* factorizations and GMRES solves done */
     long ngmres_iters;    /* GMRES iterations, all solves */
     int gmres_last_iters; /* iterations of the last GMRES solve */
@@ -79,6 +80,7 @@ struct newton_work {
                          against 106), and a tangent's factor costs n^3, its
                          solves n^2 (that task: 19.8 s of CPU against 31.2 s
                          with a window that only grew, 22.0 s at 0.75) */
+#define NEWTON_G_BLOCK 64        /* columns of G taken from its compressed form at once */
 #define NEWTON_LJ_PASSES 3       /* LJ: node selections (passes) per solve */
 #ifndef NEWTON_DDELTA_MAX
 #define NEWTON_DDELTA_MAX 0.5 /* LJ, force control: the largest change of delta in one

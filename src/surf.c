@@ -438,13 +438,6 @@ int surf_need_compressed(surf_t *s, char *msg)
     return 0;
 }
 
-double surf_compressed_bytes(int ns)
-{
-    /* the generator, 3 FFT buffers, about 6 segments of ns/2 nodes with
-     * three blocks each at rank 64 (u and v) */
-    return 8.0 * (4.5 * ns + 6 * 3 * 64 * 2 * (0.5 * ns));
-}
-
 /* Compressed, the form made: columns idx[0..n-1] of G from it (g's room
  * made the first time: a caller that wants columns wants G).  0 or -1
  * (msg). */

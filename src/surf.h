@@ -75,9 +75,6 @@ surf_t *surf_alloc(model_t *m, const surf_opts *o);
  * which. */
 int surf_need_compressed(surf_t *s, char *msg);
 
-/* Bytes the compressed form of a fine zone of ns nodes is expected to
- * take (for model_check's estimate: ranks at most 64 on each block). */
-double surf_compressed_bytes(int ns);
 
 /* Write the columns held (when some were computed here) into the cache
  * file of the mesh, through a rename.  Returns 0; or -1 when it cannot be

@@ -16,6 +16,13 @@
  *    banded solves, column by column, on the graded mesh of a short
  *    sliding scene and of a nu = 0.4999 one, to 1e-12 of max |G|
  *    (measured 1.0e-15 and 1.2e-15).
+ *  - compressed G (gtoe_build over surf.c's banded solves), against G by
+ *    propagation on the gtoe scene: every entry, window product and
+ *    all-rows product within 2 tol max|G| |x|_2 (4 tol by pieces over
+ *    segments), tol 1e-10 (measured when written: see the printed lines);
+ *    the form written and read back gives the same products bit for bit;
+ *    a tolerance below round-off finds no factors (GTOE_NO_BUILD) and
+ *    surf keeps G dense, equal to the propagation's: slower, never wrong.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -155,8 +162,8 @@ static double prop_error(const char *txt)
     assert_int_equal(deck_read_mem("prop.deck", txt, strlen(txt), d, stderr), 0);
     m = model_alloc(d, NULL, stderr);
     assert_non_null(m);
-    a = surf_alloc(m);
-    b = surf_alloc(m);
+    a = surf_alloc(m, NULL);
+    b = surf_alloc(m, NULL);
     assert_non_null(a);
     assert_non_null(b);
     assert_int_equal(a->by_propagation, 1);     /* the meshes of these scenes allow it */
@@ -229,7 +236,7 @@ static void test_gtoe(void **state)
     assert_int_equal(deck_read_mem("gtoe.deck", txt, strlen(txt), d, stderr), 0);
     m = model_alloc(d, NULL, stderr);
     assert_non_null(m);
-    sf = surf_alloc(m);
+    sf = surf_alloc(m, NULL);
     assert_non_null(sf);
     ns = sf->ns;
     idx = malloc((size_t)ns * sizeof(int));
@@ -301,6 +308,127 @@ static void test_gtoe(void **state)
     free(idx);
     free(x);
     surf_free(sf);
+    model_free(m);
+    free(d);
+}
+
+static const char gtoe_deck[] =
+    "TITLE           gtoe\n"
+    "MATERIAL         0.1      0.49\n"
+    "INDENTER       100.0\n"
+    "ADHESION        6.08       4.0\n"
+    "LOAD           0.012\n"
+    "SLIDING         1.25      40.0         1\n"
+    "MESH            0.25\n"
+    "END\n";
+
+/* The largest error of the compressed form of sf against the dense G g
+ * (ld ns) over max|G| |x|_2: entries (x = e_j), windows and all rows. */
+static double build_error(surf_t *sf, const double *g, double gmax, double *worst_all)
+{
+    const int ns = sf->ns, inc = 1;
+    const double one = 1, zero = 0;
+    double *x = malloc(3 * (size_t)ns * sizeof(double)), *y = x + ns, *z = y + ns, e = 0;
+    unsigned seed = 777;
+    int i, j, c;
+    assert_non_null(x);
+    *worst_all = 0;
+    for (j = 0; j < ns; j += 7) {                      /* entries, every 7th column */
+        assert_int_equal(gtoe_entries(sf->cg, 0, ns, j, 1, y, ns), 0);
+        for (i = 0; i < ns; i++) e = fmax(e, fabs(y[i] - g[(size_t)j * (size_t)ns + (size_t)i]) / gmax);
+    }
+    for (c = 0; c < 24; c++) {
+        int n = 1 + (int)((ns - 1) * (0.5 + 0.5 * rnd(&seed))), i0, k;
+        double x2 = 0, ew = 0, ea = 0;
+        i0 = (int)((ns - n) * (0.5 + 0.5 * rnd(&seed)));
+        for (k = 0; k < n; k++) { x[k] = rnd(&seed); x2 += x[k] * x[k]; }
+        assert_int_equal(gtoe_mv(sf->cg, i0, n, x, y, NULL, NULL), 0);  /* built: never handed back */
+        dgemv_("N", &n, &n, &one, g + (size_t)i0 * (size_t)ns + (size_t)i0, &ns, x, &inc, &zero, z, &inc);
+        for (k = 0; k < n; k++) ew = fmax(ew, fabs(y[k] - z[k]));
+        assert_int_equal(gtoe_cols(sf->cg, i0, n, x, y), 0);
+        dgemv_("N", &ns, &n, &one, g + (size_t)i0 * (size_t)ns, &ns, x, &inc, &zero, z, &inc);
+        for (k = 0; k < ns; k++) ea = fmax(ea, fabs(y[k] - z[k]));
+        e = fmax(e, ew / (gmax * sqrt(x2)));
+        *worst_all = fmax(*worst_all, ea / (gmax * sqrt(x2)));
+    }
+    free(x);
+    return e;
+}
+
+static void test_gtoe_build(void **state)
+{
+    const double tol = 1e-10;
+    deck_t *d = malloc(sizeof *d);
+    model_t *m, *m2;
+    surf_t *dense, *sf, *tiny, *back;
+    const surf_opts so = { 1, tol }, so_tiny = { 1, 1e-18 };
+    int *idx, j, ns;
+    double gmax = 0, e, e_all;
+    char msg[MODEL_MSG] = "";
+    FILE *f;
+    (void)state;
+    setenv("RECIP_GCACHE", "off", 1);
+    assert_non_null(d);
+    assert_int_equal(deck_read_mem("gtoe.deck", gtoe_deck, strlen(gtoe_deck), d, stderr), 0);
+    m = model_alloc(d, NULL, stderr);
+    assert_non_null(m);
+    dense = surf_alloc(m, NULL);
+    sf = surf_alloc(m, &so);
+    assert_non_null(dense);
+    assert_non_null(sf);
+    ns = dense->ns;
+    assert_true(sf->compressed && ns >= GTOE_BUILD_MIN);
+    idx = malloc((size_t)ns * sizeof(int));
+    assert_non_null(idx);
+    for (j = 0; j < ns; j++) idx[j] = j;
+    if (surf_need(dense, idx, ns, msg)) fail_msg("surf_need: %s", msg);
+    for (j = 0; j < ns * ns; j++) gmax = fmax(gmax, fabs(dense->g[j]));
+    if (surf_need_compressed(sf, msg)) fail_msg("surf_need_compressed: %s", msg);
+    assert_true(sf->compressed && sf->cg && !sf->g);
+    e = build_error(sf, dense->g, gmax, &e_all);
+    printf("# compressed G on %d nodes from %ld banded solves, %zu bytes (dense %zu): entries and "
+           "windows %.2e, all rows %.2e of max|G| |x|_2 (bounds %.0e, %.0e)\n", ns, sf->ncol,
+           gtoe_bytes(sf->cg), (size_t)ns * (size_t)ns * sizeof(double), e, e_all, 2 * tol, 4 * tol);
+    assert_true(e <= 2 * tol);
+    assert_true(e_all <= 4 * tol);
+    /* the file format: written and read back, the same products bit for bit */
+    f = tmpfile();
+    assert_non_null(f);
+    assert_int_equal(gtoe_write(sf->cg, f), 0);
+    rewind(f);
+    back = surf_alloc(m, &so);
+    assert_non_null(back);
+    back->cg = gtoe_read(ns, tol, f);
+    assert_non_null(back->cg);
+    rewind(f);
+    assert_null(gtoe_read(ns, 2 * tol, f));            /* another tol: not this form */
+    fclose(f);
+    {
+        double *x = calloc(3 * (size_t)ns, sizeof(double));
+        assert_non_null(x);
+        for (j = 0; j < ns; j++) x[j] = sin(0.1 * j);
+        gtoe_cols(sf->cg, ns / 5, ns / 2, x, x + ns);
+        gtoe_cols(back->cg, ns / 5, ns / 2, x, x + 2 * ns);
+        assert_memory_equal(x + ns, x + 2 * ns, (size_t)ns * sizeof(double));
+        free(x);
+    }
+    /* below round-off no factors exist: G stays dense, as by propagation
+     * (a model of its own: the build released m's factor) */
+    m2 = model_alloc(d, NULL, stderr);
+    assert_non_null(m2);
+    tiny = surf_alloc(m2, &so_tiny);
+    assert_non_null(tiny);
+    assert_int_equal(surf_need_compressed(tiny, msg), 0);
+    assert_false(tiny->compressed);
+    if (surf_need(tiny, idx, ns, msg)) fail_msg("surf_need after the fallback: %s", msg);
+    assert_memory_equal(tiny->g, dense->g, (size_t)ns * (size_t)ns * sizeof(double));
+    printf("# a tolerance of 1e-18: no factors (\"%.80s...\"), G dense as by propagation\n", msg);
+    surf_free(tiny);
+    model_free(m2);
+    surf_free(back);
+    surf_free(sf);
+    surf_free(dense);
+    free(idx);
     model_free(m);
     free(d);
 }
@@ -420,6 +548,7 @@ int main(void)
         cmocka_unit_test(test_band_notspd),
         cmocka_unit_test(test_surf_prop),
         cmocka_unit_test(test_gtoe),
+        cmocka_unit_test(test_gtoe_build),
         cmocka_unit_test(test_patch),
         cmocka_unit_test(test_locking),
     };
