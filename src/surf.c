@@ -74,11 +74,20 @@ const char *surf_dir(void)
     return d && *d ? d : "output/.gcache";
 }
 
+/* The cache file's name: G-KEY.bin (columns) or Gc-KEY.bin (the
+ * compressed form). */
+static void surf_cache_name(const surf_t *s, char *name, size_t n)
+{
+    snprintf(name, n, "%s-%016llx.bin", s->compressed ? "Gc" : "G", s->key);
+}
+
 /* The cache file of s: its folder (NULL: no cache) and path. */
 static const char *surf_cache_path(const surf_t *s, char *path, size_t n)
 {
     const char *dir = surf_dir();
-    if (dir) snprintf(path, n, "%s/G-%016llx.bin", dir, s->key);
+    char name[64];
+    surf_cache_name(s, name, sizeof name);
+    if (dir) snprintf(path, n, "%s/%s", dir, name);
     return dir;
 }
 
@@ -152,7 +161,7 @@ int surf_save(const surf_t *s, char *msg)
     char name[64];
     int bad = 0;
     if (!dir || s->ncol == 0 || (s->compressed && !s->cg)) return 0;
-    snprintf(name, sizeof name, "G-%016llx.bin", s->key);
+    surf_cache_name(s, name, sizeof name);
     if (out_mkdir(dir) || out_open(&o, dir, name)) {
         snprintf(msg, MODEL_MSG, "cannot write the cache of G (RECIP_GCACHE): %s", out_error());
         return -1;

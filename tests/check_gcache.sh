@@ -129,4 +129,38 @@ RECIP_GCACHE="$tmp/afile/cache" "$bin" -q -o "$tmp/u3" "$tmp/sw.deck" 2>"$tmp/u3
 n=$(grep -c 'warning: cannot write the cache of G' "$tmp/u3.err")
 [ $rc -eq 0 ] && [ "$n" = 1 ] && ok "a sweep of 3 tasks, cache unwritable: exit 0, warned once" \
     || fail "a sweep of 3 tasks, cache unwritable: exit $rc, $n warnings"
+# The compressed G (SOLVER PRODUCT COMPRESS: gtoe's form built by banded
+# solves, never G itself): the cache holds the form (Gc-KEY.bin, smaller
+# than the columns' file), a second run reads it and solves nothing, with
+# the same tables; a damaged form is ignored (built again, same tables);
+# and the form's tables equal the dense G's to 1e-8 of each column's
+# largest value (doc/performance.md).  Measured when written on this mesh
+# (435 nodes): 731 solves, a file of 0.96 MB against 1.5 MB, the tables
+# equal to their printed digits.
+export RECIP_GCACHE="$tmp/cc"
+sed 's/^END/SOLVER       SURFACE     1E-10      1E-8        50         8    0.0001  COMPRESS\nEND/' "$deck" >"$tmp/c.deck"
+"$bin" -q -o "$tmp/c1" "$tmp/c.deck" 2>/dev/null && "$bin" -q -o "$tmp/c2r" "$tmp/c.deck" 2>/dev/null ||
+    fail "the compressed G's runs failed"
+gc=$(ls "$RECIP_GCACHE" | grep -c '^Gc-'); g1=$(key G_columns "$tmp/c1"); l2=$(key G_cached "$tmp/c2r"); g2=$(key G_columns "$tmp/c2r")
+csz=$(wc -c <"$(ls "$RECIP_GCACHE"/Gc-*.bin | head -1)")
+if [ "$gc" = 1 ] && [ "$g1" -gt 0 ] && [ "$l2" = "$g1" ] && [ "$g2" = 0 ] && same "$tmp/c1" "$tmp/c2r"; then
+    ok "compressed G: one Gc file ($csz bytes), $g1 banded solves, the second run read it and solved none, same tables"
+else fail "compressed G's cache: $gc Gc files, first solved $g1, second read $l2 and solved $g2"; fi
+f=$(ls "$RECIP_GCACHE"/Gc-*.bin | head -1)
+head -c 20000 "$f" >"$tmp/cut" && mv "$tmp/cut" "$f"
+"$bin" -q -o "$tmp/c3" "$tmp/c.deck" 2>/dev/null && [ "$(key G_cached "$tmp/c3")" = 0 ] && same "$tmp/c1" "$tmp/c3" &&
+    ok "a damaged compressed form ignored: built again, same tables" ||
+    fail "a damaged compressed form: cached $(key G_cached "$tmp/c3")"
+rd=$(for t in history.dat cycles.dat; do
+         awk 'FNR == NR { if ($1 !~ /^#/) for (i = 1; i <= NF; i++) { a[FNR, i] = $i; if ($i + 0 > m[i] || -$i > m[i]) m[i] = $i < 0 ? -$i : $i }; next }
+              $1 !~ /^#/ { for (i = 1; i <= NF; i++) if (m[i] > 0) { n++; d = ($i - a[FNR, i]) / m[i]; d = d < 0 ? -d : d; if (d > w) w = d } }
+              END { printf "%.3g\n", (n > 0 ? w + 0 : 1) }' "$tmp/r1/$t" "$tmp/c1/$t"
+     done | sort -g | tail -1)
+rs=$(awk 'FNR == NR { v[$1] = $2; next }
+          $1 ~ /^(W_hat|W_hat_bulk|L_eps|L0_eps|delta_eps|Fn_hat|pmax_E0s|Ft_hat_steady)$/ {
+              d = ($2 - v[$1]) / (v[$1] < 0 ? -v[$1] : v[$1]); d = d < 0 ? -d : d; if (d > w) w = d; n++ }
+          END { printf "%.3g\n", (n >= 6 ? w + 0 : 1) }' "$tmp/r1/summary.dat" "$tmp/c1/summary.dat")
+awk -v r="$rd" -v s="$rs" 'BEGIN { exit !(r <= 1e-8 && s <= 1e-8) }' &&
+    ok "compressed G against dense: tables within $rd of each column's largest value, the summary's results within $rs (at most 1e-8)" ||
+    fail "compressed G against dense: tables differ by $rd of a column's largest value, the summary by $rs (more than 1e-8)"
 exit $bad
