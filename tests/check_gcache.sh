@@ -51,7 +51,7 @@ same "$tmp/r1" "$tmp/r2" && echo "ok   tables identical with and without the cac
 # middle 217): asymmetry 0, g(k) - g(-k) 4.3e-14 and the remainder's s[8]
 # 2.4e-9 of G's largest entry (s[0] 0.56), the FFT product equal to G x
 # less the remainder's part to 3.6e-14.  Bounds: 1e-12, 1e-10, 1e-7, 1e-10.
-if cc -std=c99 -D_XOPEN_SOURCE=700 -O2 -Isrc -o "$tmp/gstruct" tools/gstruct.c src/gtoe.c -llapack -lblas -lm \
+if cc -std=c99 -D_XOPEN_SOURCE=700 -O2 -Isrc -o "$tmp/gstruct" tools/gstruct.c src/gtoe.c src/gtoe_make.c src/gtoe_build.c -llapack -lblas -lm \
     2>"$tmp/gs.err"; then
     OPENBLAS_NUM_THREADS=1 "$tmp/gstruct" "$(ls "$RECIP_GCACHE"/G-*.bin | head -1)" >"$tmp/gs.out" 2>&1
     r=$(awk '/G - G\^T/ { a = $NF } /g\(k\) - g\(-k\)/ { b = $NF } $1 == "s[0]" { s0 = $2 }

@@ -11,6 +11,14 @@
 # went through the FFT, so this check tested nothing).  Measured when
 # written: W_hat differs by 2.8e-11, L0 by 0, pmax_E0s by 1.6e-9 (relative);
 # about 6 s of CPU.
+# And G compressed (PRODUCT COMPRESS, G never formed: gtoe's form built by
+# banded solves): under RUNIN STEADY it keeps G dense, the FFT run's
+# tables bit for bit; on the default job's scene (mu_T = 1, a run-in from
+# the loaded start; 684 fine-zone nodes) its W_hat, L0 and pmax equal the
+# FFT run's (G dense) within 1e-8 and its tables differ in the last
+# digits.  Measured when written: 8.7e-15, 0 and 1.7e-12.  (Not on the
+# scene above with a run-in: its force ramp on the relaxed substrate at
+# h = eps/4 is path-dependent, DENSE and FFT land 1e-3 apart in delta.)
 . tests/lib.sh
 export RECIP_GCACHE="$tmp/cache"
 scene() {
@@ -23,6 +31,28 @@ scene() {
     card MESH 0.25
     card SOLVER SURFACE "" "" "" "" "" "$1"
     echo END
+}
+# the default job's scene (doc/scenes.md), one cycle
+scene1() {
+    card MATERIAL 0.1 0.49
+    card INDENTER 100.0
+    card ADHESION 1.0
+    card LOAD -0.0047
+    card SLIDING 1.25 60.0 1
+    card SOLVER SURFACE "" "" "" "" "" "$1"
+    echo END
+}
+# close NAME1 NAME2 WHAT: W_hat, L0 and pmax of two runs within 1e-8
+close() {
+    for k in W_hat L0_eps pmax_E0s; do
+        a=$(key "$tmp/$1" $k); b=$(key "$tmp/$2" $k)
+        r=$(awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; if (d < 0) d = -d; s = b < 0 ? -b : b;
+              print (d <= 1e-8 * s) ? "ok " d / s : "bad " d / s }')
+        case "$r" in
+            ok*) ok "$k $3 $a, with G dense $b: relative difference ${r#ok } <= 1e-8" ;;
+            *) fail "$k $3 $a, with G dense $b: relative difference ${r#bad } > 1e-8" ;;
+        esac
+    done
 }
 scene FFT >"$tmp/fft.deck"
 scene DENSE >"$tmp/dense.deck"
@@ -43,4 +73,24 @@ done
 if cmp -s "$tmp/fft/cycles.dat" "$tmp/dense/cycles.dat"; then
     fail "cycles.dat identical bit for bit: no product went through the FFT"
 else ok "cycles.dat differs in the last digits: the FFT served"; fi
+scene COMPRESS >"$tmp/cst.deck"
+scene1 FFT >"$tmp/ffull.deck"
+scene1 COMPRESS >"$tmp/cfull.deck"
+one cst
+one ffull
+one cfull
+for r in cst ffull cfull; do
+    [ "$(cat "$tmp/$r.rc")" = 0 ] || { echo "FAIL PRODUCT run $r: exit $(cat "$tmp/$r.rc"): $(head -c 300 "$tmp/$r.err")"; exit 1; }
+done
+same=1
+for f in cycles.dat history.dat profile.dat; do
+    grep -v '^#' "$tmp/fft/$f" >"$tmp/a"; grep -v '^#' "$tmp/cst/$f" >"$tmp/b"; cmp -s "$tmp/a" "$tmp/b" || same=0
+done
+[ $same = 1 ] && ok "PRODUCT COMPRESS under RUNIN STEADY: G dense, the FFT run's tables bit for bit" ||
+    fail "PRODUCT COMPRESS under RUNIN STEADY: tables differ from the FFT run's (G should stay dense)"
+close cfull ffull "with G compressed"
+grep -v '^#' "$tmp/ffull/history.dat" >"$tmp/a"; grep -v '^#' "$tmp/cfull/history.dat" >"$tmp/b"
+if cmp -s "$tmp/a" "$tmp/b"; then
+    fail "G compressed: history.dat identical bit for bit: the form did not serve"
+else ok "G compressed: $(key "$tmp/cfull" G_columns) banded solves for the form, history.dat differs in the last digits"; fi
 exit $bad

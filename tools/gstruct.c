@@ -5,7 +5,7 @@
  * against an FFT convolution with T's generator (src/gtoe.c's FFT, the
  * one the solver's window products use).
  *
- *   cc -std=c99 -D_XOPEN_SOURCE=700 -O2 -Isrc -o gstruct tools/gstruct.c src/gtoe.c -llapack -lblas -lm
+ *   cc -std=c99 -D_XOPEN_SOURCE=700 -O2 -Isrc -o gstruct tools/gstruct.c src/gtoe.c src/gtoe_make.c src/gtoe_build.c -llapack -lblas -lm
  *   OPENBLAS_NUM_THREADS=1 ./gstruct output/.gcache/G-<key>.bin [BLOCK [START]]
  *
  * BLOCK nodes from START (default: the made columns about the middle,
