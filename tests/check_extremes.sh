@@ -67,4 +67,36 @@ case_ mu-10 any "$M" "$I" 'ADHESION        10.0       2.0' "LOAD      $(printf '
 FN=-0.0047
 case_ coarse-h2 any "$M" "$I" "$A" "LOAD      $(printf '%10s' $FN)" "$(S 1.0)" "$R" 'MESH             2.0     250.0      80.0'
 case_ fine-h1_32 ok "$M" "$I" "$A" "LOAD      $(printf '%10s' $FN)" 'MESH         0.03125     250.0      80.0'
+# The extremes in memory (G never formed: SOLVER PRODUCT AUTO compresses
+# it on fine zones of 4096 nodes or more): the estimate that --echo prints
+# and model_check holds to 16 GiB, for scenes too long for this test (make
+# bench runs them, doc/performance.md), against the same scenes with G
+# dense (PRODUCT FFT), refused where they do not fit.  Numbers only: no
+# run.  Bounds: mu_T = 10 (cutoff 4, F_hat 0.02, V_hat 1.25, stroke 60) at
+# most 1/3 of its dense estimate; mu_T = 20 static within 4.5 GiB (the band
+# of K1 alone is 2.1 GiB there; measured when written: 4.19 against 24
+# dense, refused); a stroke of 4000 eps at mu_T = 6.08 within 2 GiB
+# (1.88 against 25.7 dense, refused).
+est() {   # est NAME CARDS...: "compressed|dense GiB" from --echo
+    _n=$1; shift
+    { for c in "$@"; do printf '%s\n' "$c"; done; echo END; } >"$tmp/$_n.deck"
+    "$bin" --echo "$tmp/$_n.deck" 2>/dev/null |
+        awk '/^\$   SOLVER    G / { for (i = 1; i <= NF; i++) if ($i == "about") print $4, $(i + 1) }'
+}
+refused() { "$bin" -q -o "$tmp/$1.out" "$tmp/$1.deck" 2>"$tmp/$1.err"; [ $? = 2 ] && grep -q 'G dense), expected at most 16 GiB' "$tmp/$1.err"; }
+P() { printf 'SOLVER       SURFACE     1E-10      1E-8        50         8    0.0001%10s' "$1"; }
+A10='ADHESION        10.0       4.0'
+A20='ADHESION        20.0'
+A6='ADHESION        6.08       4.0'
+S10='SLIDING         1.25      60.0        10'
+S4k='SLIDING         1.25    4000.0         1'
+c10=$(est mu10 "$M" "$I" "$A10" 'LOAD            0.02' "$S10"); d10=$(est mu10d "$M" "$I" "$A10" 'LOAD            0.02' "$S10" "$(P FFT)")
+c20=$(est mu20 "$M" "$I" "$A20" 'LOAD            0.01'); d20=$(est mu20d "$M" "$I" "$A20" 'LOAD            0.01' "$(P FFT)")
+c4k=$(est s4k "$M" "$I" "$A6" 'LOAD           0.012' "$S4k"); d4k=$(est s4kd "$M" "$I" "$A6" 'LOAD           0.012' "$S4k" "$(P FFT)")
+awk -v c="$c10" -v d="$d10" 'BEGIN { split(c, a, " "); split(d, b, " "); exit !(a[1] == "compressed" && b[1] == "dense" && a[2] <= b[2] / 3) }' &&
+    ok "mu_T 10, stroke 60: G $c10 GiB against $d10 GiB (at most a third)" || fail "mu_T 10, stroke 60: G $c10 GiB against $d10 GiB"
+awk -v c="$c20" 'BEGIN { split(c, a, " "); exit !(a[1] == "compressed" && a[2] <= 4.5) }' && refused mu20d &&
+    ok "mu_T 20 static: G $c20 GiB (at most 4.5); G dense ($d20 GiB) refused" || fail "mu_T 20 static: G $c20 GiB, dense $d20 GiB: $(head -c 200 "$tmp/mu20d.err")"
+awk -v c="$c4k" 'BEGIN { split(c, a, " "); exit !(a[1] == "compressed" && a[2] <= 2) }' && refused s4kd &&
+    ok "stroke 4000 eps at mu_T 6.08: G $c4k GiB (at most 2); G dense ($d4k GiB) refused" || fail "stroke 4000 eps: G $c4k GiB, dense $d4k GiB: $(head -c 200 "$tmp/s4kd.err")"
 exit $bad
