@@ -644,7 +644,7 @@ static void test_echo_layout(void **state)
     assert_non_null(strstr(e, "$            E0/EINF        NU\n"
                            "MATERIAL         0.1      0.49\n"));
     assert_non_null(strstr(e, "INDENTER   .12345678\n"));
-    assert_non_null(strstr(e, "\nSOLVER       SURFACE     1E-10      1E-8        50         8    0.0001       FFT\n"));
+    assert_non_null(strstr(e, "\nSOLVER       SURFACE     1E-10      1E-8        50         8    0.0001      AUTO\n"));
     assert_non_null(strstr(e, "\nMESH               0         0         0       1.3         0        ON\n"));
     assert_non_null(strstr(e, "\nOUTPUT         EVERY         1\nEND\n"));
     assert_null(strstr(e, "ADHESION"));

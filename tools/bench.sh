@@ -7,13 +7,18 @@
 # W_hat, L0 and the peak pressure against the scene's fine reference.
 # Writes output/bench/bench.dat (one row per run) and output/bench/pareto.png
 # (error of W_hat against CPU time), and prints the table.
-#   SCENES: 5a (the Fig. 5a scene, mu_T = 1) and/or 6 (mu_T = 6.08); both by default
+#   SCENES: 5a (the Fig. 5a scene, mu_T = 1) and/or 6 (mu_T = 6.08); both by default;
+#   x: the extremes of G's storage (doc/performance.md, "G compressed"): the
+#   mu_T = 10 sliding scene with G dense (PRODUCT FFT) and compressed (AUTO),
+#   a stroke of 4000 eps at mu_T = 6.08 (one cycle), and the setup of the
+#   compressed G at three fine-zone sizes (tools/gsetup.c); CPU and peak
+#   memory into output/bench/extremes.dat (long: about an hour on one core)
 #   BENCH_REUSE=1: keep the runs already in output/bench whose deck is the
 #   same (only the table and the plot are made again)
 set -u
 bin=${BIN:-bin/recip}
 out=output/bench
-scenes=${*:-5a 6}
+scenes=${*:-5a 6 x}
 mkdir -p "$out"
 # every run pays for its own columns of G (no cache across runs): the
 # cost of a single run; a sweep sharing a mesh pays them once
@@ -65,7 +70,48 @@ run() {
         "$out/$name/summary.dat" >>"$tab.tmp"
 }
 
+# extreme NAME DECKTEXT: one run of the x scene, a row of extremes.dat
+# (name, CPU s, peak MiB, fine-zone nodes, W_hat, L0, pmax, the G storage)
+extreme() {
+    printf '%s' "$2" >"$out/x-$1.deck"
+    if ! { [ "${BENCH_REUSE:-0}" = 1 ] && [ -s "$out/x-$1.time" ] && [ -f "$out/x-$1/summary.dat" ]; }; then
+        /usr/bin/time -f '%U %S %M' -o "$out/x-$1.time" "$bin" -q -o "$out/x-$1" "$out/x-$1.deck" \
+            2>"$out/x-$1.err" || { echo "bench: x-$1 failed: $(tail -1 "$out/x-$1.err")" >&2; return; }
+    fi
+    g=$("$bin" --echo "$out/x-$1.deck" | awk '/^\$   SOLVER    G / { print $4 }')
+    awk -v name="$1" -v g="$g" 'NR == 1 { cpu = $1 + $2; mem = $3 / 1024; next }
+        $1 == "W_hat" { w = $2 } $1 == "L0_eps" { l = $2 } $1 == "pmax_E0s" { p = $2 } $1 == "unknowns" { u = $2 }
+        END { printf "%-12s %10.1f %9.0f %9d %16.9e %16.9e %16.9e %s\n", name, cpu, mem, u, w, l, p, g }' \
+        "$out/x-$1.time" "$out/x-$1/summary.dat" >>"$out/extremes.dat"
+}
+
+# the x scene: the issue's decks (R 100, E0/Einf 0.1, nu 0.49, the rest default)
+extremes() {
+    P='SOLVER       SURFACE     1E-10      1E-8        50         8    0.0001       FFT'
+    base='MATERIAL         0.1      0.49\nINDENTER       100.0\n'
+    m10="${base}ADHESION        10.0       4.0\nLOAD            0.02\nSLIDING         1.25      60.0        10\n"
+    s4k="${base}ADHESION        6.08       4.0\nLOAD           0.012\nSLIDING         1.25    4000.0         1\n"
+    printf '# recip extremes.dat: name cpu_s peak_MiB unknowns W_hat L0_eps pmax_E0s G\n' >"$out/extremes.dat"
+    extreme mu10-dense "$(printf "${m10}${P}\nEND\n")"
+    extreme mu10 "$(printf "${m10}END\n")"
+    extreme stroke4000 "$(printf "${s4k}END\n")"
+    # the setup at three fine-zone sizes: the form's banded solves and CPU
+    objs=$(ls build/opt/[a-z]*.o | grep -v main.o)
+    if cc -std=c99 -D_XOPEN_SOURCE=700 -O2 -Isrc -DRECIP_VERSION='"gsetup"' -o "$out/gsetup" tools/gsetup.c \
+          $objs -llapack -lblas -lm 2>/dev/null; then
+        for f in 250 1000 4000; do
+            printf "${base}ADHESION        6.08       4.0\nLOAD           0.012\nMESH               0         0         0       1.3%10s\nEND\n" \
+                "$f" >"$out/x-setup-$f.deck"
+            printf '# setup FINE/EPS %s: ' "$f" >>"$out/extremes.dat"
+            OPENBLAS_NUM_THREADS=1 "$out/gsetup" "$out/x-setup-$f.deck" | tr '\n' ' ' >>"$out/extremes.dat"
+            echo >>"$out/extremes.dat"
+        done
+    fi
+    cat "$out/extremes.dat"
+}
+
 for sc in $scenes; do
+    if [ "$sc" = x ]; then extremes; continue; fi
     if [ "$sc" = 5a ]; then
         # reference: h = eps/8, a step of one element, cutoff 20, grading 1.15, tight Newton
         run 5a ref 0       0.125 0     20  1.15 0   1e-10 SURFACE 1e-11
