@@ -132,7 +132,7 @@ static const deck_field schema[] = {
 { "SOLVER",   6, "ETA",        DECK_REAL, OFFSET(eta),           1e-4,              OPEN(0, 1),        0,
     NO_OFFSET,             NO_WORDS,       "inexact Newton forcing term", "" },
 { "SOLVER",   7, "PRODUCT",    DECK_WORD, OFFSET(product),       DECK_PROD_AUTO,    ANY_FINITE,        0,
-    NO_OFFSET,             WORDS(w_prod),  "the window's products with G, and G's storage", "" },
+    NO_OFFSET,             WORDS(w_prod),  "how G is held and how the window's products with it", "" },
 /* OUTPUT WHAT says which of the fields after it the card holds */
 { "OUTPUT",   1, "WHAT",       DECK_WORD, NO_OFFSET,             0,                 ANY_FINITE,        REQ,
     NO_OFFSET,             WORDS(w_what),  "what the card gives", "" },
