@@ -232,7 +232,7 @@ int model_check(const deck_t *d, FILE *err)
     mesh_free(me);
     if (need > 16.0 * 1073741824.0) {
         fprintf(err, "%s: MESH: about %.0f GiB would be needed (element size %g "
-                     "eps over a fine zone %g eps wide, G %s), expected at most 16 GiB: "
+                     "eps over a fine zone %g eps wide), expected at most 16 GiB (G %s): "
                      "use a coarser H/EPS or a shorter stroke\n", d->path,
                 need / 1073741824.0, m.mesh_h, 2 * m.mesh_fine,
                 compressed ? "compressed" : "dense");

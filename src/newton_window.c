@@ -192,18 +192,6 @@ static int newton_surface_factor(newton_work *w, const newton_lj *lj, const sol_
     return 0;
 }
 
-/* The iterations a GMRES solve of order n may take before the next
- * tangent is factored afresh: NEWTON_GMRES_REFACTOR, or on windows of
- * more than 1600 nodes 2 + sqrt(n/64): a factor costs n^3 flops and an
- * iteration n^2, so the interval between factorizations that costs the
- * least grows as sqrt(n) (doc/theory.md sec. 8). */
-static int newton_refactor_after(int n)
-{
-    const int t = (int)(2 + sqrt(n / 64.0));
-    return t > NEWTON_GMRES_REFACTOR ? (t < NEWTON_GMRES_MAXIT / 2 ? t : NEWTON_GMRES_MAXIT / 2)
-                                     : NEWTON_GMRES_REFACTOR;
-}
-
 /* rhs = J^-1 rhs for the tangent J: an earlier factor of the same shape
  * preconditions GMRES (the tangent moves with the indenter) while it
  * serves; else this tangent is factored.  0, or NEWTON_SINGULAR. */
@@ -211,7 +199,7 @@ int newton_surface_solve(newton_work *w, const newton_lj *lj, const sol_t *s, do
                             char *msg)
 {
     if (w->lu_order == lj->order && w->lu_bordered == lj->force_ctl &&
-        w->gmres_last_iters <= newton_refactor_after(lj->order) && !newton_gmres(w, lj, rhs))
+        w->gmres_last_iters <= NEWTON_GMRES_REFACTOR && !newton_gmres(w, lj, rhs))
         return 0;
     if (newton_surface_factor(w, lj, s, msg)) return NEWTON_SINGULAR;
     if (newton_gmres(w, lj, rhs)) {

@@ -83,7 +83,7 @@ est() {   # est NAME CARDS...: "compressed|dense GiB" from --echo
     "$bin" --echo "$tmp/$_n.deck" 2>/dev/null |
         awk '/^\$   SOLVER    G / { for (i = 1; i <= NF; i++) if ($i == "about") print $4, $(i + 1) }'
 }
-refused() { "$bin" -q -o "$tmp/$1.out" "$tmp/$1.deck" 2>"$tmp/$1.err"; [ $? = 2 ] && grep -q 'G dense), expected at most 16 GiB' "$tmp/$1.err"; }
+refused() { "$bin" -q -o "$tmp/$1.out" "$tmp/$1.deck" 2>"$tmp/$1.err"; [ $? = 2 ] && grep -q 'expected at most 16 GiB (G dense)' "$tmp/$1.err"; }
 P() { printf 'SOLVER       SURFACE     1E-10      1E-8        50         8    0.0001%10s' "$1"; }
 A10='ADHESION        10.0       4.0'
 A20='ADHESION        20.0'
