@@ -1,6 +1,7 @@
 /* model.c -- scene parameters, mesh sizing and K1 (see model.h). */
 #include "model.h"
 #include "elem.h"
+#include "mem.h"
 #include "model_deck.h"
 
 #include <math.h>
@@ -130,7 +131,7 @@ int model_g_compressed(const deck_t *d, int ns);
  * (about six segments of ns/2 nodes, three blocks each, rank 64 at most)
  * and the window's tangent, its LU and G on it, for a window 1.2 times
  * the contact's estimated width with the cutoff's reach. */
-static double model_need(const model_t *m, const mesh_t *me, const deck_t *d, int *compressed)
+static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *d, int *compressed)
 {
     const double ns = (double)(me->fine_last - me->fine_first + 1), nd = (double)me->ndof;
     double win;
@@ -140,20 +141,6 @@ static double model_need(const model_t *m, const mesh_t *me, const deck_t *d, in
     return 8.0 * (me->kd + 1.0) * nd + fmin(256.0 * 1048576.0, 8.0 * 128.0 * nd) +
            2 * 8.0 * ns * (3 * 128 + 2) + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) + 12.0 * win * win +
            8.0 * 64 * ns;
-}
-
-double model_need_gib(const deck_t *d, int *compressed)
-{
-    model_t m;
-    mesh_t *me;
-    double need;
-    memset(&m, 0, sizeof m);
-    model_setup(&m, d);
-    *compressed = 0;
-    if (!(2 * m.mesh_fine < m.mesh_width) || !(me = model_lay_mesh(&m, d))) return 0;
-    need = model_need(&m, me, d, compressed);
-    mesh_free(me);
-    return need / 1073741824.0;
 }
 
 void model_echo_auto(const deck_t *d, FILE *out)
@@ -177,12 +164,11 @@ void model_echo_auto(const deck_t *d, FILE *out)
             me->ndof, me->kd);
     if (d->solver != DECK_FULL) {
         int compressed;
-        double need = model_need(&m, me, d, &compressed);
-        fprintf(out, "$   SOLVER    G %s (PRODUCT %s), about %.3g GiB in all (at most 16)\n",
+        (void)model_need_mesh(&m, me, d, &compressed);
+        fprintf(out, "$   SOLVER    G %s (PRODUCT %s; MEMORY below counts it so)\n",
                 compressed ? "compressed" : "dense",
                 d->product == DECK_PROD_AUTO ? "AUTO" : d->product == DECK_PROD_COMPRESSED
-                ? "COMPRESS" : d->product == DECK_PROD_FFT ? "FFT" : "DENSE",
-                need / 1073741824.0);
+                ? "COMPRESS" : d->product == DECK_PROD_FFT ? "FFT" : "DENSE");
     }
     if (d->adhesion)
         fprintf(out, "$   ADHESION  CUTOFF/EPS %.6g (%s)\n", m.cutoff, model_how(d->cutoff));
@@ -211,14 +197,71 @@ int model_g_compressed(const deck_t *d, int ns)
     return d->product == DECK_PROD_COMPRESSED || ns >= MODEL_G_AUTO_NS;
 }
 
-int model_check(const deck_t *d, FILE *err)
+/* The memory the scene of d needs at most, bytes, 0 when its mesh cannot
+ * be laid out; its sizes into m (the mesh itself is cheap to lay out). */
+static double model_need(const deck_t *d, model_t *m)
 {
-    model_t m;
     mesh_t *me;
     double need;
     int compressed;
-    memset(&m, 0, sizeof m);
-    model_setup(&m, d);
+    memset(m, 0, sizeof *m);
+    model_setup(m, d);
+    if (!(2 * m->mesh_fine < m->mesh_width)) return 0;
+    me = model_lay_mesh(m, d);
+    if (!me) return 0;
+    need = model_need_mesh(m, me, d, &compressed);
+    mesh_free(me);
+    return need;
+}
+
+double model_memory(const deck_t *d)
+{
+    model_t m;
+    return model_need(d, &m);
+}
+
+/* What a deck of d's kind can change to need less memory, into buf. */
+static void model_memory_advice(const deck_t *d, const model_t *m, char *buf, size_t n)
+{
+    char h[96];
+    snprintf(h, sizeof h, "a coarser MESH H/EPS (now %g eps%s)", m->mesh_h,
+             d->h > 0 ? "" : ", the automatic size");
+    if (d->sliding)
+        snprintf(buf, n, "%s, or a shorter track: the fine zone holds the contact, the LJ "
+                 "reach and the track, %g eps here, the run-in's travel (RUNIN TRAVEL/EPS; "
+                 "automatic, it grows with the relaxation length V_HAT tau Einf/E0) and at "
+                 "least the stroke (SLIDING STROKE/EPS)", h, m->track_len);
+    else if (d->approach)
+        snprintf(buf, n, "%s, or a smaller APPROACH DMAX/EPS: the fine zone holds the "
+                 "contact at the deepest approach and the LJ reach", h);
+    else
+        snprintf(buf, n, "%s, or a smaller MESH FINE/EPS: the fine zone holds the contact "
+                 "at this LOAD and the LJ reach (a static deck has no track)", h);
+}
+
+void model_echo_memory(const deck_t *d, FILE *out)
+{
+    char from[64], a[32], b[32];
+    int fixed;
+    double need = model_memory(d), cap = mem_ceiling(from, sizeof from, &fixed);
+    if (need <= 0) return;
+    mem_size(need, a, sizeof a);
+    mem_size(cap, b, sizeof b);
+    if (need <= cap && !fixed)           /* MemAvailable moves: no number */
+        fprintf(out, "$   MEMORY    about %s at most: fits in the memory available (%s)\n",
+                a, from);
+    else
+        fprintf(out, "$   MEMORY    about %s at most: %s the %s this run may use (%s)%s\n", a,
+                need <= cap ? "fits in" : "DOES NOT FIT in", b, from,
+                need <= cap ? "" : ": recip refuses to run it");
+}
+
+int model_check(const deck_t *d, FILE *err)
+{
+    model_t m;
+    double need = model_need(d, &m), cap;
+    char from[64], advice[512], a[32], b[32];
+    int fixed;
     if (!(2 * m.mesh_fine < m.mesh_width)) {
         fprintf(err, "%s: MESH: the fine zone is %g eps wide (the contact, the "
                      "LJ reach and the track), WIDTH/EPS is %g; expected WIDTH/EPS "
@@ -226,16 +269,16 @@ int model_check(const deck_t *d, FILE *err)
                 2 * m.mesh_fine);
         return 1;
     }
-    me = model_lay_mesh(&m, d);
-    if (!me) return 0;              /* model_alloc names the MESH error */
-    need = model_need(&m, me, d, &compressed);
-    mesh_free(me);
-    if (need > 16.0 * 1073741824.0) {
-        fprintf(err, "%s: MESH: about %.0f GiB would be needed (element size %g "
-                     "eps over a fine zone %g eps wide), expected at most 16 GiB (G %s): "
-                     "use a coarser H/EPS or a shorter stroke\n", d->path,
-                need / 1073741824.0, m.mesh_h, 2 * m.mesh_fine,
-                compressed ? "compressed" : "dense");
+    if (need <= 0) return 0;        /* model_alloc names the MESH error */
+    cap = mem_ceiling(from, sizeof from, &fixed);
+    if (need > cap) {
+        model_memory_advice(d, &m, advice, sizeof advice);
+        mem_size(need, a, sizeof a);
+        mem_size(cap, b, sizeof b);
+        fprintf(err, "%s: MESH: about %s would be needed (element size %g eps over a fine "
+                     "zone %g eps wide), more than the %s this run may use (%s%s): use %s\n",
+                d->path, a, m.mesh_h, 2 * m.mesh_fine, b, from,
+                strcmp(from, "RECIP_MEM_MAX") ? "; RECIP_MEM_MAX overrides it" : "", advice);
         return 1;
     }
     return 0;

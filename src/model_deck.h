@@ -17,8 +17,9 @@
 model_t *model_alloc(const deck_t *d, FILE *log, FILE *err);
 
 /* Check that the scene of deck d can be meshed (fine zone inside the
- * width, memory within bounds) before anything is written.  Messages on
- * err; returns the number of problems. */
+ * width, its memory estimate, model_memory, within the ceiling of mem.h)
+ * before anything is written.  Messages on err (a refusal names what
+ * this kind of deck can change); returns the number of problems. */
 int model_check(const deck_t *d, FILE *err);
 
 /* 1 if the SURFACE path holds G compressed (surf.h) on a fine zone of ns
@@ -29,9 +30,13 @@ int model_check(const deck_t *d, FILE *err);
 #define MODEL_G_AUTO_NS 4096
 int model_g_compressed(const deck_t *d, int ns);
 
-/* model_check's estimate of the memory deck d needs, in GiB (0 if it
- * cannot be meshed), and in *compressed whether G is compressed. */
-double model_need_gib(const deck_t *d, int *compressed);
+/* The memory the scene of deck d needs at most, bytes (0: its mesh
+ * cannot be laid out). */
+double model_memory(const deck_t *d);
+
+/* "$   MEMORY ..." on out: model_memory and whether it fits under the
+ * ceiling (mem.h), a comment line of --echo. */
+void model_echo_memory(const deck_t *d, FILE *out);
 
 /* The values the scene of deck d runs with where the deck leaves them to
  * the code (0 = auto), and the mesh as laid out, as `$` comment lines on

@@ -50,8 +50,50 @@ const report_keydef report_keys[REPORT_NKEY] = {
     { "dstep_max_eps", 0, "SLIDING, ADAPT BALANCE: the longest, eps" },
     { "W_hat_err", 0, "SLIDING: estimated error of W_hat from the cycles, the balance and (CYCLE CHECK) the step and the mesh, W/(E0* R l0)" },
     { "W_hat_check", 0, "SLIDING, CYCLE CHECK STEP or BOTH: W_hat of a check cycle at twice the step (nan: it failed)" },
-    { "W_hat_mesh", 0, "SLIDING, CYCLE CHECK MESH or BOTH: W_hat of the companion run on a mesh twice as coarse (nan: it failed)" }
+    { "W_hat_mesh", 0, "SLIDING, CYCLE CHECK MESH or BOTH: W_hat of the companion run on a mesh twice as coarse (nan: it failed)" },
+    { "Fn_N_m", 0, "physical units: normal force at the end, F_n, N/m" },
+    { "delta_m", 0, "physical units: indenter approach at the end, delta, m" },
+    { "L_m", 0, "physical units: contact length at the end, L, m" },
+    { "pmax_Pa", 0, "physical units: largest compressive pressure at the end, Pa" },
+    { "pulloff_N_m", 0, "physical units, APPROACH: most tensile force on retraction, N/m" },
+    { "jump_in_m", 0, "physical units, APPROACH: the first jump of the approach (nan: none), delta, m" },
+    { "jump_out_m", 0, "physical units, APPROACH: the last jump of the retraction (nan: none), delta, m" },
+    { "W_J_m", 0, "physical units, SLIDING: energy dissipated in the last cycle per unit length, J/m" },
+    { "W_bulk_J_m", 0, "physical units, SLIDING: the same from the bulk viscous dissipation, J/m" },
+    { "W_err_J_m", 0, "physical units, SLIDING: estimated error of W_J_m (W_hat_err), J/m" },
+    { "L0_m", 0, "physical units, SLIDING: steady contact length before the last reversal, m" },
+    { "Ft_steady_N_m", 0, "physical units, SLIDING: steady tangential force after the run-in, N/m" }
 };
+
+/* Each SI key: the key it is made from and the scale it is multiplied by. */
+enum { SI_FORCE, SI_LENGTH, SI_STRESS, SI_ENERGY };
+static const struct {
+    enum report_key si, from;
+    int scale;
+} si_keys[] = {
+    { KEY_FN_SI, KEY_FN_HAT, SI_FORCE },        { KEY_DELTA_SI, KEY_DELTA, SI_LENGTH },
+    { KEY_L_SI, KEY_L, SI_LENGTH },             { KEY_PMAX_SI, KEY_PMAX, SI_STRESS },
+    { KEY_PULLOFF_SI, KEY_PULLOFF, SI_FORCE },  { KEY_JUMP_IN_SI, KEY_JUMP_IN, SI_LENGTH },
+    { KEY_JUMP_OUT_SI, KEY_JUMP_OUT, SI_LENGTH }, { KEY_W_SI, KEY_W_HAT, SI_ENERGY },
+    { KEY_W_BULK_SI, KEY_W_HAT_BULK, SI_ENERGY }, { KEY_W_ERR_SI, KEY_W_HAT_ERR, SI_ENERGY },
+    { KEY_L0_SI, KEY_L0, SI_LENGTH },           { KEY_FT_STEADY_SI, KEY_FT_STEADY, SI_FORCE },
+};
+#define NSI ((int)(sizeof si_keys / sizeof si_keys[0]))
+
+void report_put_si(report_sum *sum, const deck_t *d)
+{
+    deck_scales u;
+    double scale[4];
+    int i;
+    if (!deck_si_scales(d, &u)) return;
+    scale[SI_FORCE] = u.estar * u.r;                 /* F_hat = F_n/(E0* R) */
+    scale[SI_LENGTH] = u.eps;
+    scale[SI_STRESS] = u.estar;
+    scale[SI_ENERGY] = u.estar * u.r * d->stroke * u.eps;   /* W_hat = W/(E0* R l0) */
+    for (i = 0; i < NSI; i++)
+        if (sum->set[si_keys[i].from])
+            report_put(sum, si_keys[i].si, sum->val[si_keys[i].from] * scale[si_keys[i].scale]);
+}
 
 void report_put(report_sum *sum, enum report_key key, double v)
 {
@@ -318,6 +360,35 @@ void report_result_slide(const deck_t *d, const slide_books *b, const char *dir)
             b->periodic ? "periodic" : "NOT periodic yet", dir);
 }
 
+void report_result_si(const report_sum *sum, const char *dir)
+{
+    /* what the line says of each SI key, in its order */
+    static const struct { enum report_key k; const char *what, *unit; } said[] = {
+        { KEY_W_SI, "W", "J/m a cycle" }, { KEY_W_ERR_SI, "+-", "J/m" },
+        { KEY_FT_STEADY_SI, "F_t' (steady)", "N/m" }, { KEY_L0_SI, "L0", "m" },
+        { KEY_PULLOFF_SI, "pull-off F_n", "N/m" }, { KEY_FN_SI, "F_n", "N/m" },
+        { KEY_L_SI, "L", "m" }, { KEY_DELTA_SI, "delta", "m" }, { KEY_PMAX_SI, "pmax", "Pa" },
+    };
+    char line[512] = "";
+    size_t len = 0;
+    int i, sliding = sum->set[KEY_L0_SI];
+    for (i = 0; i < (int)(sizeof said / sizeof said[0]); i++) {
+        enum report_key k = said[i].k;
+        int a;
+        if (!sum->set[k] || (sliding && (k == KEY_FN_SI || k == KEY_L_SI || k == KEY_DELTA_SI)))
+            continue;              /* sliding: the end state is not the result */
+        if (k == KEY_W_ERR_SI)
+            a = snprintf(line + len, sizeof line - len, " +- %.3g %s", sum->val[k], said[i].unit);
+        else
+            a = snprintf(line + len, sizeof line - len, "%s%s = %.6g %s", len ? ", " : "",
+                         said[i].what, sum->val[k], said[i].unit);
+        if (a < 0 || (size_t)a >= sizeof line - len) break;
+        len += (size_t)a;
+    }
+    if (len)
+        fprintf(stderr, "recip: result in SI units: %s (%s/summary.dat)\n", line, dir);
+}
+
 void report_jump(const model_t *m, int phase, double delta, double f0, double f1)
 {
     fprintf(stderr, "recip: jump-%s at delta/eps = %.4g: F_n/(E0* R) %.5g -> %.5g\n",
@@ -371,11 +442,17 @@ void report_warn_deck(const deck_t *d, const model_t *m)
                 hauto, hauto);
     if (!d->sliding) return;
     /* half the contact: shorter, the pressure cannot invert at a reversal */
-    if (d->stroke < 0.5 * l)
+    if (d->stroke < 0.5 * l) {
+        deck_scales u;
+        char si[96] = "";
+        if (d->si_has_stroke && deck_si_scales(d, &u))   /* the field the deck typed */
+            snprintf(si, sizeof si, " (MOTION STROKE %g m: at least %.3g m)", d->si_stroke,
+                     l * u.eps);
         fprintf(stderr, "recip: warning: %s: SLIDING STROKE/EPS %g is shorter than half "
                 "the contact length (about %.3g eps): the pressure cannot invert at a "
                 "reversal and W_hat may even come out negative; set SLIDING STROKE/EPS "
-                "to at least %.3g\n", d->path, d->stroke, l, l);
+                "to at least %.3g%s\n", d->path, d->stroke, l, l, si);
+    }
     /* with the cycle map accelerated (CYCLE ACCEL, the default) the cycles
      * needed do not grow with lambda/stroke: only the plain map warns */
     if (m->relax_len > d->stroke && d->ncycles > 0 && d->cyc_accel == DECK_ACC_OFF) {
@@ -398,20 +475,39 @@ void report_warn_deck(const deck_t *d, const model_t *m)
                 m->relax_len, m->relax_len);
 }
 
-void report_warn_unsteady(const slide_books *b, double relax_len)
+void report_warn_unsteady(const deck_t *d, const slide_books *b, double relax_len)
 {
-    fprintf(stderr, "recip: warning: steady sliding not reached after a run-in "
+    fprintf(stderr, "recip: warning: %s: steady sliding not reached after a run-in "
                     "of %g eps (relaxation length %g eps; summary key steady 0): "
                     "L0 and Ft_steady are not the steady values; raise RUNIN "
                     "TRAVEL/EPS to %.4g or more (3 relaxation lengths), or MODE "
                     "FULL to run it whole, or MODE STEADY to find it without travel "
-                    "(adhesive contact)\n", b->travel, relax_len,
+                    "(adhesive contact)\n", d->path, b->travel, relax_len,
             fmax(3 * relax_len, 2 * b->travel));
 }
 
-void report_warn_not_periodic(const slide_books *b)
+void report_warn_not_periodic(const deck_t *d, const slide_books *b)
 {
-    fprintf(stderr, "recip: warning: the last cycle is not periodic yet: "
+    fprintf(stderr, "recip: warning: %s: the last cycle is not periodic yet: "
                     "W_hat %.6g against the bulk dissipation %.6g; more "
-                    "cycles (NCYCLES) would settle it\n", b->w_hat, b->w_bulk);
+                    "cycles (NCYCLES) would settle it\n", d->path, b->w_hat, b->w_bulk);
+}
+
+void report_warn_ncycles(const deck_t *d, const slide_books *b, double err_est)
+{
+    char why[256] = "";
+    size_t n = 0;
+    if (!isnan(err_est) && err_est > d->cyc_tol)
+        n += (size_t)snprintf(why + n, sizeof why - n, "cycle_err_est %.3g above CYCLE TOL %g",
+                              err_est, d->cyc_tol);
+    if (n < sizeof why && isnan(b->w_change))
+        snprintf(why + n, sizeof why - n, "%sW_change unknown after one cycle", n ? ", " : "");
+    else if (n < sizeof why && fabs(b->w_change) > d->wtol)
+        snprintf(why + n, sizeof why - n, "%sW_change %.3g above WTOL %g", n ? ", " : "",
+                 b->w_change, d->wtol);
+    if (!why[0]) return;
+    fprintf(stderr, "recip: warning: %s: the cycles stopped at SLIDING NCYCLES %d before they "
+                    "settled (%s): W_hat %.6g is not yet the periodic value; raise NCYCLES "
+                    "(--restart with a larger NCYCLES goes on from this run's last cycle)\n",
+            d->path, d->ncycles, why, b->w_hat);
 }

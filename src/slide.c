@@ -20,7 +20,7 @@
 static int slide_checkpoint(slide_run *sr)
 {
     char why[CKPT_MSG];
-    if (!ckpt_save(&sr->r->st, sr->r->d, sr->dir, why)) return 0;
+    if (!ckpt_save(&sr->r->st, sr->r->d, sr->dir, CKPT_NAME, why)) return 0;
     fprintf(stderr, "%s: %s\n", sr->r->d->path, why);
     return 1;
 }
@@ -159,7 +159,7 @@ static int slide_load(slide_run *sr)
     newton_stats(w, &c1[0], &c1[1], &c1[2]);
     c1[0] -= c0[0]; c1[1] -= c0[1]; c1[2] -= c0[2];
     if (lcache_save(key, r->st.s, w, c1, why) && !warned) {
-        fprintf(stderr, "recip: warning: %s; the run goes on\n", why);
+        fprintf(stderr, "recip: warning: %s: %s; the run goes on\n", r->d->path, why);
         warned = 1;                 /* once: a sweep's tasks share one process */
     }
     return 0;
@@ -214,6 +214,7 @@ static int slide_resume(slide_run *sr)
     if (!r->quiet)
         fprintf(stderr, "recip: restarting from %s/checkpoint at t_hat = %g, c/eps = %g\n",
                 sr->dir, r->st.sl.t, r->st.s->c);
+    resume_reopen(sr);
     return RUN_OK;
 }
 
@@ -284,7 +285,7 @@ static void slide_runin_end(slide_run *sr)
     slide_books *b = &st->sl;
     b->len0 = sol_contact_length(st->s, sr->r->m->adhesion);
     b->ft_steady = st->ft_prime;
-    if (!b->steady) report_warn_unsteady(b, sr->relax_len);
+    if (!b->steady) report_warn_unsteady(sr->r->d, b, sr->relax_len);
     b->phase = sr->r->d->ncycles > 0 ? SLIDE_CYCLES : SLIDE_DONE;
     b->cycle = 1;
     b->leg = b->leg_step = 0;
@@ -302,7 +303,7 @@ static int slide_run_in(slide_run *sr)
             done = slide_runin_settled(sr);
         }
         if (done) slide_runin_end(sr);
-        run_test_raise(sr->raise_base, sr->r->st.steps);
+        resume_step_done(sr);
         if (run_stop_requested()) return slide_interrupted(sr);
     }
     return RUN_OK;
@@ -384,7 +385,7 @@ static void slide_close_cycle(slide_run *sr)
     if (slide_settled(sr, dw, floor) || ++b->cycle > r->ncycles) {
         b->phase = SLIDE_DONE;
         /* a one-cycle companion's first cycle is not meant to be periodic */
-        if (!b->periodic && b->w_hat > 1e-12 && !r->need_steady) report_warn_not_periodic(b);
+        if (!b->periodic && b->w_hat > 1e-12 && !r->need_steady) report_warn_not_periodic(r->d, b);
     } else if (st->cmap.acc)
         cycle_next(sr);
 }
@@ -429,11 +430,13 @@ static int slide_summary(slide_run *sr)
     report_put_state(&sum, m, st->s);
     report_put_slide(&sum, st, m, r->d, sr->relax_len, leg_adaptive(sr) ? sr->dx : 0);
     report_put_solver(&sum, m, st->solver, r->sf);
+    report_put_si(&sum, r->d);
     if (report_summary(sr->dir, "reciprocating sliding", &sum))
         return run_cannot_write(r, sr->dir);
     snprintf(path, sizeof path, "%s/checkpoint", sr->dir);
     remove(path);
     if (!r->quiet) report_result_slide(r->d, &st->sl, sr->dir);
+    if (!r->quiet) report_result_si(&sum, sr->dir);
     return RUN_OK;
 }
 
@@ -455,6 +458,7 @@ int slide_scene(run_ctx *r, const char *dir, int restart)
         r->need_steady = 0;
     }
     while (rc == RUN_OK && r->st.sl.phase == SLIDE_CYCLES) rc = slide_cycle(&sr);
+    if (rc == RUN_OK) resume_cycles_done(&sr);
     r->st.sl.w_mesh = NAN;
     if (rc == RUN_OK && (r->d->cyc_check & DECK_CHECK_STEP) && r->d->ncycles > 0)
         rc = estimate_step(&sr);

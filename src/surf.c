@@ -3,6 +3,7 @@
  * solves), kept on disk per mesh. */
 #include "surf.h"
 
+#include "cache.h"
 #include "gtoe.h"
 #include "hash.h"
 #include "lapack.h"
@@ -69,9 +70,7 @@ int surf_need_single(surf_t *s)
 
 const char *surf_dir(void)
 {
-    const char *d = getenv("RECIP_GCACHE");
-    if (d && !strcmp(d, "off")) return NULL;
-    return d && *d ? d : "output/.gcache";
+    return cache_dir();
 }
 
 /* The cache file's name: G-KEY.bin (columns) or Gc-KEY.bin (the
@@ -92,8 +91,8 @@ static const char *surf_cache_path(const surf_t *s, char *path, size_t n)
 }
 
 /* The columns a dense cache file holds after its key and ns (a damaged
- * file leaves none). */
-static void surf_read_dense(surf_t *s, FILE *f)
+ * file leaves none).  1 if it was whole, else 0. */
+static int surf_read_dense(surf_t *s, FILE *f)
 {
     const int ns = s->ns;
     char *done = calloc((size_t)ns, 1);
@@ -108,15 +107,18 @@ static void surf_read_dense(surf_t *s, FILE *f)
         s->nload = 0;
     }
     free(done);
+    return ok;
 }
 
 /* The compressed form a cache file holds after its key and ns: the
- * banded solves its build took, then gtoe_write's layout. */
-static void surf_read_compressed(surf_t *s, FILE *f)
+ * banded solves its build took, then gtoe_write's layout.  1 if it was
+ * whole, else 0. */
+static int surf_read_compressed(surf_t *s, FILE *f)
 {
     long ncol = 0;
-    if (fread(&ncol, sizeof ncol, 1, f) != 1 || ncol < 0) return;
+    if (fread(&ncol, sizeof ncol, 1, f) != 1 || ncol < 0) return 0;
     if ((s->cg = gtoe_read(s->ns, s->tol, f))) s->nload = ncol;
+    return s->cg != NULL;
 }
 
 /* Load what a cache file holds for this mesh (a missing or foreign file
@@ -129,10 +131,9 @@ static void surf_load(surf_t *s)
     int ns = 0;
     if (!surf_cache_path(s, path, sizeof path) || !(f = fopen(path, "rb"))) return;
     if (fread(&key, sizeof key, 1, f) == 1 && fread(&ns, sizeof ns, 1, f) == 1 &&
-        key == s->key && ns == s->ns) {
-        if (s->compressed) surf_read_compressed(s, f);
-        else surf_read_dense(s, f);
-    }
+        key == s->key && ns == s->ns &&
+        (s->compressed ? surf_read_compressed(s, f) : surf_read_dense(s, f)))
+        cache_used(path);
     fclose(f);
 }
 
@@ -159,7 +160,7 @@ int surf_save(const surf_t *s, char *msg)
     const char *dir = surf_dir();
     out_t o;
     char name[64];
-    int bad = 0;
+    int bad = 0, fresh;
     if (!dir || s->ncol == 0 || (s->compressed && !s->cg)) return 0;
     surf_cache_name(s, name, sizeof name);
     if (out_mkdir(dir) || out_open(&o, dir, name)) {
@@ -176,7 +177,11 @@ int surf_save(const surf_t *s, char *msg)
         out_abort(&o);              /* the partial file removed */
         return -1;
     }
-    if (!out_close(&o)) return 0;
+    fresh = access(o.dst, F_OK) != 0;
+    if (!out_close(&o)) {
+        cache_stored(o.dst, fresh);
+        return 0;
+    }
     snprintf(msg, MODEL_MSG, "cannot write the cache of G (RECIP_GCACHE): %s", out_error());
     return -1;
 }

@@ -9,9 +9,9 @@
  * rate); otherwise column j is one banded solve with that factor, made
  * when first asked for.  Either way G is kept for the run.  Columns are
  * also kept between runs that share a mesh (the tasks of a sweep): a cache
- * file per mesh in $RECIP_GCACHE (default output/.gcache; "off" disables),
- * keyed by the node coordinates, nu, the element and the code version,
- * written whole through a rename.
+ * file per mesh in the cache's folder (cache.h: $RECIP_GCACHE, by default
+ * $HOME/.cache/recip; "off" disables), keyed by the node coordinates, nu,
+ * the element and the code version, written whole through a rename.
  *
  * Compressed (surf_opts.compressed): G is never formed.  gtoe.h's form,
  * the Toeplitz part's generator and the segments' low-rank factors, is
@@ -19,9 +19,10 @@
  * banded solves with K1's factor (K1 factored in place, the factor freed
  * once the form is built: memory linear in ns), checked against those
  * solves before it serves; the cache file holds that form instead of the
- * columns.  A form that cannot be made within tol (gtoe_build's
- * GTOE_NO_BUILD) leaves G dense: slower, never wrong.  surf_need still
- * gives columns (from the form, for the callers that need them whole).
+ * columns (Gc-KEY.bin).  A form that cannot be made within tol
+ * (gtoe_build's GTOE_NO_BUILD) leaves G dense: slower, never wrong.
+ * surf_need still gives columns (from the form, for the callers that need
+ * them whole).
  */
 #ifndef RECIP_SURF_H
 #define RECIP_SURF_H
@@ -44,7 +45,7 @@ typedef struct {
     double **col;      /* [ns] col[j] = g + j*ns */
     float *g_single;   /* [ns*ns] G in single precision, column j made with
                           column j of g (GMRES's products where the FFT does
-                          not serve: newton.c); NULL until surf_need_single */
+                          not serve: newton_window.c); NULL until surf_need_single */
     char *done;        /* [ns] column j computed */
     long ncol;         /* columns computed so far */
     long nload;        /* columns read from the cache */
@@ -83,8 +84,7 @@ int surf_need_compressed(surf_t *s, char *msg);
  * warns and goes on. */
 int surf_save(const surf_t *s, char *msg);
 
-/* The cache's folder: $RECIP_GCACHE, output/.gcache when it is unset or
- * empty, NULL when it is "off". */
+/* The cache's folder (cache_dir), NULL when there is none. */
 const char *surf_dir(void);
 
 /* Free s (no I/O: surf_save writes the cache); returns NULL. */

@@ -1,5 +1,7 @@
 /* sweep.c -- the tasks of a SWEEP deck (see sweep.h, doc/batch.md). */
 #include "sweep.h"
+#include "cache.h"
+#include "folder.h"
 #include "model.h"
 #include "model_deck.h"
 #include "out.h"
@@ -15,13 +17,17 @@
 #include <unistd.h>
 
 /* The summary keys sweep.dat copies, one column each in this order
- * (doc/interface.md): their names and labels are report.h's. */
+ * (doc/interface.md): their names and labels are report.h's.  The first
+ * NKEY go before the status column, the rest after it (the contract only
+ * grows: a new column goes last). */
 static const enum report_key sweep_keys[] = {
     KEY_FN_HAT, KEY_DELTA, KEY_L, KEY_PMAX, KEY_PULLOFF,
-    KEY_W_HAT, KEY_W_HAT_BULK, KEY_L0, KEY_FT_STEADY, KEY_CYCLES_RUN
+    KEY_W_HAT, KEY_W_HAT_BULK, KEY_L0, KEY_FT_STEADY, KEY_CYCLES_RUN,
+    KEY_PERIODIC, KEY_STEADY, KEY_W_HAT_ERR
 };
-#define NKEY ((int)(sizeof sweep_keys / sizeof sweep_keys[0]))
-enum { COL_W = 5, COL_WBULK = 6 };   /* W_hat and W_hat_bulk among them */
+#define NALL ((int)(sizeof sweep_keys / sizeof sweep_keys[0]))
+#define NKEY 10                       /* before the status */
+enum { COL_W = 5, COL_WBULK = 6, COL_WERR = 12 };   /* among them */
 
 /* Column label of sweep.dat's i-th key: "name meaning, unit". */
 static void sweep_key_label(int i, char *buf, size_t n)
@@ -60,12 +66,17 @@ static void sweep_label(const deck_t *d, const char *nm, char *buf, size_t n)
     snprintf(buf, n, "%s (swept)", lab);
 }
 
-/* The deck of task k: d with the swept values set and no SWEEP cards. */
+/* The deck of task k: d with the swept values set and no SWEEP cards;
+ * of a sweep, its path "DECK (task k)", so that every message of its run
+ * names the task. */
 static void sweep_apply(const deck_t *d, long k, deck_t *t)
 {
     *t = *d;
     deck_task(t, k);
     t->nsweep = 0;
+    if (d->nsweep > 0)
+        snprintf(t->path, sizeof t->path, "%.*s (task %ld)", (int)sizeof t->path - 32,
+                 d->path, k);
 }
 
 int sweep_taskdir(const char *dir, long k, char *buf, size_t n)
@@ -154,6 +165,19 @@ void sweep_echo_task(const deck_t *d, long k, FILE *out)
     free(t);
 }
 
+void sweep_echo_memory(const deck_t *d, long k, FILE *out)
+{
+    deck_t *t;
+    if (k == SWEEP_DECK) {
+        if (d->nsweep == 0) model_echo_memory(d, out);   /* a sweep's differ by task */
+        return;
+    }
+    if (!(t = malloc(sizeof *t))) return;
+    sweep_apply(d, k, t);
+    model_echo_memory(t, out);
+    free(t);
+}
+
 /* Write "rc\n" into DIR/status.  0 or -1. */
 static int sweep_write_status(const char *dir, int rc)
 {
@@ -174,14 +198,47 @@ typedef struct {
     char dir[4096];       /* its folder */
     char what[64];        /* the folder, for messages */
     int existed;          /* the folder was there before the run */
+    folder_lock_t lock;   /* held from before the first write to the end */
     time_t start;         /* when the run started (run.info) */
     double cpu0, wall0;   /* and its clocks then */
 } sweep_one;
+
+/* Take the lock of the folder dir (what names it in messages): one run
+ * per folder.  0, or RUN_BADDECK having said who holds it, or why it
+ * cannot be taken. */
+static int sweep_lock(folder_lock_t *l, const char *dir, const char *what)
+{
+    static int warned = 0;
+    long pid;
+    char host[256], who[320];
+    int rc = folder_lock(l, dir, &pid, host, sizeof host);
+    if (rc == 0) return 0;
+    if (rc == 2) {            /* no locks here: one run per folder is then the user's care */
+        if (!warned)
+            fprintf(stderr, "recip: warning: %s %s cannot be locked (%s): the run goes on, "
+                    "but nothing stops a second run into it\n", what, dir, out_error());
+        warned = 1;
+        return 0;
+    }
+    if (rc < 0) {
+        fprintf(stderr, "recip: cannot use %s %s: %s\n", what, dir, out_error_for(dir));
+        return RUN_BADDECK;
+    }
+    if (pid > 0)
+        snprintf(who, sizeof who, "pid %ld%s%s", pid, host[0] ? " on " : "", host);
+    else
+        snprintf(who, sizeof who, "a process that does not say its pid");
+    fprintf(stderr, "recip: %s %s is in use by another run of recip (%s, the holder of "
+            "%s/.lock): one run per folder; nothing written: wait for it to end, or give "
+            "another -o\n", what, dir, who, dir);
+    return RUN_BADDECK;
+}
 
 /* The run's deck and folder.  0, or an exit status having said why. */
 static int sweep_one_begin(sweep_one *o, const deck_t *d, long k, const char *dir)
 {
     memset(o, 0, sizeof *o);
+    o->lock.fd = -1;
     o->d = d;
     o->k = k;
     o->start = time(NULL);
@@ -198,7 +255,7 @@ static int sweep_one_begin(sweep_one *o, const deck_t *d, long k, const char *di
         return 0;
     }
     sweep_apply(d, k, o->t);
-    snprintf(o->what, sizeof o->what, "the folder of task %ld,", k);
+    snprintf(o->what, sizeof o->what, "the folder of task %ld", k);
     if (sweep_taskdir(dir, k, o->dir, sizeof o->dir)) {
         fprintf(stderr, "recip: the folder of task %ld in %s: %s\n", k, dir,
                 strerror(ENAMETOOLONG));
@@ -207,14 +264,18 @@ static int sweep_one_begin(sweep_one *o, const deck_t *d, long k, const char *di
     return 0;
 }
 
-/* DIR/deck.echo (the deck that runs) and DIR/run.info.  0 or -1. */
+/* DIR/deck.echo (the deck that runs) and DIR/run.info, which lists the
+ * outputs the run may write (folder.h).  0 or -1. */
 static int sweep_one_echo(const sweep_one *o, int restart)
 {
+    char outputs[8192];
     out_t e;
     if (out_open(&e, o->dir, "deck.echo")) return -1;
     sweep_echo_task(o->d, o->k, e.f);
     if (out_close(&e)) return -1;
-    return out_runinfo(o->dir, o->d->path, restart, o->start);
+    folder_outputs(o->t, o->k == SWEEP_DECK ? FOLDER_RUN : FOLDER_TASK, outputs,
+                   sizeof outputs);
+    return out_runinfo(o->dir, o->d->path, restart, o->start, outputs);
 }
 
 /* A task's rerun: the status and summary.dat an earlier run left must not
@@ -230,34 +291,41 @@ static int sweep_one_clear(const sweep_one *o, char *path, size_t n)
     return 0;
 }
 
-/* The folder made and ready before the run.  A refused restart is told
- * before anything is made, and a restart leaves the folder as it is until
- * its checkpoint is accepted (deck.echo and run.info are then written
- * after the run).  A folder that cannot be used is the user's to fix, as a
- * bad deck is: RUN_BADDECK, nothing written.  0 when the run may start. */
+/* The folder made, locked and ready before the run.  A folder in use by
+ * another run is told before anything else, then a refused restart, both
+ * before anything is written; the earlier runs' outputs are removed
+ * (folder_clean; a restart keeps them, and its checkpoint), and a restart
+ * leaves deck.echo and run.info as they are until its checkpoint is
+ * accepted (they are then written after the run).  A folder that cannot
+ * be used is the user's to fix, as a bad deck is: RUN_BADDECK, nothing
+ * written.  0 when the run may start. */
 static int sweep_one_ready(sweep_one *o, int restart)
 {
     struct stat st;
     char path[4200];
+    o->existed = stat(o->dir, &st) == 0 && S_ISDIR(st.st_mode);
+    if (o->existed && sweep_lock(&o->lock, o->dir, o->what)) return RUN_BADDECK;
     if (restart && run_restart_check(o->t, o->dir, stderr)) return RUN_BADDECK;
-    o->existed = stat(o->dir, &st) == 0;
     if (out_mkdir(o->dir)) {
         fprintf(stderr, "recip: cannot use %s %s: %s\n", o->what, o->dir,
                 out_error_for(o->dir));
         return RUN_BADDECK;
     }
-    if (restart) return 0;
-    if (o->k != SWEEP_DECK && sweep_one_clear(o, path, sizeof path)) {
+    if (!o->existed && sweep_lock(&o->lock, o->dir, o->what)) return RUN_BADDECK;
+    if (folder_clean(o->dir, restart, path, sizeof path) ||
+        (!restart && o->k != SWEEP_DECK && sweep_one_clear(o, path, sizeof path))) {
         fprintf(stderr, "recip: cannot remove what an earlier run left in %s: %s: %s\n",
                 o->dir, path, strerror(errno));
         return RUN_BADDECK;
     }
+    if (restart) return 0;
     if (sweep_one_echo(o, 0)) {
         fprintf(stderr, "recip: cannot write deck.echo and run.info into %s: %s\n",
                 o->dir, out_error());
         if (!o->existed) {             /* a folder made here for nothing */
             snprintf(path, sizeof path, "%s/deck.echo", o->dir);
             remove(path);
+            folder_unlock(&o->lock);
             rmdir(o->dir);
         }
         return RUN_BADDECK;
@@ -302,10 +370,13 @@ int sweep_run_task(const deck_t *d, long k, const char *dir, int quiet, int rest
             fprintf(stderr, "recip: task %ld of %ld (%s) into %s\n", k,
                     deck_ntasks(d), desc, o.dir);
         }
+        cache_run_begin();
         rc = run_scene(o.t, o.dir, quiet, restart);
+        cache_run_end(rc == RUN_NUMFAIL);    /* a failed run keeps nothing */
         if (!(restart && rc == RUN_BADDECK))    /* refused: nothing touched */
             rc = sweep_one_end(&o, rc, restart);
     }
+    folder_unlock(&o.lock);
     free(o.t);
     return rc;
 }
@@ -319,30 +390,70 @@ static int sweep_write_echo(const deck_t *d, const char *dir)
     return out_close(&o);
 }
 
-int sweep_run_all(const deck_t *d, const char *dir, int quiet)
+/* The sweep's own folder, for a whole sweep or a collect (what: "" or
+ * "collect: ", for messages): made, locked, cleared of what earlier runs
+ * left (folder_clean), its deck.echo and run.info written.  0, or
+ * RUN_BADDECK having said why (the lock released). */
+static int sweep_folder_begin(const deck_t *d, const char *dir, const char *what,
+                              folder_lock_t *l, time_t start)
 {
-    long nt = deck_ntasks(d), k, nfail = 0;
-    int rc;
+    char outputs[512], path[4200];
     if (out_mkdir(dir)) {
-        fprintf(stderr, "recip: cannot use the output folder %s: %s\n", dir,
+        fprintf(stderr, "recip: %scannot use the output folder %s: %s\n", what, dir,
                 out_error_for(dir));
         return RUN_BADDECK;
     }
-    if (sweep_write_echo(d, dir)) {
-        fprintf(stderr, "recip: cannot write deck.echo into %s: %s\n", dir, out_error());
+    if (sweep_lock(l, dir, "the sweep's folder")) return RUN_BADDECK;
+    if (folder_clean(dir, 0, path, sizeof path)) {
+        fprintf(stderr, "recip: %scannot remove what an earlier run left in %s: %s: %s\n",
+                what, dir, path, strerror(errno));
+        folder_unlock(l);
         return RUN_BADDECK;
     }
+    folder_outputs(d, FOLDER_SWEEP, outputs, sizeof outputs);
+    if (sweep_write_echo(d, dir) || out_runinfo(dir, d->path, 0, start, outputs)) {
+        fprintf(stderr, "recip: %scannot write deck.echo and run.info into %s: %s\n", what,
+                dir, out_error());
+        folder_unlock(l);
+        return RUN_BADDECK;
+    }
+    return 0;
+}
+
+/* The sweep's folder after rc: its cost into run.info, the lock
+ * released.  The exit status (RUN_NUMFAIL when run.info cannot be
+ * written after rc 0). */
+static int sweep_folder_end(const char *dir, folder_lock_t *l, double cpu0, double wall0,
+                            int rc)
+{
+    if (out_runtime(dir, out_clock(1) - cpu0, out_clock(0) - wall0, rc)) {
+        fprintf(stderr, "recip: cannot write run.info into %s: %s\n", dir, out_error());
+        if (!rc) rc = RUN_NUMFAIL;
+    }
+    folder_unlock(l);
+    return rc;
+}
+
+static int sweep_collect_tables(const deck_t *d, const char *dir, int quiet);
+
+int sweep_run_all(const deck_t *d, const char *dir, int quiet)
+{
+    long nt = deck_ntasks(d), k, nfail = 0;
+    double cpu0 = out_clock(1), wall0 = out_clock(0);
+    folder_lock_t lock;
+    int rc = sweep_folder_begin(d, dir, "", &lock, time(NULL));
+    if (rc) return rc;
     for (k = 0; k < nt; k++) {
         rc = sweep_run_task(d, k, dir, quiet, 0);
         if (rc == RUN_INTERRUPTED) {
             fprintf(stderr, "recip: sweep interrupted at task %ld of %ld; "
                             "not collected\n", k, nt);
-            return RUN_INTERRUPTED;
+            return sweep_folder_end(dir, &lock, cpu0, wall0, RUN_INTERRUPTED);
         }
         if (rc) nfail++;
     }
-    rc = sweep_collect(d, dir, quiet);
-    return nfail ? RUN_NUMFAIL : rc;
+    rc = sweep_collect_tables(d, dir, quiet);
+    return sweep_folder_end(dir, &lock, cpu0, wall0, nfail ? RUN_NUMFAIL : rc);
 }
 
 /* ------------------------------------------------------------------ */
@@ -441,7 +552,7 @@ static void sweep_read_task(const char *tdir, const char *expect, sweep_res *r,
 {
     char path[4200], *st, *sum, *echo;
     int i;
-    for (i = 0; i < NKEY; i++) v[i] = NAN;
+    for (i = 0; i < NALL; i++) v[i] = NAN;
     snprintf(path, sizeof path, "%s/status", tdir);
     st = sweep_slurp(path);
     snprintf(path, sizeof path, "%s/summary.dat", tdir);
@@ -458,14 +569,12 @@ static void sweep_read_task(const char *tdir, const char *expect, sweep_res *r,
     else if (!st)
         r->state = T_UNFINISHED;
     else {
-        static const enum report_key err_key = KEY_W_HAT_ERR;
         r->state = T_OK;
-        sweep_parse_summary(sum, sweep_keys, NKEY, v);
-        sweep_parse_summary(sum, &err_key, 1, &r->werr);
+        sweep_parse_summary(sum, sweep_keys, NALL, v);
     }
     r->w = v[COL_W];
     r->wb = v[COL_WBULK];
-    if (r->state != T_OK) r->werr = NAN;
+    r->werr = v[COL_WERR];
     free(st);
     free(sum);
     free(echo);
@@ -610,7 +719,8 @@ static int sweep_figure(const deck_t *d, const char *dir, int sx,
 }
 
 /* The labels of sweep.dat's columns into lab, labels pointing at them:
- * the task, the swept names, the keys, the status.  Their number. */
+ * the task, the swept names, the keys, the status, the keys after it.
+ * Their number. */
 static int sweep_table_labels(const deck_t *d, char lab[][128], const char **labels)
 {
     int ncol = 0, s, i;
@@ -621,6 +731,8 @@ static int sweep_table_labels(const deck_t *d, char lab[][128], const char **lab
         sweep_key_label(i, lab[ncol++], 128);
     snprintf(lab[ncol++], 128, "status the task's exit status "
              "(0 finished; -1 missing, unfinished or stale)");
+    for (i = NKEY; i < NALL; i++)
+        sweep_key_label(i, lab[ncol++], 128);
     for (i = 0; i < ncol; i++) labels[i] = lab[i];
     return ncol;
 }
@@ -648,6 +760,15 @@ static int sweep_collect_task(const deck_t *d, long k, const char *dir, sweep_re
     return 0;
 }
 
+/* The value of sweep.dat's key i, v, in its column. */
+static void sweep_table_value(FILE *f, int i, double v)
+{
+    if (isnan(v)) fprintf(f, " %16s", "nan");
+    else if (report_keys[sweep_keys[i]].integer && v == floor(v) && fabs(v) < 1e15)
+        fprintf(f, " %16.0f", v);
+    else fprintf(f, " %16.9e", v);
+}
+
 /* Task k's row of sweep.dat (t: a deck to set its values in). */
 static void sweep_table_row(FILE *f, const deck_t *d, long k, deck_t *t,
                             const sweep_res *r, const double *v)
@@ -657,13 +778,10 @@ static void sweep_table_row(FILE *f, const deck_t *d, long k, deck_t *t,
     fprintf(f, "%6ld", k);
     for (s = 0; s < d->nsweep; s++)
         fprintf(f, " %16.9e", sweep_get(t, d->sweep[s].name));
-    for (i = 0; i < NKEY; i++)
-        if (isnan(v[i])) fprintf(f, " %16s", "nan");
-        else if (report_keys[sweep_keys[i]].integer && v[i] == floor(v[i]) &&
-                 fabs(v[i]) < 1e15)
-            fprintf(f, " %16.0f", v[i]);
-        else fprintf(f, " %16.9e", v[i]);
-    fprintf(f, " %3d\n", r->state == T_OK ? 0 : r->state == T_FAILED ? r->status : -1);
+    for (i = 0; i < NKEY; i++) sweep_table_value(f, i, v[i]);
+    fprintf(f, " %3d", r->state == T_OK ? 0 : r->state == T_FAILED ? r->status : -1);
+    for (i = NKEY; i < NALL; i++) sweep_table_value(f, i, v[i]);
+    fputc('\n', f);
 }
 
 /* The last lines of sweep.dat: how many tasks finished, which did not. */
@@ -682,8 +800,8 @@ static void sweep_table_tail(FILE *f, const sweep_res *r, long nt, const long *c
 static int sweep_write_table(const deck_t *d, const char *dir, sweep_res *r, long *count)
 {
     long nt = deck_ntasks(d), k;
-    char lab[DECK_MAXSWEEP + NKEY + 2][128];
-    const char *labels[DECK_MAXSWEEP + NKEY + 2];
+    char lab[DECK_MAXSWEEP + NALL + 2][128];
+    const char *labels[DECK_MAXSWEEP + NALL + 2];
     int ncol = sweep_table_labels(d, lab, labels);
     deck_t *t = malloc(sizeof *t);
     out_t o;
@@ -698,7 +816,7 @@ static int sweep_write_table(const deck_t *d, const char *dir, sweep_res *r, lon
                    "(the key is not in its summary.dat, or the task did not finish)",
                ncol, labels);
     for (k = 0; k < nt; k++) {
-        double v[NKEY];
+        double v[NALL];
         if (sweep_collect_task(d, k, dir, &r[k], v)) {
             fprintf(stderr, "recip: collect: task %ld: %s\n", k, strerror(errno));
             out_abort(&o);
@@ -750,7 +868,8 @@ static int sweep_write_counts(const char *dir, long nt, const long *count)
     return out_close(&o);
 }
 
-int sweep_collect(const deck_t *d, const char *dir, int quiet)
+/* The collect's tables in the sweep's folder dir, made and locked. */
+static int sweep_collect_tables(const deck_t *d, const char *dir, int quiet)
 {
     long nt = deck_ntasks(d), count[T_NSTATE] = { 0 };
     sweep_res *r = malloc((size_t)nt * sizeof *r);
@@ -758,12 +877,6 @@ int sweep_collect(const deck_t *d, const char *dir, int quiet)
     if (!r) {
         fprintf(stderr, "recip: out of memory\n");
         return RUN_NUMFAIL;
-    }
-    if (out_mkdir(dir) || sweep_write_echo(d, dir)) {
-        fprintf(stderr, "recip: collect: cannot use the output folder %s: %s\n", dir,
-                out_error_for(dir));
-        free(r);
-        return RUN_BADDECK;
     }
     rc = sweep_write_table(d, dir, r, count);
     if (!rc && (sweep_write_figures(d, dir, r) || sweep_write_counts(dir, nt, count))) {
@@ -786,4 +899,13 @@ int sweep_collect(const deck_t *d, const char *dir, int quiet)
                 "finished, %ld not)\n", dir, nt, count[T_OK], nt - count[T_OK]);
     free(r);
     return rc;
+}
+
+int sweep_collect(const deck_t *d, const char *dir, int quiet)
+{
+    double cpu0 = out_clock(1), wall0 = out_clock(0);
+    folder_lock_t lock;
+    int rc = sweep_folder_begin(d, dir, "collect: ", &lock, time(NULL));
+    if (rc) return rc;
+    return sweep_folder_end(dir, &lock, cpu0, wall0, sweep_collect_tables(d, dir, quiet));
 }

@@ -9,10 +9,10 @@
 # Cases: V_hat 1e-4 and 1e5; mu_T 0.05 and 10; a load just inside pull-off
 # and a strongly compressive one; nu 0.3 and 0.4999; E0/EINF 1e-3 and 1;
 # a very coarse and a very fine mesh.  Short runs on small meshes.
-# Measured when written: every case converged but mu_T = 10 at h = eps/4
-# (two cohesive zones per element: the force ramp stops with status 3);
-# the load past pull-off at mu_T = 0.05 (-5e-4) stopped at -2.733e-4, 1%
-# from the rigid-limit pull-off -2.76e-4, so the case uses -2e-4.
+# The mu_T = 0.05 case loads to F_hat = -2e-4, inside its rigid-limit
+# pull-off -2.76e-4 (a load of -5e-4 is past it: the force ramp stops near
+# -2.73e-4).  mu_T = 10 at h = eps/4 (two cohesive zones an element) may
+# end either way: converged within the bounds, or exit 3.
 . tests/lib.sh
 n=0
 # case NAME EXPECT CARDS...: EXPECT is "ok" (must converge) or "any" (0 or 3)
@@ -69,7 +69,8 @@ case_ coarse-h2 any "$M" "$I" "$A" "LOAD      $(printf '%10s' $FN)" "$(S 1.0)" "
 case_ fine-h1_32 ok "$M" "$I" "$A" "LOAD      $(printf '%10s' $FN)" 'MESH         0.03125     250.0      80.0'
 # The extremes in memory (G never formed: SOLVER PRODUCT AUTO compresses
 # it on fine zones of 4096 nodes or more): the estimate that --echo prints
-# and model_check holds to 16 GiB, for scenes too long for this test (make
+# and model_check holds to the ceiling (RECIP_MEM_MAX=16G here), for
+# scenes too long for this test (make
 # bench runs them, doc/performance.md), against the same scenes with G
 # dense (PRODUCT FFT), refused where they do not fit.  Numbers only: no
 # run.  Bounds: mu_T = 10 (cutoff 4, F_hat 0.02, V_hat 1.25, stroke 60) at
@@ -80,10 +81,12 @@ case_ fine-h1_32 ok "$M" "$I" "$A" "LOAD      $(printf '%10s' $FN)" 'MESH       
 est() {   # est NAME CARDS...: "compressed|dense GiB" from --echo
     _n=$1; shift
     { for c in "$@"; do printf '%s\n' "$c"; done; echo END; } >"$tmp/$_n.deck"
-    "$bin" --echo "$tmp/$_n.deck" 2>/dev/null |
-        awk '/^\$   SOLVER    G / { for (i = 1; i <= NF; i++) if ($i == "about") print $4, $(i + 1) }'
+    RECIP_MEM_MAX=16G "$bin" --echo "$tmp/$_n.deck" 2>/dev/null |
+        awk '/^\$   SOLVER    G / { g = $4 }
+             /^\$   MEMORY    about / { v = $4; u = $5; v *= u == "GiB" ? 1 : u == "MiB" ? 1 / 1024 : u == "TiB" ? 1024 : 0 }
+             END { printf "%s %.3g\n", g, v }'
 }
-refused() { "$bin" -q -o "$tmp/$1.out" "$tmp/$1.deck" 2>"$tmp/$1.err"; [ $? = 2 ] && grep -q 'expected at most 16 GiB (G dense)' "$tmp/$1.err"; }
+refused() { RECIP_MEM_MAX=16G "$bin" -q -o "$tmp/$1.out" "$tmp/$1.deck" 2>"$tmp/$1.err"; [ $? = 2 ] && grep -q 'would be needed' "$tmp/$1.err"; }
 P() { printf 'SOLVER       SURFACE     1E-10      1E-8        50         8    0.0001%10s' "$1"; }
 A10='ADHESION        10.0       4.0'
 A20='ADHESION        20.0'
@@ -93,10 +96,10 @@ S4k='SLIDING         1.25    4000.0         1'
 c10=$(est mu10 "$M" "$I" "$A10" 'LOAD            0.02' "$S10"); d10=$(est mu10d "$M" "$I" "$A10" 'LOAD            0.02' "$S10" "$(P FFT)")
 c20=$(est mu20 "$M" "$I" "$A20" 'LOAD            0.01'); d20=$(est mu20d "$M" "$I" "$A20" 'LOAD            0.01' "$(P FFT)")
 c4k=$(est s4k "$M" "$I" "$A6" 'LOAD           0.012' "$S4k"); d4k=$(est s4kd "$M" "$I" "$A6" 'LOAD           0.012' "$S4k" "$(P FFT)")
-awk -v c="$c10" -v d="$d10" 'BEGIN { split(c, a, " "); split(d, b, " "); exit !(a[1] == "compressed" && b[1] == "dense" && a[2] <= b[2] / 3) }' &&
+awk -v c="$c10" -v d="$d10" 'BEGIN { split(c, a, " "); split(d, b, " "); exit !(a[1] == "compressed" && b[1] == "dense" && a[2] > 0 && a[2] <= b[2] / 3) }' &&
     ok "mu_T 10, stroke 60: G $c10 GiB against $d10 GiB (at most a third)" || fail "mu_T 10, stroke 60: G $c10 GiB against $d10 GiB"
-awk -v c="$c20" 'BEGIN { split(c, a, " "); exit !(a[1] == "compressed" && a[2] <= 4.5) }' && refused mu20d &&
+awk -v c="$c20" 'BEGIN { split(c, a, " "); exit !(a[1] == "compressed" && a[2] > 0 && a[2] <= 4.5) }' && refused mu20d &&
     ok "mu_T 20 static: G $c20 GiB (at most 4.5); G dense ($d20 GiB) refused" || fail "mu_T 20 static: G $c20 GiB, dense $d20 GiB: $(head -c 200 "$tmp/mu20d.err")"
-awk -v c="$c4k" 'BEGIN { split(c, a, " "); exit !(a[1] == "compressed" && a[2] <= 2) }' && refused s4kd &&
+awk -v c="$c4k" 'BEGIN { split(c, a, " "); exit !(a[1] == "compressed" && a[2] > 0 && a[2] <= 2) }' && refused s4kd &&
     ok "stroke 4000 eps at mu_T 6.08: G $c4k GiB (at most 2); G dense ($d4k GiB) refused" || fail "stroke 4000 eps: G $c4k GiB, dense $d4k GiB: $(head -c 200 "$tmp/s4kd.err")"
 exit $bad

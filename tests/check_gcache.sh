@@ -5,7 +5,7 @@
 # none, with tables identical bit for bit; two runs writing the cache at
 # once both finish and leave a valid file; a damaged cache file is ignored
 # (the columns are computed again, the answer unchanged); another mesh
-# gets its own file.  Measured when written: 602 columns, 5.1 s -> 4.0 s.
+# gets its own file.
 # A cache that cannot be written (RECIP_GCACHE under a file, a folder where
 # the cache file goes) costs time, not the run: exit 0, the same tables,
 # one warning naming the path and the reason (once for all the tasks of a
@@ -18,8 +18,8 @@
 # and its summary identical but for G_columns and G_cached); the tasks of
 # a sweep over V_HAT read it too (no new L file), and the second's tables
 # equal those of a run without the cache; a damaged file is ignored.
-# Measured when written: fig3's V_hat = 1.25 task reached steady sliding
-# 3.7 s after it started with the file, 7.4 s without (doc/batch.md).
+# What the caches save in time is doc/batch.md's and doc/performance.md's
+# to say; nothing here depends on the machine's speed.
 . tests/lib.sh
 export RECIP_GCACHE="$tmp/cache"
 deck="$tmp/d.deck"
@@ -47,13 +47,17 @@ else echo "FAIL cache reuse: first computed $c1, second loaded $l2 and computed 
 same "$tmp/r1" "$tmp/r2" && echo "ok   tables identical with and without the cache" || { echo "FAIL tables differ"; bad=1; }
 # G's structure (tools/gstruct.c, doc/performance.md): symmetric, its
 # middle column even, and on a block a Toeplitz matrix plus a remainder of
-# low rank.  Measured when written on this mesh (435 fine-zone nodes, the
-# middle 217): asymmetry 0, g(k) - g(-k) 4.3e-14 and the remainder's s[8]
-# 2.4e-9 of G's largest entry (s[0] 0.56), the FFT product equal to G x
-# less the remainder's part to 3.6e-14.  Bounds: 1e-12, 1e-10, 1e-7, 1e-10.
-if cc -std=c99 -D_XOPEN_SOURCE=700 -O2 -Isrc -o "$tmp/gstruct" tools/gstruct.c src/gtoe.c src/gtoe_make.c src/gtoe_build.c -llapack -lblas -lm \
-    2>"$tmp/gs.err"; then
-    OPENBLAS_NUM_THREADS=1 "$tmp/gstruct" "$(ls "$RECIP_GCACHE"/G-*.bin | head -1)" >"$tmp/gs.out" 2>&1
+# low rank.  On this mesh (435 fine-zone nodes, the middle 217), as
+# tools/gstruct.c prints them: the asymmetry G - G^T within 1e-12, the
+# middle column's g(k) - g(-k) within 1e-10, the remainder's first
+# singular value s[0] above 1e-3 and its ninth s[8] below 1e-7 (of G's
+# largest entry), and the FFT product equal to G x less the remainder's
+# part to 1e-10; the ok line prints the values.
+# (built by the Makefile into the build folder: make test, make check
+# T=check_gcache; RECIP_BUILD from tests/run.sh, else build/opt)
+gstruct=${RECIP_BUILD:-build/opt}/gstruct
+if [ -x "$gstruct" ]; then
+    OPENBLAS_NUM_THREADS=1 "$gstruct" "$(ls "$RECIP_GCACHE"/G-*.bin | head -1)" >"$tmp/gs.out" 2>&1
     r=$(awk '/G - G\^T/ { a = $NF } /g\(k\) - g\(-k\)/ { b = $NF } $1 == "s[0]" { s0 = $2 }
              $1 == "s[8]" { s8 = $2 } /by an FFT/ { d = $NF; sub(/\)$/, "", d) }
              END { ok = a != "" && b != "" && s8 != "" && d != "" && a + 0 <= 1e-12 && b + 0 <= 1e-10 &&
@@ -64,7 +68,7 @@ if cc -std=c99 -D_XOPEN_SOURCE=700 -O2 -Isrc -o "$tmp/gstruct" tools/gstruct.c s
         ok*) ok "G is symmetric, Toeplitz plus low rank on a block (tools/gstruct.c):${r#ok}" ;;
         *) fail "tools/gstruct.c on this mesh's G:${r#bad}; $(head -c 300 "$tmp/gs.out")" ;;
     esac
-else fail "tools/gstruct.c does not build: $(head -c 300 "$tmp/gs.err")"; fi
+else fail "no $gstruct (make $gstruct builds it from tools/gstruct.c)"; fi
 sums() { grep -v -e '^G_columns' -e '^G_cached' -e '^#' "$1/summary.dat"; }
 if [ "$(ls "$RECIP_GCACHE" | grep -c '^L-')" = 1 ] && sums "$tmp/r1" >"$tmp/s1" && sums "$tmp/r2" >"$tmp/s2" &&
    cmp -s "$tmp/s1" "$tmp/s2"; then
@@ -112,7 +116,7 @@ n=$(ls "$RECIP_GCACHE" | grep -c '^G-')
 # a cache that cannot be written
 : >"$tmp/afile"
 RECIP_GCACHE="$tmp/afile/cache" "$bin" -q -o "$tmp/u1" "$deck" 2>"$tmp/u1.err"; rc=$?
-if [ $rc -eq 0 ] && same "$tmp/r1" "$tmp/u1" && [ "$(grep -c 'warning: cannot write the cache of G' "$tmp/u1.err")" = 1 ] &&
+if [ $rc -eq 0 ] && same "$tmp/r1" "$tmp/u1" && [ "$(grep -c 'warning: .*cannot write the cache of G' "$tmp/u1.err")" = 1 ] &&
    grep -Fq "$tmp/afile/cache: Not a directory" "$tmp/u1.err"; then
     ok "RECIP_GCACHE under a file: exit 0, same tables, one warning: $(grep 'cache of G' "$tmp/u1.err" | cut -c 1-120)"
 else fail "RECIP_GCACHE under a file: exit $rc: $(cat "$tmp/u1.err")"; fi
@@ -126,7 +130,7 @@ else fail "a folder where the cache file goes: exit $rc, left '$left': $(cat "$t
 printf '%s\n' 'MATERIAL         1.0      0.49' 'INDENTER       100.0' 'LOAD           0.012' \
     'SWEEP     FN_HAT    LIST           0.004     0.008     0.012' END >"$tmp/sw.deck"
 RECIP_GCACHE="$tmp/afile/cache" "$bin" -q -o "$tmp/u3" "$tmp/sw.deck" 2>"$tmp/u3.err"; rc=$?
-n=$(grep -c 'warning: cannot write the cache of G' "$tmp/u3.err")
+n=$(grep -c 'warning: .*cannot write the cache of G' "$tmp/u3.err")
 [ $rc -eq 0 ] && [ "$n" = 1 ] && ok "a sweep of 3 tasks, cache unwritable: exit 0, warned once" \
     || fail "a sweep of 3 tasks, cache unwritable: exit $rc, $n warnings"
 # The compressed G (SOLVER PRODUCT COMPRESS: gtoe's form built by banded

@@ -8,17 +8,16 @@
 # pmax of the two agree within 1e-8 (relative: the products are accurate
 # to 1e-10 of max|G| |x|, Newton's tolerance EPSREL is 1e-8), and they
 # are not identical bit for bit (identical would mean that no product
-# went through the FFT, so this check tested nothing).  Measured when
-# written: W_hat differs by 2.8e-11, L0 by 0, pmax_E0s by 1.6e-9 (relative);
-# about 6 s of CPU.
+# went through the FFT, so this check tested nothing).  Each ok line
+# prints the relative difference; about 6 s of CPU.
 # And G compressed (PRODUCT COMPRESS, G never formed: gtoe's form built by
 # banded solves): under RUNIN STEADY it keeps G dense, the FFT run's
 # tables bit for bit; on the default job's scene (mu_T = 1, a run-in from
 # the loaded start; 684 fine-zone nodes) its W_hat, L0 and pmax equal the
-# FFT run's (G dense) within 1e-8 and its tables differ in the last
-# digits.  Measured when written: 8.7e-15, 0 and 1.7e-12.  (Not on the
-# scene above with a run-in: its force ramp on the relaxed substrate at
-# h = eps/4 is path-dependent, DENSE and FFT land 1e-3 apart in delta.)
+# FFT run's (G dense) within 1e-8, and its history differs in the last
+# digits (else the form did not serve).  Not on the scene above with a
+# run-in: its force ramp on the relaxed substrate at h = eps/4 is
+# path-dependent (DENSE and FFT land 1e-3 apart in delta).
 . tests/lib.sh
 export RECIP_GCACHE="$tmp/cache"
 scene() {

@@ -37,10 +37,7 @@
 #       the last digit shown, over the value (so that a quoted digit that
 #       changes fails); 1e-6 for values that are exact (counts, flags,
 #       deltas on the step grid such as jump_in_delta -2.3); 0 for column
-#       numbers.  Measured with the tutorial's runs (recip 4376d31): every
-#       error is below 0.9 of its RTOL, the largest 0.81 (runin_eps 60.249
-#       quoted 60.2; the force at the deepest step, -0.0030735 quoted
-#       -0.003074); the script prints each error and its share of RTOL.
+#       numbers.  The script prints each error and its share of RTOL.
 #
 # The tutorial's figures: `make plot DIR=NAME/` must write a non-empty PNG
 # for every run folder (skipped, exit 77 at the end, without gnuplot), and
@@ -51,7 +48,7 @@
 # Environment: RECIP_TUTORIAL=FILE checks FILE instead of doc/tutorial.md.
 # About 10 s of CPU (the sweep's six tasks twice: make -j and SLURM).
 . tests/lib.sh
-export RECIP_GCACHE="$tmp/gcache"    # leave output/.gcache alone
+export RECIP_GCACHE="$tmp/gcache"    # leave the user's cache alone
 OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS
 md=${RECIP_TUTORIAL:-doc/tutorial.md}
 [ -f "$md" ] || { echo "FAIL no $md"; exit 1; }
@@ -111,6 +108,7 @@ measure() {
             R=$(awk '$1 == "INDENTER" { print substr($0, 11, 10) + 0 }' "$dir/deck.echo")
             l0=$(awk '$1 == "SLIDING" { print substr($0, 21, 10) + 0 }' "$dir/deck.echo")
             awk -f tools/plot/lastcycle.awk "$dir/history.dat" | awk -v R="$R" -v l0="$l0" '
+                /^#/ { next }
                 { if (n++) a += (f + $7) / 2 * ($2 - c); c = $2; f = $7 }
                 END { if (n > 1 && l0 > 0) printf "%.12g\n", -a * R / l0 }' ;;
         colno:*:*)
