@@ -27,7 +27,7 @@ int model_check(const deck_t *d, FILE *err);
  * MODEL_G_AUTO_NS nodes or more (below it the dense G is the cheaper);
  * never with PRODUCT DENSE or FFT (G dense: the reference) or EPSREL 0,
  * nor with RUNIN STEADY (its history sweep factors G whole). */
-#define MODEL_G_AUTO_NS 4096
+#define MODEL_G_AUTO_NS 6144
 int model_g_compressed(const deck_t *d, int ns);
 
 /* The memory the scene of deck d needs at most, bytes (0: its mesh

@@ -68,7 +68,7 @@ FN=-0.0047
 case_ coarse-h2 any "$M" "$I" "$A" "LOAD      $(printf '%10s' $FN)" "$(S 1.0)" "$R" 'MESH             2.0     250.0      80.0'
 case_ fine-h1_32 ok "$M" "$I" "$A" "LOAD      $(printf '%10s' $FN)" 'MESH         0.03125     250.0      80.0'
 # The extremes in memory (G never formed: SOLVER PRODUCT AUTO compresses
-# it on fine zones of 4096 nodes or more): the estimate that --echo prints
+# it on fine zones of 6144 nodes or more): the estimate that --echo prints
 # and model_check holds to the ceiling (RECIP_MEM_MAX=16G here), for
 # scenes too long for this test (make
 # bench runs them, doc/performance.md), against the same scenes with G
