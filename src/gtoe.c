@@ -138,11 +138,14 @@ gtoe_t *gtoe_layout(int ns, double tol)
     return t;
 }
 
-gtoe_t *gtoe_alloc(const surf_t *sf, double tol)
+gtoe_t *gtoe_alloc(int ns, const double *g, const char *done, double tol)
 {
     gtoe_t *t;
-    if (!sf || !sf->by_propagation || !(tol > 0) || sf->ns < 64) return NULL;
-    if ((t = gtoe_layout(sf->ns, tol))) t->sf = sf;
+    if (!g || !done || !(tol > 0) || ns < 64) return NULL;
+    if ((t = gtoe_layout(ns, tol))) {
+        t->g = g;
+        t->done = done;
+    }
     return t;
 }
 
@@ -319,7 +322,8 @@ static void gtoe_dense_rows(const gtoe_t *t, int first, int nrows, int i0, int n
 {
     const double one = 1.0, zero = 0.0;
     const int inc = 1;
-    dgemv_("N", &nrows, &n, &one, t->sf->col[i0] + first, &t->ns, x, &inc, &zero, y, &inc);
+    dgemv_("N", &nrows, &n, &one, t->g + (size_t)i0 * (size_t)t->ns + (size_t)first, &t->ns, x,
+           &inc, &zero, y, &inc);
 }
 
 void gtoe_toeplitz_seg(gtoe_t *t, int off, int n, const double *x, double *y)

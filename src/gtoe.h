@@ -24,8 +24,6 @@
 #ifndef RECIP_GTOE_H
 #define RECIP_GTOE_H
 
-#include "surf.h"
-
 #include <stddef.h>
 #include <stdio.h>
 
@@ -33,11 +31,12 @@ typedef struct { double re, im; } gtoe_cpx;
 
 typedef struct gtoe gtoe_t;
 
-/* Products with the blocks of sf's G (read when a segment is made, so G
- * may be made after this call), segments' truncation tol (relative to
- * max |G|, > 0).  NULL if out of memory or if sf's G is not made whole
- * (sf->by_propagation == 0): then every product is the caller's. */
-gtoe_t *gtoe_alloc(const surf_t *sf, double tol);
+/* Products with the blocks of G, ns x ns column-major at g (ld ns), its
+ * columns made where done[j] (read when a segment is made, so G may be
+ * made after this call: surf.h's g and done, for a G made whole at once,
+ * by propagation), segments' truncation tol (relative to max |G|, > 0).
+ * NULL if out of memory or ns < 64: then every product is the caller's. */
+gtoe_t *gtoe_alloc(int ns, const double *g, const char *done, double tol);
 
 /* Free t; returns NULL. */
 gtoe_t *gtoe_free(gtoe_t *t);

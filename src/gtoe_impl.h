@@ -46,7 +46,8 @@ typedef struct {
 } gtoe_seg;
 
 struct gtoe {
-    const surf_t *sf;
+    const double *g;         /* G whole, column-major (ld ns), when made from it; */
+    const char *done;        /* [ns] its columns made (NULL: built, no G) */
     int ns, mid, dmax;       /* generator gen(d), 0 <= d <= dmax, about node mid */
     int seg_len, seg_stride, nseg;
     gtoe_seg *seg;

@@ -41,17 +41,17 @@ int gtoe_orth(double *q, int L, int p)
  * its columns are not all made yet. */
 int gtoe_generator(gtoe_t *t)
 {
-    const surf_t *sf = t->sf;
+    const size_t ns = (size_t)t->ns, mid = (size_t)t->mid;
     int d;
     if (t->gen[0] >= 0) return 0;
     for (d = 0; d < t->ns; d++)
-        if (!sf->done[d]) return 1;
+        if (!t->done[d]) return 1;
     t->gmax = 0;
     for (d = 0; d <= t->dmax; d++) {
-        t->gen[d] = 0.5 * (sf->col[t->mid][t->mid + d] + sf->col[t->mid][t->mid - d]);
+        t->gen[d] = 0.5 * (t->g[mid * ns + mid + (size_t)d] + t->g[mid * ns + mid - (size_t)d]);
         t->gmax = fmax(t->gmax, fabs(t->gen[d]));
     }
-    for (d = 0; d < t->ns; d++) t->gmax = fmax(t->gmax, fabs(sf->col[d][d]));
+    for (d = 0; d < t->ns; d++) t->gmax = fmax(t->gmax, fabs(t->g[(size_t)d * ns + (size_t)d]));
     return 0;
 }
 
@@ -270,7 +270,7 @@ void gtoe_make_remainder(gtoe_t *t, gtoe_seg *sg)
     for (j = 0; j < L; j++)
         for (i = 0; i < L; i++)
             rm[(size_t)j * (size_t)L + (size_t)i] =
-                t->sf->col[s0 + j][s0 + i] - t->gen[i > j ? i - j : j - i];
+                t->g[(size_t)(s0 + j) * (size_t)t->ns + (size_t)(s0 + i)] - t->gen[i > j ? i - j : j - i];
     blk = (gtoe_block){ rm, L, L, L, 1, t->tol * t->gmax, &seed };
     if (gtoe_lowrank_adapt(&blk, GTOE_COLS_SEGMENT, &sg->remainder) >= 0) sg->state = GTOE_MADE;
     free(rm);
@@ -284,7 +284,7 @@ void gtoe_make_outside(gtoe_t *t, gtoe_seg *sg)
 {
     const int L = t->seg_len, s0 = sg->s0, nafter = t->ns - s0 - L;
     uint64_t seed = (uint64_t)0x7f4a7c159e3779b9 ^ (uint64_t)(unsigned)s0;
-    const double bound = t->tol * t->gmax, *g = t->sf->g;
+    const double bound = t->tol * t->gmax, *g = t->g;
     gtoe_block blk;
     sg->outside_state = GTOE_FAILED;
     sg->before.rank = sg->after.rank = 0;

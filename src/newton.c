@@ -46,7 +46,9 @@ newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
     /* NULL when G is not made whole: then dgemv, as with PRODUCT DENSE;
      * a compressed G's form is sf's, taken at the first solve */
     if (sf && !sf->compressed && opt->product && opt->epsrel > 0) {
-        w->toeplitz = gtoe_alloc(sf, NEWTON_FFT_TOL_PER_EPSREL * opt->epsrel);
+        w->toeplitz = sf->by_propagation ? gtoe_alloc(sf->ns, sf->g, sf->done,
+                                                      NEWTON_FFT_TOL_PER_EPSREL * opt->epsrel)
+                                         : NULL;
         w->toeplitz_owned = 1;
     }
     if (sf) w->g_column = malloc((size_t)(ns + 1) * sizeof(double));
@@ -66,7 +68,10 @@ int newton_g_ready(newton_work *w, char *msg)
     if ((info = surf_need_compressed(w->sf, msg))) return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
     if (w->sf->compressed) w->toeplitz = w->sf->cg;
     else if (w->opt.product && w->opt.epsrel > 0) {   /* G dense after all */
-        w->toeplitz = gtoe_alloc(w->sf, NEWTON_FFT_TOL_PER_EPSREL * w->opt.epsrel);
+        w->toeplitz = w->sf->by_propagation
+                          ? gtoe_alloc(w->sf->ns, w->sf->g, w->sf->done,
+                                       NEWTON_FFT_TOL_PER_EPSREL * w->opt.epsrel)
+                          : NULL;
         w->toeplitz_owned = 1;
     }
     return 0;

@@ -245,7 +245,7 @@ static void test_gtoe(void **state)
     assert_non_null(x);
     y = x + ns; y2 = y + ns; z = y2 + ns; z2 = z + ns;
     for (j = 0; j < ns; j++) idx[j] = j;
-    t = gtoe_alloc(sf, tol);
+    t = gtoe_alloc(sf->ns, sf->g, sf->done, tol);
     assert_non_null(t);
     assert_int_equal(gtoe_mv(t, 0, 8, x, y, NULL, NULL), 1);   /* G not made yet */
     if (surf_need(sf, idx, ns, msg)) fail_msg("surf_need: %s", msg);
@@ -291,7 +291,7 @@ static void test_gtoe(void **state)
     t = gtoe_free(t);
     /* a full-rank remainder: every segment fails, every product is dgemv's */
     for (j = 0; j < ns * ns; j++) sf->g[j] += 1e-6 * gmax * rnd(&seed);
-    t = gtoe_alloc(sf, tol);
+    t = gtoe_alloc(sf->ns, sf->g, sf->done, tol);
     assert_non_null(t);
     for (c = 0; c < 10; c++)
     {
