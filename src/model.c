@@ -131,6 +131,29 @@ static const char *model_how(double given)
     return given > 0 ? "set" : "auto";
 }
 
+int model_g_compressed(const deck_t *d, int ns);
+
+/* The memory a run of deck d on mesh me needs, about, in bytes, and
+ * whether G is compressed (model_g_compressed).  Dense: the band of K1
+ * twice (K1 and its factor), G in double and single precision and, at
+ * worst, a dense tangent on every fine-zone node.  Compressed: the band
+ * once (factored in place), the banded solves' work (at most 256 MiB),
+ * the build's two rounds of products at its widest sketch, the form
+ * (about six segments of ns/2 nodes, three blocks each, rank 64 at most)
+ * and the window's tangent, its LU and G on it, for a window 1.2 times
+ * the contact's estimated width with the cutoff's reach. */
+static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *d, int *compressed)
+{
+    const double ns = (double)(me->fine_last - me->fine_first + 1), nd = (double)me->ndof;
+    double win;
+    *compressed = model_g_compressed(d, (int)ns);
+    if (!*compressed) return 16.0 * (me->kd + 1.0) * nd + 20.0 * ns * ns;
+    win = fmin(ns, 2.4 * (m->a_est + m->cutoff) / me->h + 128.0);
+    return 8.0 * (me->kd + 1.0) * nd + fmin(256.0 * 1048576.0, 8.0 * 128.0 * nd) +
+           2 * 8.0 * ns * (3 * 128 + 2) + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) + 12.0 * win * win +
+           8.0 * 64 * ns;
+}
+
 void model_echo_auto(const deck_t *d, FILE *out)
 {
     model_t m;
@@ -151,6 +174,14 @@ void model_echo_auto(const deck_t *d, FILE *out)
             model_how(d->growth), fine, model_how(d->fine));
     fprintf(out, "$             %d x %d nodes, %d unknowns, half-bandwidth %d\n", me->nnx, me->nny,
             me->ndof, me->kd);
+    if (d->solver != DECK_FULL) {
+        int compressed;
+        (void)model_need_mesh(&m, me, d, &compressed);
+        fprintf(out, "$   SOLVER    G %s (PRODUCT %s; MEMORY below counts it so)\n",
+                compressed ? "compressed" : "dense",
+                d->product == DECK_PROD_AUTO ? "AUTO" : d->product == DECK_PROD_COMPRESSED
+                ? "COMPRESS" : d->product == DECK_PROD_FFT ? "FFT" : "DENSE");
+    }
     if (d->adhesion)
         fprintf(out, "$   ADHESION  CUTOFF/EPS %.6g (%s)\n", m.cutoff, model_how(d->cutoff));
     if (d->approach)
@@ -172,22 +203,27 @@ void model_echo_auto(const deck_t *d, FILE *out)
     mesh_free(me);
 }
 
+int model_g_compressed(const deck_t *d, int ns)
+{
+    if (d->solver == DECK_FULL || d->product == DECK_PROD_DENSE || d->product == DECK_PROD_FFT ||
+        !(d->epsrel > 0) || (d->sliding && d->runin_mode == DECK_RUNIN_STEADY))
+        return 0;
+    return d->product == DECK_PROD_COMPRESSED || ns >= MODEL_G_AUTO_NS;
+}
+
 /* The memory the scene of d needs at most, bytes, 0 when its mesh cannot
- * be laid out; its sizes into m. */
+ * be laid out; its sizes into m (the mesh itself is cheap to lay out). */
 static double model_need(const deck_t *d, model_t *m)
 {
     mesh_t *me;
-    double need, ns;
+    double need;
+    int compressed;
     memset(m, 0, sizeof *m);
     model_setup(m, d);
     if (!(2 * m->mesh_fine < m->mesh_width)) return 0;
-    /* the mesh itself is cheap to lay out: the band of K1 (twice: K1 and
-     * its factor), G in double and single precision and, at worst, a dense
-     * tangent on every fine-zone node */
     me = model_lay_mesh(m, d);
     if (!me) return 0;
-    ns = (double)(me->fine_last - me->fine_first + 1);
-    need = 16.0 * (me->kd + 1.0) * me->ndof + 20.0 * ns * ns;
+    need = model_need_mesh(m, me, d, &compressed);
     mesh_free(me);
     return need;
 }
@@ -290,22 +326,16 @@ model_t *model_free(model_t *m)
     if (!m) return NULL;
     mesh_free(m->mesh);
     band_free(m->k1);
-    band_free(m->k1f);
+    if (m->k1f != m->k1) band_free(m->k1f);
     free(m);
     return NULL;
 }
 
-int model_factor(model_t *m, char *msg)
+/* m->k1f factored (a copy of K1, or K1 itself): its INFO, with msg. */
+static int model_factor_here(model_t *m, char *msg)
 {
     int info;
     const mesh_t *me = m->mesh;
-    if (m->k1f) return 0;
-    m->k1f = band_alloc(m->k1->n, m->k1->kd, 0);
-    if (!m->k1f) {
-        snprintf(msg, MODEL_MSG, "out of memory for the factor of K1 (%d unknowns)", m->k1->n);
-        return -1;
-    }
-    memcpy(m->k1f->ab, m->k1->ab, (size_t)m->k1->ldab * (size_t)m->k1->n * sizeof(double));
     info = band_factor(m->k1f);
     if (info > 0) {
         int node = (info - 1) / 2, i, j;
@@ -314,7 +344,38 @@ int model_factor(model_t *m, char *msg)
         snprintf(msg, MODEL_MSG, "dpbtrf: K1 is not positive definite at node %d "
                  "(x = %g, y = %g), direction %c (INFO = %d)",
                  node, me->x[i], me->y[j], (info - 1) % 2 ? 'y' : 'x', info);
+        if (m->k1f == m->k1) m->k1 = NULL;
         m->k1f = band_free(m->k1f);
     }
     return info;
+}
+
+int model_factor(model_t *m, char *msg)
+{
+    if (m->k1f) return 0;
+    if (!m->k1) {
+        snprintf(msg, MODEL_MSG, "K1's factor was released (the compressed G needs it no more)");
+        return -1;
+    }
+    m->k1f = band_alloc(m->k1->n, m->k1->kd, 0);
+    if (!m->k1f) {
+        snprintf(msg, MODEL_MSG, "out of memory for the factor of K1 (%d unknowns)", m->k1->n);
+        return -1;
+    }
+    memcpy(m->k1f->ab, m->k1->ab, (size_t)m->k1->ldab * (size_t)m->k1->n * sizeof(double));
+    return model_factor_here(m, msg);
+}
+
+int model_factor_in_place(model_t *m, char *msg)
+{
+    if (m->k1f) return 0;
+    if (!m->k1) return model_factor(m, msg);
+    m->k1f = m->k1;
+    return model_factor_here(m, msg);
+}
+
+void model_release(model_t *m)
+{
+    if (m->k1 == m->k1f) m->k1 = NULL;
+    m->k1f = band_free(m->k1f);
 }

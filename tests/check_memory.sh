@@ -3,7 +3,7 @@
 # set, and its refusal says what the deck can change (doc/interface.md,
 # RECIP_MEM_MAX).
 # Objective: (1) RECIP_MEM_MAX sets the ceiling: a static adhesive deck
-# at mu_T 20 (about 24 GiB by the estimate) is checked fine under
+# at mu_T 20, G dense (about 24 GiB by the estimate) is checked fine under
 # RECIP_MEM_MAX=64G (--list exits 0: a ceiling above recip's old fixed
 # 16 GiB) and refused under 16G; a refusal exits 2 before anything is
 # written and names the ceiling's source and what this kind of deck can
@@ -16,7 +16,9 @@
 # made: the checks read the decks only (well under a second).
 . tests/lib.sh
 unset RECIP_MEM_MAX SLURM_MEM_PER_NODE SLURM_MEM_PER_CPU SLURM_CPUS_PER_TASK
-{ card MATERIAL 0.1 0.49; card INDENTER 100; card ADHESION 20; card LOAD 0.012; echo END; } >"$tmp/mu20.deck"
+# (G dense, PRODUCT FFT: compressed, as AUTO holds it, it needs about 4 GiB)
+{ card MATERIAL 0.1 0.49; card INDENTER 100; card ADHESION 20; card LOAD 0.012
+  card SOLVER SURFACE "" "" "" "" "" FFT; echo END; } >"$tmp/mu20.deck"
 { card MATERIAL 0.1 0.49; card INDENTER 100; card ADHESION 1.0; card APPROACH 2.0 -5.0; echo END; } >"$tmp/appr.deck"
 # refused MAX DECK WHAT PATTERN [NOT]: exit 2, nothing written, PATTERN in the message (and not NOT)
 refused() {
