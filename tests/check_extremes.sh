@@ -75,7 +75,10 @@ case_ fine-h1_32 ok "$M" "$I" "$A" "LOAD      $(printf '%10s' $FN)" 'MESH       
 # scenes too long for this test (make
 # bench runs them, doc/performance.md), against the same scenes with G
 # dense (PRODUCT FFT), refused where they do not fit.  Numbers only: no
-# run.  Bounds: mu_T = 10 (cutoff 4, F_hat 0.02, V_hat 1.25, stroke 60) at
+# run.  The sliding scenes on elements of half the static cohesive zone
+# (MESH H/EPS 0.0585 at mu_T 10, 0.123 at 6.08: the finest the accuracy
+# target picks for them, at low speed), so that their fine zones are
+# large.  Bounds: mu_T = 10 (cutoff 4, F_hat 0.02, V_hat 1.25, stroke 60) at
 # most 1/3 of its dense estimate; mu_T = 20 static within 4.5 GiB (the band
 # of K1 alone is 2.1 GiB there; measured when written: 4.19 against 24
 # dense, refused); a stroke of 4000 eps at mu_T = 6.08 within 2 GiB
@@ -88,16 +91,26 @@ est() {   # est NAME CARDS...: "compressed|dense GiB" from --echo
              /^\$   MEMORY    about / { v = $4; u = $5; v *= u == "GiB" ? 1 : u == "MiB" ? 1 / 1024 : u == "TiB" ? 1024 : 0 }
              END { printf "%s %.3g\n", g, v }'
 }
-refused() { RECIP_MEM_MAX=16G "$bin" -q -o "$tmp/$1.out" "$tmp/$1.deck" 2>"$tmp/$1.err"; [ $? = 2 ] && grep -q 'would be needed' "$tmp/$1.err"; }
+# refused NAME: --echo says it does not fit (so that a scene that fits is
+# never run here), and the run exits 2 before it starts, naming the need
+refused() {
+    RECIP_MEM_MAX=16G "$bin" --echo "$tmp/$1.deck" 2>/dev/null | grep -q 'DOES NOT FIT' || {
+        echo "the estimate fits: not run" >"$tmp/$1.err"; return 1; }
+    RECIP_MEM_MAX=16G "$bin" -q -o "$tmp/$1.out" "$tmp/$1.deck" 2>"$tmp/$1.err"
+    [ $? = 2 ] && grep -q 'would be needed' "$tmp/$1.err"
+}
 P() { printf 'SOLVER       SURFACE     1E-10      1E-8        50         8    0.0001%10s' "$1"; }
 A10='ADHESION        10.0       4.0'
 A20='ADHESION        20.0'
 A6='ADHESION        6.08       4.0'
 S10='SLIDING         1.25      60.0        10'
 S4k='SLIDING         1.25    4000.0         1'
-c10=$(est mu10 "$M" "$I" "$A10" 'LOAD            0.02' "$S10"); d10=$(est mu10d "$M" "$I" "$A10" 'LOAD            0.02' "$S10" "$(P FFT)")
+H10='MESH          0.0585'
+R10='RUNIN          284.0'   # 4 a, the run-in of doc/performance.md's measurements
+H6='MESH           0.123'
+c10=$(est mu10 "$M" "$I" "$A10" 'LOAD            0.02' "$S10" "$H10" "$R10"); d10=$(est mu10d "$M" "$I" "$A10" 'LOAD            0.02' "$S10" "$H10" "$R10" "$(P FFT)")
 c20=$(est mu20 "$M" "$I" "$A20" 'LOAD            0.01'); d20=$(est mu20d "$M" "$I" "$A20" 'LOAD            0.01' "$(P FFT)")
-c4k=$(est s4k "$M" "$I" "$A6" 'LOAD           0.012' "$S4k"); d4k=$(est s4kd "$M" "$I" "$A6" 'LOAD           0.012' "$S4k" "$(P FFT)")
+c4k=$(est s4k "$M" "$I" "$A6" 'LOAD           0.012' "$S4k" "$H6"); d4k=$(est s4kd "$M" "$I" "$A6" 'LOAD           0.012' "$S4k" "$H6" "$(P FFT)")
 awk -v c="$c10" -v d="$d10" 'BEGIN { split(c, a, " "); split(d, b, " "); exit !(a[1] == "compressed" && b[1] == "dense" && a[2] > 0 && a[2] <= b[2] / 3) }' &&
     ok "mu_T 10, stroke 60: G $c10 GiB against $d10 GiB (at most a third)" || fail "mu_T 10, stroke 60: G $c10 GiB against $d10 GiB"
 awk -v c="$c20" 'BEGIN { split(c, a, " "); exit !(a[1] == "compressed" && a[2] > 0 && a[2] <= 4.5) }' && refused mu20d &&
