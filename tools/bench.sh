@@ -85,12 +85,16 @@ extreme() {
         "$out/x-$1.time" "$out/x-$1/summary.dat" >>"$out/extremes.dat"
 }
 
-# the x scene: the issue's decks (R 100, E0/Einf 0.1, nu 0.49, the rest default)
+# the x scene: the extremes' decks (R 100, E0/Einf 0.1, nu 0.49, no error
+# estimate, the rest default)
 extremes() {
     P='SOLVER       SURFACE     1E-10      1E-8        50         8    0.0001       FFT'
     base='MATERIAL         0.1      0.49\nINDENTER       100.0\n'
-    m10="${base}ADHESION        10.0       4.0\nLOAD            0.02\nSLIDING         1.25      60.0        10\n"
-    s4k="${base}ADHESION        6.08       4.0\nLOAD           0.012\nSLIDING         1.25    4000.0         1\n"
+    # elements of half the static cohesive zone, the mu_T 10 deck's run-in
+    # 4 a: the fine zones doc/performance.md's extremes were measured on
+    base="${base}ACCURACY        1E-2                           OFF\n"
+    m10="${base}ADHESION        10.0       4.0\nLOAD            0.02\nSLIDING         1.25      60.0        10\nMESH          0.0585\nRUNIN          284.0\n"
+    s4k="${base}ADHESION        6.08       4.0\nLOAD           0.012\nSLIDING         1.25    4000.0         1\nMESH           0.123\n"
     printf '# recip extremes.dat: name cpu_s peak_MiB unknowns W_hat L0_eps pmax_E0s G\n' >"$out/extremes.dat"
     extreme mu10-dense "$(printf "${m10}${P}\nEND\n")"
     extreme mu10 "$(printf "${m10}END\n")"
