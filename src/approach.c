@@ -129,6 +129,8 @@ static int approach_summary(run_ctx *r, const approach_books *ab, const char *di
     if (!r->quiet) {
         report_result_approach(ab->pull / m->r, ab->jump_in, ab->jump_out, dir);
         report_result_si(&sum, dir);
+    }
+    if (!r->companion) {               /* warnings are printed under -q too */
         report_warn_static_end(d, m, r->st.s, ab->pull);
         if (deck_checks_mesh(d) && !err.met) report_warn_scene_target(d, m, r->st.s, &err);
     }

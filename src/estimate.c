@@ -120,6 +120,7 @@ static int estimate_companion(run_ctx *r, deck_t *dc, int full, const char *dir,
     }
     if (run_ctx_init(&c, dc, 1)) rc = RUN_NUMFAIL;
     else {
+        c.companion = 1;
         c.need_steady = *one;
         c.ncycles_full = full;
         rc = slide_scene(&c, dir, 0);
@@ -378,7 +379,10 @@ static int estimate_static_companion(const run_ctx *r, const deck_t *dc, const c
     out->l = out->delta = out->pull = NAN;
     if (out_mkdir(dir) || estimate_echo(dc, dir)) return -1;
     if (run_ctx_init(&c, dc, 1)) rc = RUN_NUMFAIL;
-    else rc = dc->approach ? approach_scene(&c, dir) : static_scene(&c, dir);
+    else {
+        c.companion = 1;
+        rc = dc->approach ? approach_scene(&c, dir) : static_scene(&c, dir);
+    }
     if (rc == RUN_OK) {
         out->l = sol_contact_length(c.st.s, c.m->adhesion);
         out->delta = c.st.s->delta;

@@ -219,11 +219,13 @@ void report_put_scene_error(report_sum *sum, const scene_error *e, const deck_t 
 void report_warn_static_end(const deck_t *d, const model_t *m, const sol_t *s, double pull)
 {
     double l = sol_contact_length(s, m->adhesion);
-    if (0.5 * l > 0.2 * m->r)
+    /* at a half-width of R/2 the parabola's gap is 7% below the circle's
+     * (1% at 0.2 R): past it the results are no longer the cylinder's */
+    if (0.5 * l > 0.5 * m->r)
         fprintf(stderr, "recip: warning: %s: the contact is %.4g eps long, %.2g R: beyond the "
-                "small slopes of the model (its half-width over R at most about 0.2, where the "
-                "parabola differs from the circle by 1%%): the results are the parabola's, not "
-                "the cylinder's; a smaller load (or a larger R/EPS) stays within it\n",
+                "small slopes of the model (its half-width is over R/2, where the parabola's "
+                "gap is 7%% below the circle's; 1%% at 0.2 R): the results are the parabola's, "
+                "not the cylinder's; a smaller load (or a larger R/EPS) stays within it\n",
                 d->path, l, l / m->r);
     if (d->approach && l > 0)
         fprintf(stderr, "recip: warning: %s: APPROACH: the retraction ends at DMIN/EPS %g still "

@@ -50,6 +50,7 @@ typedef struct {
     surf_t *sf;           /* SURFACE path: the compliance cache */
     const path_ops *path; /* SURFACE or FULL, chosen once (path.h) */
     int quiet;
+    int companion;        /* a run of the error estimate's (its warnings are the run's) */
     double e;             /* modulus of the current solve */
     double *history_term; /* [nh] h of the current step (visco_history; NULL: elastic) */
     double *fsurf;        /* [ns] surface nodal forces of the state */

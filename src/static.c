@@ -40,6 +40,8 @@ int static_scene(run_ctx *r, const char *dir)
     if (!r->quiet) {
         report_result_static(m, s, dir);
         report_result_si(&sum, dir);
+    }
+    if (!r->companion) {               /* warnings are printed under -q too */
         report_warn_static_end(d, m, s, 0.0);
         if (deck_checks_mesh(d) && !err.met) report_warn_scene_target(d, m, s, &err);
     }

@@ -16,6 +16,14 @@
 #            at NCYCLES with cycle_err_est 0.35 above CYCLE TOL 1e-4 (and
 #            W_change 0.19 above WTOL); the warning names both and NCYCLES
 #            (NCYCLES 0, the runin deck: not a word of it)
+#   slopes   LOAD 1.0 without adhesion: a contact of 226 eps, 2.3 R, past
+#            the small slopes (warned over R: half-width R/2, where the
+#            parabola's gap is 7% below the circle's)
+#   bound    mu_T 3, APPROACH 0.5 -15 1: the retraction ends at DMIN still
+#            in contact (26.5 eps): the pull-off is only a bound, and the
+#            warning suggests a lower DMIN/EPS
+# The sound LOAD (0.012 at mu_T 1: L 48 eps, 0.48 R) does not warn of
+# the slopes.
 . tests/lib.sh
 
 base() {   # base LOAD: the cards of a small adhesive scene
@@ -29,23 +37,28 @@ base() {   # base LOAD: the cards of a small adhesive scene
 { base 0.005; card SLIDING 10.0 20.0 0 0.5; card RUNIN 20.0; card MESH 0.5 300.0 60.0; echo END; } >"$tmp/runin.deck"
 { base 0.005; card SLIDING 10.0 10.0 3 0.5; card MESH 1.0 0 0; echo END; } >"$tmp/ncycles.deck"
 { base 0.012; echo END; } >"$tmp/sound.deck"
+{ card MATERIAL 0.1 0.49; card INDENTER 100.0; card LOAD 1.0; card ACCURACY 1E-2 "" "" OFF; echo END; } >"$tmp/slopes.deck"
+{ card MATERIAL 0.1 0.49; card INDENTER 100.0; card ADHESION 3.0; card APPROACH 0.5 -15.0 1.0
+  card ACCURACY 1E-2 "" "" OFF; echo END; } >"$tmp/bound.deck"
 
 # expect NAME PATTERN WHAT: stderr of the run of NAME matches PATTERN
 expect() {
     if grep -q "warning: .*$2" "$tmp/$1.err"; then ok "$1: warns of $3"
     else fail "$1: no warning of $3 (pattern '$2'); stderr was:"; sed 's/^/    /' "$tmp/$1.err"; fi
 }
-for n in mesh stroke memory memacc dstep runin ncycles sound; do one "$n"; done
+for n in mesh stroke memory memacc dstep runin ncycles sound slopes bound; do one "$n"; done
 expect mesh 'MESH H/EPS 5 is .* set MESH H/EPS to at most 0.33' "a coarse adhesive mesh, with the bound"
 expect stroke 'SLIDING STROKE/EPS 1 is shorter than half the contact length.*set SLIDING STROKE/EPS to at least' "a stroke shorter than the contact"
 expect memory 'STROKE/EPS 10 is shorter than the relaxation length .* = 100 eps.*about 35 cycles.*raise SLIDING NCYCLES' "a stroke shorter than the material's memory, and how many cycles"
 expect dstep 'SLIDING DSTEP/EPS 0.5 is longer than the relaxation length .* = 0.1 eps.*at most 0.1' "a step longer than the memory"
 expect runin 'steady sliding not reached.*raise RUNIN TRAVEL/EPS' "an unsteady run-in, naming RUNIN TRAVEL"
 expect ncycles 'ncycles.deck: the cycles stopped at SLIDING NCYCLES 3 before they settled (cycle_err_est 0.3[0-9]* above CYCLE TOL 0.001, W_change 0.1[0-9]* above WTOL 0.001).*raise NCYCLES' "cycles stopped at NCYCLES unsettled, naming cycle_err_est, CYCLE TOL and NCYCLES"
+expect slopes 'the contact is 226.* eps long, 2.3 R: beyond the small slopes.*a smaller load' "a contact past the small slopes"
+expect bound 'APPROACH: the retraction ends at DMIN/EPS -15 still in contact (26.* eps long).*only a bound.*set DMIN/EPS lower' "a pull-off that is only a bound, with a lower DMIN"
 if grep -q 'stopped at SLIDING NCYCLES' "$tmp/runin.err"; then
     fail "runin (NCYCLES 0, no cycles asked for): warned of cycles stopped at NCYCLES:"; grep 'NCYCLES' "$tmp/runin.err"
 else ok "runin (NCYCLES 0: no cycles asked for): no warning of the cycles"; fi
-for n in mesh stroke memory dstep runin ncycles sound; do
+for n in mesh stroke memory dstep runin ncycles sound slopes bound; do
     [ "$(cat "$tmp/$n.rc")" = 0 ] || fail "$n: exit $(cat "$tmp/$n.rc") (a warning must not stop the run)"
 done
 if grep -q 'shorter than the relaxation length' "$tmp/memacc.err"; then
