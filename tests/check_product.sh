@@ -41,15 +41,15 @@ scene1() {
     card SOLVER SURFACE "" "" "" "" "" "$1"
     echo END
 }
-# close NAME1 NAME2 WHAT: W_hat, L0 and pmax of two runs within 1e-8
+# close NAME1 NAME2 WHAT1 WHAT2: W_hat, L0 and pmax of two runs within 1e-8
 close() {
     for k in W_hat L0_eps pmax_E0s; do
         a=$(key "$tmp/$1" $k); b=$(key "$tmp/$2" $k)
         r=$(awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; if (d < 0) d = -d; s = b < 0 ? -b : b;
               print (d <= 1e-8 * s) ? "ok " d / s : "bad " d / s }')
         case "$r" in
-            ok*) ok "$k $3 $a, with G dense $b: relative difference ${r#ok } <= 1e-8" ;;
-            *) fail "$k $3 $a, with G dense $b: relative difference ${r#bad } > 1e-8" ;;
+            ok*) ok "$k $3 $a, $4 $b: relative difference ${r#ok } <= 1e-8" ;;
+            *) fail "$k $3 $a, $4 $b: relative difference ${r#bad } > 1e-8" ;;
         esac
     done
 }
@@ -60,15 +60,7 @@ one dense
 for r in fft dense; do
     [ "$(cat "$tmp/$r.rc")" = 0 ] || { echo "FAIL PRODUCT run $r: exit $(cat "$tmp/$r.rc"): $(head -c 300 "$tmp/$r.err")"; exit 1; }
 done
-for k in W_hat L0_eps pmax_E0s; do
-    a=$(key "$tmp/fft" $k); b=$(key "$tmp/dense" $k)
-    r=$(awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; if (d < 0) d = -d; s = b < 0 ? -b : b;
-          print (d <= 1e-8 * s) ? "ok " d / s : "bad " d / s }')
-    case "$r" in
-        ok*) ok "$k by FFT $a, by dgemv $b: relative difference ${r#ok } <= 1e-8" ;;
-        *) fail "$k by FFT $a, by dgemv $b: relative difference ${r#bad } > 1e-8" ;;
-    esac
-done
+close fft dense "by FFT" "by dgemv"
 if cmp -s "$tmp/fft/cycles.dat" "$tmp/dense/cycles.dat"; then
     fail "cycles.dat identical bit for bit: no product went through the FFT"
 else ok "cycles.dat differs in the last digits: the FFT served"; fi
@@ -87,7 +79,7 @@ for f in cycles.dat history.dat profile.dat; do
 done
 [ $same = 1 ] && ok "PRODUCT COMPRESS under RUNIN STEADY: G dense, the FFT run's tables bit for bit" ||
     fail "PRODUCT COMPRESS under RUNIN STEADY: tables differ from the FFT run's (G should stay dense)"
-close cfull ffull "with G compressed"
+close cfull ffull "with G compressed" "with G dense"
 grep -v '^#' "$tmp/ffull/history.dat" >"$tmp/a"; grep -v '^#' "$tmp/cfull/history.dat" >"$tmp/b"
 if cmp -s "$tmp/a" "$tmp/b"; then
     fail "G compressed: history.dat identical bit for bit: the form did not serve"

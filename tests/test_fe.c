@@ -204,6 +204,17 @@ static void test_surf_prop(void **state)
     }
 }
 
+/* The mu_T = 6.08 scene of the G-compression tests. */
+static const char gtoe_deck[] =
+    "TITLE           gtoe\n"
+    "MATERIAL         0.1      0.49\n"
+    "INDENTER       100.0\n"
+    "ADHESION        6.08       4.0\n"
+    "LOAD           0.012\n"
+    "SLIDING         1.25      40.0         1\n"
+    "MESH            0.25\n"
+    "END\n";
+
 /* gtoe: a window's product by FFT (Toeplitz plus low rank) against dgemv
  * on the G of a sliding scene, one and two vectors, windows across the
  * fine zone; the error bound is gtoe.h's, tol max|G| |x|_2 (twice it: the
@@ -212,15 +223,6 @@ static void test_surf_prop(void **state)
  * every product is handed back (1), never answered wrongly. */
 static void test_gtoe(void **state)
 {
-    static const char txt[] =
-        "TITLE           gtoe\n"
-        "MATERIAL         0.1      0.49\n"
-        "INDENTER       100.0\n"
-        "ADHESION        6.08       4.0\n"
-        "LOAD           0.012\n"
-        "SLIDING         1.25      40.0         1\n"
-        "MESH            0.25\n"
-        "END\n";
     const double tol = 1e-11;
     deck_t *d = malloc(sizeof *d);
     model_t *m;
@@ -233,7 +235,7 @@ static void test_gtoe(void **state)
     (void)state;
     setenv("RECIP_GCACHE", "off", 1);
     assert_non_null(d);
-    assert_int_equal(deck_read_mem("gtoe.deck", txt, strlen(txt), d, stderr), 0);
+    assert_int_equal(deck_read_mem("gtoe.deck", gtoe_deck, strlen(gtoe_deck), d, stderr), 0);
     m = model_alloc(d, NULL, stderr);
     assert_non_null(m);
     sf = surf_alloc(m, NULL);
@@ -311,16 +313,6 @@ static void test_gtoe(void **state)
     model_free(m);
     free(d);
 }
-
-static const char gtoe_deck[] =
-    "TITLE           gtoe\n"
-    "MATERIAL         0.1      0.49\n"
-    "INDENTER       100.0\n"
-    "ADHESION        6.08       4.0\n"
-    "LOAD           0.012\n"
-    "SLIDING         1.25      40.0         1\n"
-    "MESH            0.25\n"
-    "END\n";
 
 /* The largest error of the compressed form of sf against the dense G g
  * (ld ns) over max|G| |x|_2: entries (x = e_j), windows and all rows. */
