@@ -215,6 +215,18 @@ static const char gtoe_deck[] =
     "MESH            0.25\n"
     "END\n";
 
+/* The model of gtoe_deck read into d, no G cache. */
+static model_t *gtoe_model(deck_t *d)
+{
+    model_t *m;
+    setenv("RECIP_GCACHE", "off", 1);
+    assert_non_null(d);
+    assert_int_equal(deck_read_mem("gtoe.deck", gtoe_deck, strlen(gtoe_deck), d, stderr), 0);
+    m = model_alloc(d, NULL, stderr);
+    assert_non_null(m);
+    return m;
+}
+
 /* gtoe: a window's product by FFT (Toeplitz plus low rank) against dgemv
  * on the G of a sliding scene, one and two vectors, windows across the
  * fine zone; the error bound is gtoe.h's, tol max|G| |x|_2 (twice it: the
@@ -233,11 +245,7 @@ static void test_gtoe(void **state)
     char msg[MODEL_MSG] = "";
     unsigned seed = 12345;
     (void)state;
-    setenv("RECIP_GCACHE", "off", 1);
-    assert_non_null(d);
-    assert_int_equal(deck_read_mem("gtoe.deck", gtoe_deck, strlen(gtoe_deck), d, stderr), 0);
-    m = model_alloc(d, NULL, stderr);
-    assert_non_null(m);
+    m = gtoe_model(d);
     sf = surf_alloc(m, NULL);
     assert_non_null(sf);
     ns = sf->ns;
@@ -359,11 +367,7 @@ static void test_gtoe_build(void **state)
     char msg[MODEL_MSG] = "";
     FILE *f;
     (void)state;
-    setenv("RECIP_GCACHE", "off", 1);
-    assert_non_null(d);
-    assert_int_equal(deck_read_mem("gtoe.deck", gtoe_deck, strlen(gtoe_deck), d, stderr), 0);
-    m = model_alloc(d, NULL, stderr);
-    assert_non_null(m);
+    m = gtoe_model(d);
     dense = surf_alloc(m, NULL);
     sf = surf_alloc(m, &so);
     assert_non_null(dense);
