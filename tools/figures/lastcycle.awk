@@ -1,6 +1,7 @@
 # lastcycle.awk -- the last complete reciprocating cycle of a history.dat:
 # the row where the last -x leg starts (its reversal point, the last row of
-# the previous leg) and every row after it (the -x leg, then the +x leg).
+# the previous leg, or the first row when the run begins with that leg)
+# and every row after it (the -x leg, then the +x leg).
 # Column 2 (c/R) is shifted to the middle of the stroke, so that every run's
 # cycle spans -l0/2R .. l0/2R whatever the length of its run-in.
 # With -v legs=1 the two legs are two gnuplot blocks (index 0: -x, index 1:
@@ -14,6 +15,9 @@ END {
     if ((getline ok < (st "status")) <= 0 || ok != "0") exit 1
     s = 0
     for (i = 2; i <= n; i++) if (dir[i] < 0 && dir[i - 1] > 0) s = i - 1
+    # a run whose first rows are the -x leg (steady sliding found at the
+    # track's end, one cycle): that leg is the last cycle's
+    if (s == 0 && n > 1 && dir[1] < 0) s = 1
     if (s == 0) exit 1
     lo = hi = c[s]
     for (i = s; i <= n; i++) { if (c[i] < lo) lo = c[i]; if (c[i] > hi) hi = c[i] }
