@@ -49,7 +49,7 @@ const report_keydef report_keys[REPORT_NKEY] = {
     { "adapt_rejects", 1, "SLIDING, ADAPT BALANCE: steps taken again at half the length" },
     { "dstep_min_eps", 0, "SLIDING, ADAPT BALANCE: the shortest travel per step of the legs, eps" },
     { "dstep_max_eps", 0, "SLIDING, ADAPT BALANCE: the longest, eps" },
-    { "W_hat_err", 0, "SLIDING: estimated error of W_hat from the cycles, the balance and (CYCLE CHECK) the step and the mesh, W/(E0* R l0)" },
+    { "W_hat_err", 0, "SLIDING: estimated error of W_hat: the cycles, the step (or the balance), the mesh with the grading, the cutoff (W_err_*), W/(E0* R l0)" },
     { "W_hat_check", 0, "SLIDING, CYCLE CHECK STEP or BOTH: W_hat of a check cycle at twice the step (nan: it failed)" },
     { "W_hat_mesh", 0, "SLIDING, CYCLE CHECK MESH, BOTH or AUTO: W_hat of the companion run on a mesh of twice the element size (nan: it failed)" },
         { "Fn_N_m", 0, "physical units: normal force at the end, F_n, N/m" },
