@@ -26,6 +26,13 @@ RECIP_GCACHE=off; export RECIP_GCACHE
 tab="$out/bench.dat"
 : >"$tab.tmp"
 
+# The knob tables of doc/performance.md are measured with the history's
+# linear interpolant and without the error estimate's runs: each knob's own
+# effect and cost.
+bench_accuracy() {
+    printf '%-10s%10s%10s%10s%10s\n' ACCURACY 1E-2 LINEAR '' OFF
+}
+
 # deck NAME H DSTEP CUTOFF GROWTH DEPTH EPSREL PATH [ETA]: the scene with
 # these knobs (H 0: the automatic size; DSTEP 0: one element)
 deck5a() {
@@ -36,6 +43,7 @@ deck5a() {
     printf 'SLIDING         1.25      60.0         5%10s\n' "$3"
     printf 'MESH      %10s         0%10s%10s\n' "$2" "$6" "$5"
     printf 'SOLVER    %10s     1e-12%10s%10s%10s%10s\n' "$8" "$7" '' '' "${9:-}"
+    bench_accuracy
     printf 'END\n'
 }
 deck6() {
@@ -44,8 +52,10 @@ deck6() {
     printf 'ADHESION        6.08%10s\n' "$4"
     printf 'LOAD           0.012\n'
     printf 'SLIDING         1.25     120.0         2%10s\n' "$3"
-    printf 'MESH      %10s         0%10s%10s\n' "$2" "$6" "$5"
+    # H 0: half the static cohesive zone, the size the table was measured on
+    printf 'MESH      %10s         0%10s%10s\n' "$([ "$2" = 0 ] && echo 0.1233 || echo "$2")" "$6" "$5"
     printf 'SOLVER    %10s     1e-12%10s%10s%10s%10s\n' "$8" "$7" '' '' "${9:-}"
+    bench_accuracy
     printf 'END\n'
 }
 
