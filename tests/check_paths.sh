@@ -16,10 +16,16 @@
 # two nearby roots of the same equations (contact 5.7 eps long against
 # 0.26 with the quadratic history), so there they would differ by branch,
 # not by equations.
+# The error estimate is off (ACCURACY field 4): its companions' pull-off
+# next to the jump-out is sampled, and which samples bracket it can differ
+# in the last bits between the paths (0.001 against 0.00085 under SkylakeX
+# kernels); the check is of the two paths' equations, check_accuracy that
+# of the estimate.
 . tests/lib.sh
 deck() {   # deck NAME CARDS...: write $tmp/NAME.deck
     name=$1; shift
-    { for c in "$@"; do printf '%s\n' "$c"; done; echo END; } >"$tmp/$name.deck"
+    { for c in "$@"; do printf '%s\n' "$c"; done
+      printf '%-10s%10s%10s%10s%10s\n' ACCURACY 1E-2 '' '' OFF; echo END; } >"$tmp/$name.deck"
 }
 M='MATERIAL         1.0      0.49'
 I='INDENTER       100.0'
