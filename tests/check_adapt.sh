@@ -37,10 +37,11 @@
 . tests/lib.sh
 t0=$(date +%s)
 
-base() {
+base() {   # without the error estimate: the check is of the step control
     card TITLE "ADAPT: $1"
     card MATERIAL 0.1 0.49
     card INDENTER 100.0
+    card ACCURACY 1E-2 "" "" OFF
 }
 # ---------------------------------------------------------------- (a)
 { base lowv; card ADHESION 6.08 4.0; card LOAD -0.009; card SLIDING 0.01 60.0 1 0.25

@@ -59,6 +59,7 @@ scene() {   # scene NAME NCYCLES WTOL DSTEP [CARD-LINE...]
       card SLIDING 100.0 20.0 "$_c" "$_d" "$_w"
       card RUNIN 20.0
       card MESH 0.5 300.0 60.0
+      card ACCURACY 1E-2 "" "" OFF      # the cycles, not the discretization
       for _l in "$@"; do echo "$_l"; done
       echo END; } >"$tmp/$_n.deck"
 }

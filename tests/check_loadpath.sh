@@ -13,7 +13,10 @@
 # branch, and this check fails.  About 40 s of CPU.
 . tests/lib.sh
 OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}; export OPENBLAS_NUM_THREADS
-scene() { card MATERIAL 1.0 0.49; card INDENTER 100; card ADHESION 6.08 3; card MESH 0.125; }
+scene() {   # without the error estimate: the check is of the load's path
+    card MATERIAL 1.0 0.49; card INDENTER 100; card ADHESION 6.08 3; card MESH 0.125
+    card ACCURACY 1E-2 "" "" OFF
+}
 { card TITLE "check_loadpath: LOAD"; scene; card LOAD 0.012; echo END; } >"$tmp/l.deck"
 { card TITLE "check_loadpath: the approach branch"; scene; card APPROACH 9.0 -2.5 1.0 0.5; echo END; } >"$tmp/a.deck"
 one l; one a
