@@ -100,6 +100,18 @@ typedef struct {
     double w, l0, ft;
 } estimate_run;
 
+/* The end of companion c of run r: its G kept in the cache (a failure
+ * said as a warning of r's deck), its context freed. */
+static void estimate_companion_end(const run_ctx *r, run_ctx *c)
+{
+    if (c->sf) {
+        char why[MODEL_MSG];
+        if (surf_save(c->sf, why) && !r->quiet)
+            fprintf(stderr, "recip: warning: %s: %s\n", r->d->path, why);
+    }
+    run_ctx_free(c);
+}
+
 /* A companion run into dir on deck dc, quiet, its results into *out.
  * With one set, it runs one cycle (dc's NCYCLES 1), from its own steady
  * sliding, unless it finds none: then all of the deck's, full, and *one
@@ -135,12 +147,7 @@ static int estimate_companion(run_ctx *r, deck_t *dc, int full, const char *dir,
         out->l0 = c.st.sl.len0;
         out->ft = c.st.sl.ft_steady;
     }
-    if (c.sf) {
-        char why[MODEL_MSG];
-        if (surf_save(c.sf, why) && !r->quiet)
-            fprintf(stderr, "recip: warning: %s: %s\n", r->d->path, why);
-    }
-    run_ctx_free(&c);
+    estimate_companion_end(r, &c);
     return rc;
 }
 
@@ -388,11 +395,7 @@ static int estimate_static_companion(const run_ctx *r, const deck_t *dc, const c
         out->delta = c.st.s->delta;
         out->pull = c.pulloff;
     }
-    if (c.sf) {
-        char why[MODEL_MSG];
-        if (surf_save(c.sf, why) && !r->quiet) fprintf(stderr, "recip: warning: %s\n", why);
-    }
-    run_ctx_free(&c);
+    estimate_companion_end(r, &c);
     return rc;
 }
 

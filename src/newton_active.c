@@ -103,6 +103,14 @@ static void newton_full_reactions(newton_work *w, double e, const double *h, con
     }
 }
 
+/* The active set did not settle within MAXIT: the message, NEWTON_MAXIT. */
+static int newton_active_unsettled(const newton_opts *o, const sol_t *s, char *msg)
+{
+    snprintf(msg, NEWTON_MSG, "active set not settled after %d iterations "
+             "(c/eps = %g, delta/eps = %g)", o->maxit, s->c, s->delta);
+    return NEWTON_MAXIT;
+}
+
 /* s from u = u_prof + delta u_unit and its reactions, and the next
  * active set into w->mark: the active nodes that press, the others that
  * overlap by more than tol.  1 if the set is the same, else 0. */
@@ -158,9 +166,7 @@ int newton_unilateral_full(newton_work *w, double e, const double *h,
         if (rc) return 0;
         memcpy(w->active, w->mark, (size_t)ns);
     }
-    snprintf(msg, NEWTON_MSG, "active set not settled after %d iterations "
-             "(c/eps = %g, delta/eps = %g)", o->maxit, s->c, s->delta);
-    return NEWTON_MAXIT;
+    return newton_active_unsettled(o, s, msg);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -290,8 +296,6 @@ int newton_unilateral_surface(newton_work *w, double e, const double *h,
         if (same) return 0;
         memcpy(w->active, w->mark, (size_t)ns);
     }
-    snprintf(msg, NEWTON_MSG, "active set not settled after %d iterations "
-             "(c/eps = %g, delta/eps = %g)", o->maxit, s->c, s->delta);
-    return NEWTON_MAXIT;
+    return newton_active_unsettled(o, s, msg);
 }
 
