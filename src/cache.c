@@ -1,6 +1,7 @@
 /* cache.c -- the folder of the caches kept between runs (see cache.h). */
 #include "cache.h"
 
+#include "mem.h"
 #include "out.h"
 
 #include <ctype.h>
@@ -41,19 +42,9 @@ double cache_cap(void)
 {
     static int warned = 0;
     const char *e = getenv("RECIP_GCACHE_MAX");
-    char *end;
     double v;
     if (!e || !*e) return CACHE_DEFAULT_CAP;
-    v = strtod(e, &end);
-    switch (toupper((unsigned char)*end)) {
-    case 'K': v *= 1024.0; end++; break;
-    case 'M': v *= 1048576.0; end++; break;
-    case 'G': v *= 1073741824.0; end++; break;
-    case 'T': v *= 1099511627776.0; end++; break;
-    default: break;
-    }
-    if (toupper((unsigned char)*end) == 'B') end++;
-    if (end != e && !*end && v >= 0) return v;
+    if (mem_parse_size(e, &v)) return v;
     if (!warned)
         fprintf(stderr, "recip: warning: RECIP_GCACHE_MAX='%s' ignored: expected a size in "
                 "bytes, with K, M, G or T for powers of 1024 (4G, 500M), or 0 for no cap; "

@@ -6,9 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* A size "12", "4G", "500M" (powers of 1024) into *v.  1, or 0 if it is
- * not one. */
-static int mem_parse(const char *s, double *v)
+int mem_parse_size(const char *s, double *v)
 {
     char *end;
     double x = strtod(s, &end);
@@ -20,7 +18,7 @@ static int mem_parse(const char *s, double *v)
     default: break;
     }
     if (toupper((unsigned char)*end) == 'B') end++;
-    if (end == s || *end || !(x > 0)) return 0;
+    if (end == s || *end || !(x >= 0)) return 0;
     *v = x;
     return 1;
 }
@@ -103,7 +101,7 @@ double mem_ceiling(char *from, size_t n, int *fixed)
     double v, best = 0, s;
     *fixed = 1;
     if (e && *e) {
-        if (mem_parse(e, &v)) {
+        if (mem_parse_size(e, &v) && v > 0) {
             snprintf(from, n, "RECIP_MEM_MAX");
             return v;
         }

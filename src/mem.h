@@ -22,6 +22,10 @@
  * malformed RECIP_MEM_MAX is warned of on stderr (once) and ignored. */
 double mem_ceiling(char *from, size_t n, int *fixed);
 
+/* A size "12", "4G", "500M" (K, M, G, T: powers of 1024; a B after them
+ * allowed), at least 0, into *v.  1, or 0 if s is not one. */
+int mem_parse_size(const char *s, double *v);
+
 /* bytes as "34.4 MiB", "24.1 GiB" into buf (n chars). */
 void mem_size(double bytes, char *buf, size_t n);
 
