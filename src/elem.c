@@ -132,7 +132,6 @@ int elem_assemble(const mesh_t *m, double nu, int bbar, band_t *k)
     int ex, ey, a, c, d;
     double ke[64], xe[4], ye[4];
     int dof[8];
-    band_zero(k);
     for (ex = 0; ex < m->nnx - 1; ex++)
         for (ey = 0; ey < m->nny - 1; ey++) {
             int ni[4] = {ex, ex + 1, ex + 1, ex}, nj[4] = {ey, ey, ey + 1, ey + 1};

@@ -25,7 +25,9 @@ double elem_q4_energy(const double xe[4], const double ye[4], double nu,
                       const double ue[8]);
 
 /* Assemble K1 (unit modulus) of mesh m into symmetric band k (n = ndof,
- * kd = m->kd); constrained dofs get a unit diagonal and no coupling.
+ * kd = m->kd), which holds zeros (as band_alloc leaves it: its pages are
+ * first touched here); constrained dofs get a unit diagonal and no
+ * coupling.
  * Returns 0, or -1 if an element is inverted. */
 int elem_assemble(const mesh_t *m, double nu, int bbar, band_t *k);
 

@@ -135,7 +135,8 @@ int model_g_compressed(const deck_t *d, int ns);
 
 /* The memory a run of deck d on mesh me needs, about, in bytes, and
  * whether G is compressed (model_g_compressed).  Dense: the band of K1
- * twice (K1 and its factor), G in double and single precision and, at
+ * (twice on the FULL path: K1 and its factor; the SURFACE path factors
+ * it in place), G in double and single precision and, at
  * worst, a dense tangent on every fine-zone node.  Compressed: the band
  * once (factored in place), the banded solves' work (at most 256 MiB),
  * the build's two rounds of products at its widest sketch, the form
@@ -147,7 +148,8 @@ static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *
     const double ns = (double)(me->fine_last - me->fine_first + 1), nd = (double)me->ndof;
     double win;
     *compressed = model_g_compressed(d, (int)ns);
-    if (!*compressed) return 16.0 * (me->kd + 1.0) * nd + 20.0 * ns * ns;
+    if (!*compressed)
+        return (d->solver == DECK_FULL ? 16.0 : 8.0) * (me->kd + 1.0) * nd + 20.0 * ns * ns;
     win = fmin(ns, 2.4 * (m->a_est + m->cutoff) / me->h + 128.0);
     return 8.0 * (me->kd + 1.0) * nd + fmin(256.0 * 1048576.0, 8.0 * 128.0 * nd) +
            2 * 8.0 * ns * (3 * 128 + 2) + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) + 12.0 * win * win +
@@ -353,6 +355,10 @@ static int model_factor_here(model_t *m, char *msg)
 int model_factor(model_t *m, char *msg)
 {
     if (m->k1f) return 0;
+    if (m->k1 && m->factor_in_place) {
+        m->k1f = m->k1;
+        return model_factor_here(m, msg);
+    }
     if (!m->k1) {
         snprintf(msg, MODEL_MSG, "K1's factor was released (the compressed G needs it no more)");
         return -1;

@@ -40,6 +40,8 @@ typedef struct {
     mesh_t *mesh;
     band_t *k1;             /* unit-modulus stiffness, unfactored */
     band_t *k1f;            /* its Cholesky factor (NULL until needed) */
+    int factor_in_place;    /* K1 never applied (SURFACE path): model_factor
+                               factors it in its own storage */
 } model_t;
 
 /* Free m; returns NULL. */
@@ -50,7 +52,8 @@ model_t *model_free(model_t *m);
  * into its caller's msg of MODEL_MSG chars (newton.h). */
 #define MODEL_MSG 512
 
-/* Factor K1 once (dpbtrf), kept in m->k1f.  Returns 0 (also when already
+/* Factor K1 once (dpbtrf), kept in m->k1f: a copy of K1, or K1 itself
+ * when m->factor_in_place is set (as model_factor_in_place).  Returns 0 (also when already
  * factored); -1 out of memory; INFO > 0 when K1 is not positive definite,
  * with the node, its coordinates and the direction of the failing pivot
  * in msg (MODEL_MSG chars).  m->k1f stays NULL on failure. */
