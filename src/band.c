@@ -1,5 +1,6 @@
 /* band.c -- band matrices on top of LAPACK (see band.h for the storage). */
 #include "band.h"
+#include "big.h"
 #include "lapack.h"
 
 #include <stdlib.h>
@@ -15,7 +16,7 @@ band_t *band_alloc(int n, int kd, int general)
     b->kd = kd;
     b->general = general != 0;
     b->ldab = general ? 3 * kd + 1 : kd + 1;
-    b->ab = calloc((size_t)b->ldab * (size_t)n, sizeof(double));
+    b->ab = big_calloc((size_t)b->ldab * (size_t)n, sizeof(double));
     if (general) b->ipiv = calloc((size_t)n, sizeof(int));
     if (!b->ab || (general && !b->ipiv)) return band_free(b);
     return b;
@@ -24,7 +25,7 @@ band_t *band_alloc(int n, int kd, int general)
 band_t *band_free(band_t *b)
 {
     if (!b) return NULL;
-    free(b->ab);
+    big_free(b->ab);
     free(b->ipiv);
     free(b);
     return NULL;

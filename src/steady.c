@@ -1,5 +1,6 @@
 /* steady.c -- steady sliding directly (see steady.h). */
 #include "steady.h"
+#include "big.h"
 #include "lapack.h"
 #include "lj.h"
 
@@ -68,8 +69,8 @@ typedef struct {
 static void steady_ws_free(steady_ws *ws)
 {
     free(ws->decay); free(ws->arm_gain); free(ws->arm_prev); free(ws->modulus); free(ws->g_ahead);
-    free(ws->g_chain); free(ws->chain_u); free(ws->chain_w); free(ws->response);
-    free(ws->response_relaxed); free(ws->tangent); free(ws->ipiv); free(ws->vectors);
+    free(ws->g_chain); free(ws->chain_u); free(ws->chain_w); big_free(ws->response);
+    big_free(ws->response_relaxed); big_free(ws->tangent); free(ws->ipiv); free(ws->vectors);
     free(ws->nodes);
 }
 
@@ -138,7 +139,7 @@ static int steady_rows_ahead(steady_ws *ws, char *msg)
     int c0, c, i, info;
     if (ws->nahead == 0) return 0;
     if ((info = model_factor(m, msg))) return info;
-    buf = malloc((size_t)STEADY_NRHS * (size_t)me->ndof * sizeof(double));
+    buf = big_calloc((size_t)STEADY_NRHS * (size_t)me->ndof, sizeof(double));
     if (!buf) return -1;
     for (c0 = 0; c0 < ws->nahead; c0 += STEADY_NRHS) {
         int nb = ws->nahead - c0 < STEADY_NRHS ? ws->nahead - c0 : STEADY_NRHS;
@@ -146,7 +147,7 @@ static int steady_rows_ahead(steady_ws *ws, char *msg)
         for (c = 0; c < nb; c++)
             buf[(size_t)c * (size_t)me->ndof + (size_t)mesh_sdof(me, me->fine_last + 1 + c0 + c, 1)] = 1;
         if ((info = band_solve(m->k1f, buf, nb))) {
-            free(buf);
+            big_free(buf);
             if (info == -2) return -1;
             snprintf(msg, NEWTON_MSG, "the banded solve for the nodes ahead of the fine zone "
                      "failed (INFO %d)", info);
@@ -157,7 +158,7 @@ static int steady_rows_ahead(steady_ws *ws, char *msg)
                 ws->g_ahead[(size_t)(c0 + c) + (size_t)i * (size_t)ws->nahead] =
                     buf[(size_t)c * (size_t)me->ndof + (size_t)mesh_sdof(me, me->fine_first + i, 1)];
     }
-    free(buf);
+    big_free(buf);
     return 0;
 }
 
@@ -206,11 +207,11 @@ static int steady_response(steady_ws *ws)
 {
     const int n = ws->window_len, jlo = ws->fine_first + ws->window_first;
     int k, i;
-    free(ws->response); free(ws->response_relaxed); free(ws->tangent); free(ws->ipiv);
-    free(ws->vectors);
-    ws->response = malloc((size_t)n * (size_t)n * sizeof(double));
-    ws->response_relaxed = malloc((size_t)n * (size_t)n * sizeof(double));
-    ws->tangent = malloc((size_t)(n + 1) * (size_t)(n + 1) * sizeof(double));
+    big_free(ws->response); big_free(ws->response_relaxed); big_free(ws->tangent);
+    free(ws->ipiv); free(ws->vectors);
+    ws->response = big_calloc((size_t)n * (size_t)n, sizeof(double));
+    ws->response_relaxed = big_calloc((size_t)n * (size_t)n, sizeof(double));
+    ws->tangent = big_calloc((size_t)(n + 1) * (size_t)(n + 1), sizeof(double));
     ws->ipiv = malloc((size_t)(n + 1) * sizeof(int));
     ws->vectors = malloc(6 * (size_t)(n + 1) * sizeof(double));
     if (!ws->response || !ws->response_relaxed || !ws->tangent || !ws->ipiv || !ws->vectors)

@@ -2,6 +2,7 @@
  * propagation, banded solves) or compressed (gtoe_build over banded
  * solves), kept on disk per mesh. */
 #include "surf.h"
+#include "big.h"
 
 #include "cache.h"
 #include "gtoe.h"
@@ -62,7 +63,7 @@ int surf_need_single(surf_t *s)
     int j;
     if (s->g_single) return 0;
     if (!s->g) return -1;           /* compressed: no dense G to copy */
-    if (!(s->g_single = calloc((size_t)s->ns * (size_t)s->ns, sizeof(float)))) return -1;
+    if (!(s->g_single = big_calloc((size_t)s->ns * (size_t)s->ns, sizeof(float)))) return -1;
     for (j = 0; j < s->ns; j++)
         if (s->done[j]) surf_single_column(s, j);
     return 0;
@@ -201,8 +202,8 @@ typedef struct {
 
 static void surf_prop_ws_free(surf_prop_ws *pw)
 {
-    free(pw->uii); free(pw->t); free(pw->z); free(pw->tz); free(pw->zii); free(pw->zcol);
-    free(pw->v); free(pw->w);
+    free(pw->uii); free(pw->t); free(pw->z); free(pw->tz); free(pw->zii); big_free(pw->zcol);
+    big_free(pw->v); big_free(pw->w);
 }
 
 /* pw for the mesh of s.  0, or -1 out of memory (msg). */
@@ -218,9 +219,9 @@ static int surf_prop_ws_alloc(surf_prop_ws *pw, const surf_t *s, char *msg)
     pw->z = malloc(mm * sizeof(double));
     pw->tz = malloc(mm * sizeof(double));
     pw->zii = malloc(mm * sizeof(double));
-    pw->zcol = malloc((size_t)ns * (size_t)m * sizeof(double));
-    pw->v = malloc((size_t)ns * (size_t)(m + 1) * sizeof(double));
-    pw->w = malloc((size_t)ns * (size_t)(m + 1) * sizeof(double));
+    pw->zcol = big_calloc((size_t)ns * (size_t)m, sizeof(double));
+    pw->v = big_calloc((size_t)ns * (size_t)(m + 1), sizeof(double));
+    pw->w = big_calloc((size_t)ns * (size_t)(m + 1), sizeof(double));
     if (pw->uii && pw->t && pw->z && pw->tz && pw->zii && pw->zcol && pw->v && pw->w) return 0;
     snprintf(msg, MODEL_MSG, "out of memory for the propagation of G (%d dofs a block)", m);
     return -1;
@@ -358,7 +359,7 @@ static int surf_dense_arrays(surf_t *s)
     int j;
     s->col = calloc((size_t)s->ns, sizeof *s->col);
     /* one ns-by-ns matrix: pages of columns never asked for stay untouched */
-    s->g = calloc((size_t)s->ns * (size_t)s->ns, sizeof(double));
+    s->g = big_calloc((size_t)s->ns * (size_t)s->ns, sizeof(double));
     if (!s->col || !s->g) return -1;
     for (j = 0; j < s->ns; j++) s->col[j] = s->g + (size_t)j * (size_t)s->ns;
     return 0;
@@ -377,7 +378,7 @@ surf_t *surf_alloc(model_t *m, const surf_opts *o)
      * once (band.h), so as many as 128 fit in 256 MiB of work */
     s->nrhs = (int)fmin(SURF_NRHS_MAX, fmax(4.0, 32.0 * 1048576.0 / (double)m->mesh->ndof));
     s->done = calloc((size_t)s->ns, 1);
-    s->work = malloc((size_t)m->mesh->ndof * (size_t)s->nrhs * sizeof(double));
+    s->work = big_calloc((size_t)m->mesh->ndof * (size_t)s->nrhs, sizeof(double));
     if (!s->done || !s->work || (!s->compressed && surf_dense_arrays(s))) return surf_free(s);
     s->key = surf_key(m);
     if (s->compressed) s->key = surf_key_compressed(s->key, s->tol);
@@ -391,9 +392,9 @@ surf_t *surf_free(surf_t *s)
     if (!s) return NULL;
     free(s->col);
     free(s->done);
-    free(s->g);
-    free(s->g_single);
-    free(s->work);
+    big_free(s->g);
+    big_free(s->g_single);
+    big_free(s->work);
     gtoe_free(s->cg);
     free(s);
     return NULL;

@@ -27,6 +27,9 @@ supp=$(dirname "$0")/valgrind.supp
 # numbers are make test-kernels' business)
 if grep -qw avx2 /proc/cpuinfo 2>/dev/null; then OPENBLAS_CORETYPE=Haswell; else OPENBLAS_CORETYPE=Prescott; fi
 export OPENBLAS_CORETYPE
+# the large arrays from calloc, where memcheck watches them (big.h)
+RECIP_TEST_CALLOC=1
+export RECIP_TEST_CALLOC
 echo "memcheck under OpenBLAS's $OPENBLAS_CORETYPE kernels"
 vg() {   # vg NAME EXPECTED-STATUS: memcheck BIN on TMP/NAME.deck
     valgrind -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect \
