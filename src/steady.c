@@ -4,6 +4,7 @@
 #include "lapack.h"
 #include "lj.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +21,7 @@
 #define STEADY_JUMP_C_MIN 1e-3
 #define STEADY_JUMP_C_MAX 1e8
 #define STEADY_JUMP_NEAR 1e-3
+#define STEADY_REFINE_MAX 30   /* refinement steps on one single-precision factor (as dsgesv) */
 
 /* The workspace of one solve: the chain of surface nodes from the mesh's
  * right end down to the window's left end, its intervals' coefficients,
@@ -45,6 +47,11 @@ typedef struct {
     double *response_relaxed; /* [n*n] the relaxed response G_WW / E0 */
     double *tangent;    /* [(n+1)^2] */
     int *ipiv;          /* [n+1] */
+    float *lu_single;   /* [(n+1)^2] single-precision LU of this or an earlier tangent */
+    int *lu_ipiv;       /* [n+1] its pivots */
+    int lu_order;       /* its order (0: none) */
+    double *refine;     /* [2(n+1)] the refinement's x and r */
+    float *refine_single; /* [n+1] its correction */
     double *vectors;    /* [6*(n+1)] steady_vecs */
     int *nodes;         /* [ns] the window's nodes, then every fine node */
 } steady_ws;
@@ -71,6 +78,7 @@ static void steady_ws_free(steady_ws *ws)
     free(ws->decay); free(ws->arm_gain); free(ws->arm_prev); free(ws->modulus); free(ws->g_ahead);
     free(ws->g_chain); free(ws->chain_u); free(ws->chain_w); big_free(ws->response);
     big_free(ws->response_relaxed); big_free(ws->tangent); free(ws->ipiv); free(ws->vectors);
+    big_free(ws->lu_single); free(ws->lu_ipiv); free(ws->refine); free(ws->refine_single);
     free(ws->nodes);
 }
 
@@ -209,12 +217,19 @@ static int steady_response(steady_ws *ws)
     int k, i;
     big_free(ws->response); big_free(ws->response_relaxed); big_free(ws->tangent);
     free(ws->ipiv); free(ws->vectors);
+    big_free(ws->lu_single); free(ws->lu_ipiv); free(ws->refine); free(ws->refine_single);
+    ws->lu_order = 0;
+    ws->lu_single = big_calloc((size_t)(n + 1) * (size_t)(n + 1), sizeof(float));
+    ws->lu_ipiv = malloc((size_t)(n + 1) * sizeof(int));
+    ws->refine = malloc(2 * (size_t)(n + 1) * sizeof(double));
+    ws->refine_single = malloc((size_t)(n + 1) * sizeof(float));
     ws->response = big_calloc((size_t)n * (size_t)n, sizeof(double));
     ws->response_relaxed = big_calloc((size_t)n * (size_t)n, sizeof(double));
     ws->tangent = big_calloc((size_t)(n + 1) * (size_t)(n + 1), sizeof(double));
     ws->ipiv = malloc((size_t)(n + 1) * sizeof(int));
     ws->vectors = malloc(6 * (size_t)(n + 1) * sizeof(double));
-    if (!ws->response || !ws->response_relaxed || !ws->tangent || !ws->ipiv || !ws->vectors)
+    if (!ws->response || !ws->response_relaxed || !ws->tangent || !ws->ipiv || !ws->vectors ||
+        !ws->lu_single || !ws->lu_ipiv || !ws->refine || !ws->refine_single)
         return -1;
     for (k = 0; k < n; k++) {
         steady_g_chain(ws, ws->window_first + k, jlo);
@@ -310,7 +325,67 @@ static void steady_assemble(steady_ws *ws, const steady_eq *eq, const sol_t *s, 
     }
 }
 
-/* v->res = the Newton step, tangent \ residual.  0, or NEWTON_NAN (a
+/* ws->lu_single = the single-precision LU of the tangent (order nn).
+ * 0, or sgetrf's INFO (no factor held then). */
+static int steady_factor_single(steady_ws *ws, int nn)
+{
+    const size_t len = (size_t)nn * (size_t)nn;
+    size_t q;
+    int info;
+    for (q = 0; q < len; q++) ws->lu_single[q] = (float)ws->tangent[q];
+    sgetrf_(&nn, &nn, ws->lu_single, &nn, ws->lu_ipiv, &info);
+    ws->lu_order = info ? 0 : nn;
+    return info;
+}
+
+/* b = A^-1 b to double precision for the tangent A (order nn), by
+ * iterative refinement on the single-precision LU held, as LAPACK's
+ * dsgesv refines: x += LU^-1 r, r = b - A x, until |r| <= sqrt(nn) |x|
+ * |A| eps (max norms).  The LU of an earlier iterate's tangent serves as
+ * long as the refinement converges; a factor made at half dgetrf's cost
+ * and reused saves most of the solve.  1 if it did not converge (b
+ * unchanged), else 0. */
+static int steady_refine(steady_ws *ws, int nn, double *b)
+{
+    const double *a = ws->tangent, mone = -1.0, pone = 1.0;
+    double *x = ws->refine, *r = ws->refine + nn, anrm = 0, cte, rprev = HUGE_VAL;
+    float *d = ws->refine_single;
+    const int one = 1;
+    int i, k, it, info;
+    char tr = 'N';
+    for (i = 0; i < nn; i++) {
+        double row = 0;
+        for (k = 0; k < nn; k++) row += fabs(a[(size_t)i + (size_t)k * (size_t)nn]);
+        anrm = fmax(anrm, row);
+    }
+    cte = sqrt((double)nn) * anrm * DBL_EPSILON * 0.5;
+    memset(x, 0, (size_t)nn * sizeof(double));
+    memcpy(r, b, (size_t)nn * sizeof(double));
+    for (it = 0; it < STEADY_REFINE_MAX; it++) {
+        double rnrm = 0, xnrm = 0;
+        for (i = 0; i < nn; i++) d[i] = (float)r[i];
+        sgetrs_(&tr, &nn, &one, ws->lu_single, &nn, ws->lu_ipiv, d, &nn, &info);
+        for (i = 0; i < nn; i++) x[i] += (double)d[i];
+        memcpy(r, b, (size_t)nn * sizeof(double));
+        dgemv_(&tr, &nn, &nn, &mone, a, &nn, x, &one, &pone, r, &one);
+        for (i = 0; i < nn; i++) {
+            rnrm = fmax(rnrm, fabs(r[i]));
+            xnrm = fmax(xnrm, fabs(x[i]));
+        }
+        if (!isfinite(rnrm)) return 1;
+        if (rnrm <= xnrm * cte) {
+            memcpy(b, x, (size_t)nn * sizeof(double));
+            return 0;
+        }
+        if (rnrm > 0.5 * rprev) return 1;       /* stalled: the factor no longer serves */
+        rprev = rnrm;
+    }
+    return 1;
+}
+
+/* v->res = the Newton step, tangent \ residual: steady_refine on the
+ * single-precision factor held, made again from this tangent when it
+ * does not serve, dgetrf's LU as the last resort.  0, or NEWTON_NAN (a
  * residual not finite at iteration it) / NEWTON_SINGULAR, with msg. */
 static int steady_linear_solve(steady_ws *ws, const sol_t *s, steady_vecs *v, int it, char *msg)
 {
@@ -323,6 +398,9 @@ static int steady_linear_solve(steady_ws *ws, const sol_t *s, steady_vecs *v, in
                      it, s->c);
             return NEWTON_NAN;
         }
+    if (ws->lu_order == nn && !steady_refine(ws, nn, v->res)) return 0;
+    if (!steady_factor_single(ws, nn) && !steady_refine(ws, nn, v->res)) return 0;
+    ws->lu_order = 0;
     dgetrf_(&nn, &nn, ws->tangent, &nn, ws->ipiv, &info);
     if (info == 0) dgetrs_(&tr, &nn, &one, ws->tangent, &nn, ws->ipiv, v->res, &nn, &info);
     if (info) {
