@@ -9,10 +9,12 @@
 #include <string.h>
 
 /* Doubles of GMRES work for a system of order nn. */
+/* GMRES's work for order nn: its own (newton_window.c), then the
+ * restarts' x, r and a product's scratch */
 static size_t newton_gmres_size(int nn)
 {
     const size_t m = NEWTON_GMRES_MAXIT;
-    return (2 * m + 1) * (size_t)(nn + 1) + (m + 1) * (m + 4) + 3 * (size_t)(nn + 1);
+    return (2 * m + 1) * (size_t)(nn + 1) + (m + 1) * (m + 4) + 5 * (size_t)(nn + 1);
 }
 
 double newton_g_tol(double epsrel)

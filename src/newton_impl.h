@@ -64,9 +64,11 @@ struct newton_work {
     int gmres_last_iters; /* iterations of the last GMRES solve */
 };
 
-#define NEWTON_LU_OWN_MAX 1024  /* the window's order up to which newton_precond solves
+#define NEWTON_LU_OWN_MAX 1024 /* the window's order up to which newton_precond solves
                                     with its own loops (newton_window.c) */
 #define NEWTON_GMRES_MAXIT 30    /* GMRES iterations before a fresh factorization */
+#define NEWTON_GMRES_RESTARTS 3  /* restarts of GMRES on a fresh factor before the
+                                    tangent is called ill-conditioned */
 #define NEWTON_GMRES_REFACTOR 6  /* a solve that took more: factor the next tangent
                                     (a stale factor costs more iterations than a
                                     fresh one costs to make: doc/theory.md sec. 8) */

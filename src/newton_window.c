@@ -165,7 +165,7 @@ static void newton_tangent_mv(const newton_work *w, const newton_lj *lj, const d
  * residual estimate rests on, M^-1 in single precision included.
  * Returns 0, or 1 if NEWTON_GMRES_MAXIT iterations did not reduce the residual by the
  * factor lj->eta (b left as it was). */
-static int newton_gmres(newton_work *w, const newton_lj *lj, double *b)
+static int newton_gmres(newton_work *w, const newton_lj *lj, double *b, double tol_abs, int partial)
 {
     const int m = NEWTON_GMRES_MAXIT, nn = lj->order;
     double *v, *hess, *cs, *sn, *g, *y, *z, *t, beta, tol;
@@ -182,7 +182,7 @@ static int newton_gmres(newton_work *w, const newton_lj *lj, double *b)
     for (i = 0; i < nn; i++) beta += b[i] * b[i];
     beta = sqrt(beta);
     if (beta == 0) return 0;
-    tol = lj->eta * beta;
+    tol = tol_abs >= 0 ? tol_abs : lj->eta * beta;
     for (i = 0; i < nn; i++) v[i] = b[i] / beta;
     memset(g, 0, (size_t)(m + 1) * sizeof(double));
     g[0] = beta;
@@ -224,7 +224,7 @@ static int newton_gmres(newton_work *w, const newton_lj *lj, double *b)
         if (fabs(g[j + 1]) <= tol) { conv = 1; j++; break; }
     }
     w->gmres_last_iters = j;
-    if (!conv) return 1;
+    if (!conv && !partial) return 1;
     for (k = j - 1; k >= 0; k--) {          /* y = H \ g */
         double sum = g[k];
         for (i = k + 1; i < j; i++) sum -= hess[k + (long)i * (m + 1)] * y[i];
@@ -234,7 +234,47 @@ static int newton_gmres(newton_work *w, const newton_lj *lj, double *b)
     for (k = 0; k < j; k++)
         for (i = 0; i < nn; i++) b[i] += y[k] * z[(size_t)i + (size_t)k * (size_t)nn];
     w->ngmres++;
-    return 0;
+    return !conv;
+}
+
+/* doubles of w->gmres_work that newton_gmres lays out for order nn (v,
+ * the Hessenberg matrix, its rotations, g, y, t, z): the restarts' room
+ * follows (newton.c sizes the work for both) */
+static size_t newton_gmres_size_used(int nn)
+{
+    const size_t m = NEWTON_GMRES_MAXIT;
+    return (2 * m + 2) * (size_t)nn + m * m + 5 * m + 3;
+}
+
+/* b = J^-1 b to ETA by GMRES restarted from its last iterate, at most
+ * NEWTON_GMRES_RESTARTS times, on the factor held: on an ill-conditioned
+ * tangent even its own single-precision factor can leave 30 iterations
+ * short.  0, or 1 if it still did not converge (b unchanged). */
+static int newton_gmres_restarted(newton_work *w, const newton_lj *lj, double *b)
+{
+    const int nn = lj->order;
+    double *x = w->gmres_work + newton_gmres_size_used(nn), *r = x + nn + 1, *t = r + nn + 1;
+    double beta = 0, tol, rn;
+    int i, k;
+    if (!newton_gmres(w, lj, b, -1.0, 0)) return 0;
+    for (i = 0; i < nn; i++) beta += b[i] * b[i];
+    tol = lj->eta * sqrt(beta);
+    memset(x, 0, (size_t)nn * sizeof(double));
+    memcpy(r, b, (size_t)nn * sizeof(double));
+    for (k = 0; k <= NEWTON_GMRES_RESTARTS; k++) {
+        newton_gmres(w, lj, r, tol, 1);     /* r: this round's correction */
+        for (i = 0; i < nn; i++) x[i] += r[i];
+        newton_tangent_mv(w, lj, x, r, t);  /* r = b - J x */
+        rn = 0;
+        for (i = 0; i < nn; i++) {
+            r[i] = b[i] - r[i];
+            rn += r[i] * r[i];
+        }
+        if (!(sqrt(rn) <= tol)) continue;
+        memcpy(b, x, (size_t)nn * sizeof(double));
+        return 0;
+    }
+    return 1;
 }
 
 /* The single-precision LU of this tangent into w->lu.  0, or sgetrf's
@@ -282,10 +322,10 @@ int newton_surface_solve(newton_work *w, const newton_lj *lj, const sol_t *s, do
                             char *msg)
 {
     if (w->lu_order == lj->order && w->lu_bordered == lj->force_ctl &&
-        w->gmres_last_iters <= NEWTON_GMRES_REFACTOR && !newton_gmres(w, lj, rhs))
+        w->gmres_last_iters <= NEWTON_GMRES_REFACTOR && !newton_gmres(w, lj, rhs, -1.0, 0))
         return 0;
     if (newton_surface_factor(w, lj, s, msg)) return NEWTON_SINGULAR;
-    if (newton_gmres(w, lj, rhs)) {
+    if (newton_gmres_restarted(w, lj, rhs)) {
         snprintf(msg, NEWTON_MSG, "GMRES preconditioned by this very "
                  "tangent's factor did not converge: ill-conditioned "
                  "(c/eps = %g, delta/eps = %g)", s->c, s->delta);
