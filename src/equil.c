@@ -141,13 +141,40 @@ static void equil_ramp_failed(const run_ctx *r, double target, double fgood, cha
  * quasi-static path puts them (doc/theory.md sec. 8: 64 do, 8 and 16 land
  * on the same state, 16 in 31% fewer iterations). */
 #define EQUIL_RAMP_DL 16
+#define EQUIL_FOLD_STEPS 40    /* displacement steps to pass one fold of the ramp */
+#define EQUIL_FOLDS 50         /* folds passed in one ramp at most */
+
+/* From the last equilibrium of a force ramp (at force fgood, in s), where
+ * the force can no longer be raised towards target (a fold of F(delta):
+ * an edge caught on the mesh's nodes gives the curve small teeth, a tip
+ * where force control has no solution nearby), displacement steps towards
+ * target until the force passes fgood again on a rising branch: the
+ * state the ramp goes on from.  0, or the failed step's code (s as it
+ * was then). */
+static int equil_ramp_fold(run_ctx *r, double target, double fgood, char *msg)
+{
+    sol_t *s = r->st.s;
+    const double dir = target > fgood ? 1.0 : -1.0;
+    const double dd = dir * (r->d->dstep > 0 ? r->d->dstep : model_dstep_auto(r->m->mesh->h));
+    double fprev = s->fn;
+    int k, rc, jumped;
+    for (k = 0; k < EQUIL_FOLD_STEPS; k++) {
+        if ((rc = equil_disp_step(r, s->delta + dd, &jumped, msg))) return rc;
+        if (dir * (s->fn - fgood) > 0 && dir * (s->fn - fprev) > 0 && !jumped) return 0;
+        fprev = s->fn;
+    }
+    snprintf(msg, NEWTON_MSG, "the force found no rising branch past F_n/(E0* R) = %.6g in %d "
+             "displacement steps", fgood / r->m->r, EQUIL_FOLD_STEPS);
+    return NEWTON_MAXIT;
+}
+
 static int equil_force_ramp(run_ctx *r, double target, char *msg)
 {
     const int nd = r->m->mesh->ndof;
     const double h_elem = r->m->mesh->h;
     sol_t *s = r->st.s;
     double f = s->fn, df = (target - f) / 4, fgood = f;
-    int cuts = 0, rc = 0;
+    int cuts = 0, rc = 0, folds = 0;
     while (fabs(target - fgood) > 0) {
         double fnew = fabs(target - fgood) <= fabs(df) ? target : fgood + df;
         sol_copy(r->step_start, s, nd);
@@ -170,7 +197,23 @@ static int equil_force_ramp(run_ctx *r, double target, char *msg)
             continue;
         }
         sol_copy(s, r->step_start, nd);
-        if (++cuts > r->d->ncut) break;
+        if (++cuts > r->d->ncut) {
+            /* a fold: past it by displacement, then force control again
+             * (the teeth are the mesh's; the quasi-static path jumps) */
+            char why[NEWTON_MSG];
+            if (!r->m->adhesion || folds++ >= EQUIL_FOLDS) break;
+            snprintf(why, sizeof why, "%s", msg);
+            if (equil_ramp_fold(r, target, fgood, msg)) {
+                sol_copy(s, r->step_start, nd);
+                snprintf(msg, NEWTON_MSG, "%s", why);
+                break;
+            }
+            fgood = s->fn;
+            cuts = 0;
+            df = (target - fgood) / 4;
+            rc = 0;
+            continue;
+        }
         df *= 0.5;
     }
     if (rc) equil_ramp_failed(r, target, fgood, msg);
