@@ -156,6 +156,18 @@ static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *
            8.0 * 64 * ns;
 }
 
+/* The deck's word w of field name of card (the schema's), "?" if none. */
+static const char *model_word(const char *card, const char *name, int w)
+{
+    int n, k;
+    const deck_field *f = deck_fields(&n);
+    for (k = 0; k < n; k++)
+        if (!strcmp(f[k].card, card) && !strcmp(f[k].name, name) && f[k].words && w >= 0 &&
+            w < f[k].nwords)
+            return f[k].words[w];
+    return "?";
+}
+
 void model_echo_auto(const deck_t *d, FILE *out)
 {
     model_t m;
@@ -180,9 +192,7 @@ void model_echo_auto(const deck_t *d, FILE *out)
         int compressed;
         (void)model_need_mesh(&m, me, d, &compressed);
         fprintf(out, "$   SOLVER    G %s (PRODUCT %s; MEMORY below counts it so)\n",
-                compressed ? "compressed" : "dense",
-                d->product == DECK_PROD_AUTO ? "AUTO" : d->product == DECK_PROD_COMPRESSED
-                ? "COMPRESS" : d->product == DECK_PROD_FFT ? "FFT" : "DENSE");
+                compressed ? "compressed" : "dense", model_word("SOLVER", "PRODUCT", d->product));
     }
     if (d->adhesion)
         fprintf(out, "$   ADHESION  CUTOFF/EPS %.6g (%s)\n", m.cutoff, model_how(d->cutoff));
@@ -369,14 +379,6 @@ int model_factor(model_t *m, char *msg)
         return -1;
     }
     memcpy(m->k1f->ab, m->k1->ab, (size_t)m->k1->ldab * (size_t)m->k1->n * sizeof(double));
-    return model_factor_here(m, msg);
-}
-
-int model_factor_in_place(model_t *m, char *msg)
-{
-    if (m->k1f) return 0;
-    if (!m->k1) return model_factor(m, msg);
-    m->k1f = m->k1;
     return model_factor_here(m, msg);
 }
 

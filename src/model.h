@@ -40,8 +40,9 @@ typedef struct {
     mesh_t *mesh;
     band_t *k1;             /* unit-modulus stiffness, unfactored */
     band_t *k1f;            /* its Cholesky factor (NULL until needed) */
-    int factor_in_place;    /* K1 never applied (SURFACE path): model_factor
-                               factors it in its own storage */
+    int factor_in_place;    /* K1 never applied (a surface cache's model,
+                               surf_alloc): model_factor factors it in its
+                               own storage */
 } model_t;
 
 /* Free m; returns NULL. */
@@ -53,18 +54,17 @@ model_t *model_free(model_t *m);
 #define MODEL_MSG 512
 
 /* Factor K1 once (dpbtrf), kept in m->k1f: a copy of K1, or K1 itself
- * when m->factor_in_place is set (as model_factor_in_place).  Returns 0 (also when already
- * factored); -1 out of memory; INFO > 0 when K1 is not positive definite,
- * with the node, its coordinates and the direction of the failing pivot
- * in msg (MODEL_MSG chars).  m->k1f stays NULL on failure. */
+ * when m->factor_in_place is set (the SURFACE path, which never applies
+ * K1: half the memory; m->k1 and m->k1f are then the factor).  Returns 0
+ * (also when already factored); -1 out of memory or released (below);
+ * INFO > 0 when K1 is not positive definite, with the node, its
+ * coordinates and the direction of the failing pivot in msg (MODEL_MSG
+ * chars).  m->k1f stays NULL on failure. */
 int model_factor(model_t *m, char *msg);
 
-/* The same, K1 factored in its own storage (half the memory): for the
- * SURFACE path, which never applies K1 itself; m->k1 and m->k1f are then
- * the factor.  model_release frees the factor (and K1 with it after
- * model_factor_in_place) once nothing needs it; model_factor then returns
- * -1 ("released").  Same returns as model_factor. */
-int model_factor_in_place(model_t *m, char *msg);
+/* Free the factor (and K1 with it when factored in place) once nothing
+ * needs it (the compressed G's form is built); model_factor then returns
+ * -1 ("released"). */
 void model_release(model_t *m);
 
 /* The automatic fine element size of the scene of m (what MESH H/EPS 0

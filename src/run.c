@@ -194,7 +194,6 @@ int run_ctx_init(run_ctx *r, const deck_t *d, int quiet)
     r->m = model_alloc(d, quiet ? NULL : stderr, stderr);
     if (!r->m) return -1;
     r->e = r->m->e0;
-    r->m->factor_in_place = r->path->surface;
     nh = r->path->nunknowns(r->m);
     if (r->path->surface) {
         const int ns = r->m->mesh->fine_last - r->m->mesh->fine_first + 1;

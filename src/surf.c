@@ -371,6 +371,7 @@ surf_t *surf_alloc(model_t *m, const surf_opts *o)
     s = calloc(1, sizeof *s);
     if (!s) return NULL;
     s->m = m;
+    m->factor_in_place = 1;         /* the SURFACE path never applies K1 itself */
     s->ns = m->mesh->fine_last - m->mesh->fine_first + 1;
     s->compressed = o && o->compressed && o->tol > 0 && s->ns >= GTOE_BUILD_MIN;
     s->tol = s->compressed ? o->tol : 0;
@@ -409,7 +410,7 @@ static int surf_apply(void *arg, int p, const double *x, double *y, char *msg)
     const mesh_t *me = s->m->mesh;
     const int nd = me->ndof, ns = s->ns;
     int c, b, i, nb, info;
-    if ((info = model_factor_in_place(s->m, msg))) return info;
+    if ((info = model_factor(s->m, msg))) return info;
     for (c = 0; c < p; c += nb) {
         nb = p - c < s->nrhs ? p - c : s->nrhs;
         memset(s->work, 0, (size_t)nd * (size_t)nb * sizeof(double));

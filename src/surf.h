@@ -66,7 +66,8 @@ typedef struct {
 /* Cache for model m, G held as o says (NULL: dense), with the columns
  * (or the compressed form) the cache file of its mesh holds (K1 is
  * factored later, by surf_need or surf_need_compressed, when G must be
- * computed).  NULL if out of memory. */
+ * computed, and in place: m->factor_in_place is set).  NULL if out of
+ * memory. */
 surf_t *surf_alloc(model_t *m, const surf_opts *o);
 
 /* Compressed: make sure s->cg exists (built, or read at surf_alloc).
