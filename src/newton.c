@@ -8,7 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Doubles of GMRES work for a system of order nn. */
 /* GMRES's work for order nn: its own (newton_window.c), then the
  * restarts' x, r and a product's scratch */
 static size_t newton_gmres_size(int nn)
@@ -20,6 +19,17 @@ static size_t newton_gmres_size(int nn)
 double newton_g_tol(double epsrel)
 {
     return NEWTON_FFT_TOL_PER_EPSREL * epsrel;
+}
+
+/* The window's FFT products on a dense G, this workspace's own (NULL,
+ * dgemv, where G is not made whole by propagation). */
+static void newton_toeplitz_dense(newton_work *w)
+{
+    const surf_t *sf = w->sf;
+    w->toeplitz = sf->by_propagation
+                      ? gtoe_alloc(sf->ns, sf->g, sf->done, newton_g_tol(w->opt.epsrel))
+                      : NULL;
+    w->toeplitz_owned = 1;
 }
 
 newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
@@ -47,12 +57,7 @@ newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
     if (sf) w->gmres_work = malloc(newton_gmres_size(ns + 1) * sizeof(double));
     /* NULL when G is not made whole: then dgemv, as with PRODUCT DENSE;
      * a compressed G's form is sf's, taken at the first solve */
-    if (sf && !sf->compressed && opt->product && opt->epsrel > 0) {
-        w->toeplitz = sf->by_propagation ? gtoe_alloc(sf->ns, sf->g, sf->done,
-                                                      NEWTON_FFT_TOL_PER_EPSREL * opt->epsrel)
-                                         : NULL;
-        w->toeplitz_owned = 1;
-    }
+    if (sf && !sf->compressed && opt->product && opt->epsrel > 0) newton_toeplitz_dense(w);
     if (sf) w->g_column = malloc((size_t)(ns + 1) * sizeof(double));
     if (sf && sf->compressed)
         w->g_block = malloc((size_t)(ns + 1) * NEWTON_G_BLOCK * sizeof(double));
@@ -69,13 +74,8 @@ int newton_g_ready(newton_work *w, char *msg)
     if (!w->sf || w->toeplitz_owned || (w->toeplitz && w->sf->compressed)) return 0;
     if ((info = surf_need_compressed(w->sf, msg))) return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
     if (w->sf->compressed) w->toeplitz = w->sf->cg;
-    else if (w->opt.product && w->opt.epsrel > 0) {   /* G dense after all */
-        w->toeplitz = w->sf->by_propagation
-                          ? gtoe_alloc(w->sf->ns, w->sf->g, w->sf->done,
-                                       NEWTON_FFT_TOL_PER_EPSREL * w->opt.epsrel)
-                          : NULL;
-        w->toeplitz_owned = 1;
-    }
+    else if (w->opt.product && w->opt.epsrel > 0)    /* G dense after all */
+        newton_toeplitz_dense(w);
     return 0;
 }
 

@@ -249,28 +249,30 @@ static size_t newton_gmres_size_used(int nn)
 /* b = J^-1 b to ETA by GMRES restarted from its last iterate, at most
  * NEWTON_GMRES_RESTARTS times, on the factor held: on an ill-conditioned
  * tangent even its own single-precision factor can leave 30 iterations
- * short.  0, or 1 if it still did not converge (b unchanged). */
+ * short.  The first round is newton_gmres's plain solve.  0, or 1 if it
+ * still did not converge (b unchanged). */
 static int newton_gmres_restarted(newton_work *w, const newton_lj *lj, double *b)
 {
     const int nn = lj->order;
     double *x = w->gmres_work + newton_gmres_size_used(nn), *r = x + nn + 1, *t = r + nn + 1;
     double beta = 0, tol, rn;
     int i, k;
-    if (!newton_gmres(w, lj, b, -1.0, 0)) return 0;
     for (i = 0; i < nn; i++) beta += b[i] * b[i];
     tol = lj->eta * sqrt(beta);
     memset(x, 0, (size_t)nn * sizeof(double));
     memcpy(r, b, (size_t)nn * sizeof(double));
     for (k = 0; k <= NEWTON_GMRES_RESTARTS; k++) {
-        newton_gmres(w, lj, r, tol, 1);     /* r: this round's correction */
+        const int conv = !newton_gmres(w, lj, r, tol, 1);   /* r: this round's correction */
         for (i = 0; i < nn; i++) x[i] += r[i];
-        newton_tangent_mv(w, lj, x, r, t);  /* r = b - J x */
-        rn = 0;
-        for (i = 0; i < nn; i++) {
-            r[i] = b[i] - r[i];
-            rn += r[i] * r[i];
+        if (!conv) {
+            newton_tangent_mv(w, lj, x, r, t);          /* r = b - J x */
+            rn = 0;
+            for (i = 0; i < nn; i++) {
+                r[i] = b[i] - r[i];
+                rn += r[i] * r[i];
+            }
+            if (!(sqrt(rn) <= tol)) continue;
         }
-        if (!(sqrt(rn) <= tol)) continue;
         memcpy(b, x, (size_t)nn * sizeof(double));
         return 0;
     }
