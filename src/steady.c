@@ -340,25 +340,19 @@ static int steady_factor_single(steady_ws *ws, int nn)
 
 /* b = A^-1 b to double precision for the tangent A (order nn), by
  * iterative refinement on the single-precision LU held, as LAPACK's
- * dsgesv refines: x += LU^-1 r, r = b - A x, until |r| <= sqrt(nn) |x|
- * |A| eps (max norms).  The LU of an earlier iterate's tangent serves as
- * long as the refinement converges; a factor made at half dgetrf's cost
- * and reused saves most of the solve.  1 if it did not converge (b
- * unchanged), else 0. */
-static int steady_refine(steady_ws *ws, int nn, double *b)
+ * dsgesv refines: x += LU^-1 r, r = b - A x, until |r| <= cte |x| (max
+ * norms; cte = sqrt(nn) |A| eps, steady_refine_cte).  The LU of an
+ * earlier iterate's tangent serves as long as the refinement converges;
+ * a factor made at half dgetrf's cost and reused saves most of the
+ * solve.  1 if it did not converge (b unchanged), else 0. */
+static int steady_refine(steady_ws *ws, int nn, double cte, double *b)
 {
     const double *a = ws->tangent, mone = -1.0, pone = 1.0;
-    double *x = ws->refine, *r = ws->refine + nn, anrm = 0, cte, rprev = HUGE_VAL;
+    double *x = ws->refine, *r = ws->refine + nn, rprev = HUGE_VAL;
     float *d = ws->refine_single;
     const int one = 1;
-    int i, k, it, info;
+    int i, it, info;
     char tr = 'N';
-    for (i = 0; i < nn; i++) {
-        double row = 0;
-        for (k = 0; k < nn; k++) row += fabs(a[(size_t)i + (size_t)k * (size_t)nn]);
-        anrm = fmax(anrm, row);
-    }
-    cte = sqrt((double)nn) * anrm * DBL_EPSILON * 0.5;
     memset(x, 0, (size_t)nn * sizeof(double));
     memcpy(r, b, (size_t)nn * sizeof(double));
     for (it = 0; it < STEADY_REFINE_MAX; it++) {
@@ -383,6 +377,20 @@ static int steady_refine(steady_ws *ws, int nn, double *b)
     return 1;
 }
 
+/* steady_refine's bound for the tangent (order nn): sqrt(nn) |A|_inf eps,
+ * the row sums gathered column by column (ws->refine as their room). */
+static double steady_refine_cte(steady_ws *ws, int nn)
+{
+    const double *a = ws->tangent;
+    double *row = ws->refine, anrm = 0;
+    int i, k;
+    memset(row, 0, (size_t)nn * sizeof(double));
+    for (k = 0; k < nn; k++)
+        for (i = 0; i < nn; i++) row[i] += fabs(a[(size_t)i + (size_t)k * (size_t)nn]);
+    for (i = 0; i < nn; i++) anrm = fmax(anrm, row[i]);
+    return sqrt((double)nn) * anrm * DBL_EPSILON * 0.5;
+}
+
 /* v->res = the Newton step, tangent \ residual: steady_refine on the
  * single-precision factor held, made again from this tangent when it
  * does not serve, dgetrf's LU as the last resort.  0, or NEWTON_NAN (a
@@ -390,6 +398,7 @@ static int steady_refine(steady_ws *ws, int nn, double *b)
 static int steady_linear_solve(steady_ws *ws, const sol_t *s, steady_vecs *v, int it, char *msg)
 {
     const int nn = ws->window_len + (ws->pb->force_ctl ? 1 : 0), one = 1;
+    double cte;
     int i, info;
     char tr = 'N';
     for (i = 0; i < nn; i++)
@@ -398,8 +407,9 @@ static int steady_linear_solve(steady_ws *ws, const sol_t *s, steady_vecs *v, in
                      it, s->c);
             return NEWTON_NAN;
         }
-    if (ws->lu_order == nn && !steady_refine(ws, nn, v->res)) return 0;
-    if (!steady_factor_single(ws, nn) && !steady_refine(ws, nn, v->res)) return 0;
+    cte = steady_refine_cte(ws, nn);
+    if (ws->lu_order == nn && !steady_refine(ws, nn, cte, v->res)) return 0;
+    if (!steady_factor_single(ws, nn) && !steady_refine(ws, nn, cte, v->res)) return 0;
     ws->lu_order = 0;
     dgetrf_(&nn, &nn, ws->tangent, &nn, ws->ipiv, &info);
     if (info == 0) dgetrs_(&tr, &nn, &one, ws->tangent, &nn, ws->ipiv, v->res, &nn, &info);
