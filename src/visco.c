@@ -175,7 +175,7 @@ void visco_history(const visco_t *v, double *h)
 void visco_commit(visco_t *v, const double *u, const double *f)
 {
     size_t n = (size_t)v->n;
-    double sb = 0;
+    double sb = 0, db[VISCO_MAXARM], dc[VISCO_MAXARM];
     int i, k;
     if (v->narm == 0) return;
     for (k = 0; k < v->narm; k++) {
@@ -194,19 +194,23 @@ void visco_commit(visco_t *v, const double *u, const double *f)
     /* z_k <- a_k z_k + dE_k (b_k (zeta_new - zeta) + c_k (zeta_prev - zeta)),
      * zeta_new = (f - sum z_new)/E0: node by node, solved for S = sum z_new
      * first */
-    for (k = 0; k < v->narm; k++) sb += v->de[k] * v->b[k];    /* the same at every node */
+    for (k = 0; k < v->narm; k++) {     /* the same at every node */
+        db[k] = v->de[k] * v->b[k];
+        dc[k] = v->de[k] * v->c[k];
+        sb += db[k];
+    }
     for (i = 0; i < v->n; i++) {
         double sa = 0, s, znew, dprev = v->zprev[i] - v->zeta[i];
         for (k = 0; k < v->narm; k++) {
             sa += v->a[k] * v->z[(size_t)k * n + (size_t)i];
-            if (v->c[k] != 0) sa += v->de[k] * v->c[k] * dprev;
+            if (v->c[k] != 0) sa += dc[k] * dprev;
         }
         s = (sa + sb * (f[i] / v->e0 - v->zeta[i])) / (1 + sb / v->e0);
         znew = (f[i] - s) / v->e0;
         for (k = 0; k < v->narm; k++) {
             double *zk = v->z + (size_t)k * n + (size_t)i;
-            *zk = v->a[k] * *zk + v->de[k] * v->b[k] * (znew - v->zeta[i]);
-            if (v->c[k] != 0) *zk += v->de[k] * v->c[k] * dprev;
+            *zk = v->a[k] * *zk + db[k] * (znew - v->zeta[i]);
+            if (v->c[k] != 0) *zk += dc[k] * dprev;
         }
         v->zprev[i] = v->zeta[i];
         v->zeta[i] = znew;
