@@ -18,19 +18,20 @@
 #endif
 #endif
 
+/* 1 if a block of len bytes gets a mapping of its own. */
 static int big_mapped(size_t len)
 {
+#ifdef BIG_CALLOC_ONLY
+    (void)len;
+    return 0;
+#else
     static int calloc_only = -1;
     if (calloc_only < 0) {
         const char *e = getenv("RECIP_TEST_CALLOC");
-#ifdef BIG_CALLOC_ONLY
-        calloc_only = 1;
-#else
         calloc_only = e && strcmp(e, "1") == 0;
-#endif
-        (void)e;
     }
     return !calloc_only && len >= BIG_MIN;
+#endif
 }
 
 /* Each block starts with a header of BIG_HDR bytes: the length mapped, 0
