@@ -85,6 +85,16 @@ int gtoe_factors_alloc(gtoe_factors *f, int r);
 void gtoe_factors_mv(const gtoe_factors *f, int off, int n, const double *x, double *c,
                      double *y);
 
+/* A symmetric A ~ Q B Q^T from Q (m x p) and A Q (the eigenvalues of
+ * B = Q^T A Q above bound), and a general A (m x L) ~ Q Q^T A from Q and
+ * C = A^T Q (its singular values above bound; C overwritten): f's
+ * factors and rank, or -1 (a rank of p - 1, p, or no room).
+ * gtoe_make.c. */
+int gtoe_sym_from(const double *q, const double *aq, int m, int p, double bound,
+                  gtoe_factors *f);
+int gtoe_gen_from(const double *q, double *c, int m, int L, int p, double bound,
+                  gtoe_factors *f);
+
 /* Uniform numbers in [-1, 1) from a seeded xorshift. */
 double gtoe_rand(uint64_t *s);
 

@@ -69,20 +69,14 @@ typedef struct {
 /* gtoe_lowrank's work for ncols random columns (a sketch of the block). */
 typedef struct {
     int ncols;
-    double *omega;     /* [big*ncols] the random columns; the general case's Uc after */
+    double *omega;     /* [big*ncols] the random columns */
     double *q;         /* [big*ncols] the range's orthonormal basis Q */
     double *c;         /* [big*ncols] A Q or A^T Q; then the check's vectors */
-    double *sv;        /* [ncols] singular values (eigenvalues) */
-    double *vt;        /* [ncols^2] Vt of the SVD (symmetric: Q^T A Q, its eigenvectors) */
-    int *iw;           /* [8 ncols] dgesdd's (symmetric: the eigenpairs kept) */
 } gtoe_sketch;         /* big = max(nrow, ncol) */
 
 static void gtoe_sketch_free(gtoe_sketch *sk)
 {
     free(sk->omega);
-    free(sk->sv);
-    free(sk->vt);
-    free(sk->iw);
 }
 
 /* sk's room for ncols columns on blk.  0 or -1 (then sk freed). */
@@ -92,13 +86,7 @@ static int gtoe_sketch_alloc(gtoe_sketch *sk, const gtoe_block *blk, int ncols)
     const int p = ncols;
     sk->ncols = ncols;
     sk->omega = malloc(3 * (size_t)big * (size_t)p * sizeof(double));
-    sk->sv = malloc((size_t)p * sizeof(double));
-    sk->vt = malloc((size_t)p * (size_t)p * sizeof(double));
-    sk->iw = malloc(8 * (size_t)p * sizeof(int));
-    if (!sk->omega || !sk->sv || !sk->vt || !sk->iw) {
-        gtoe_sketch_free(sk);
-        return -1;
-    }
+    if (!sk->omega) return -1;
     sk->q = sk->omega + (size_t)big * (size_t)p;
     sk->c = sk->q + (size_t)big * (size_t)p;
     return 0;
@@ -130,70 +118,98 @@ int gtoe_factors_alloc(gtoe_factors *f, int r)
     return f->u && f->v ? 0 : -1;
 }
 
-/* A symmetric A ~ Q B Q^T, B = Q^T A Q = W Lambda W^T: u = Q W Lambda,
- * v = Q W on the eigenpairs above bound, so that u v^T is symmetric as A
- * is (a non-symmetric compliance would make an elastic contact lose
- * energy around a cycle: 1e-8 of W_hat at 1e-10 of max|G|).  The rank,
- * or -1 (a rank of ncols - 1 or more, no room). */
+/* A symmetric A ~ Q B Q^T from Q (m x p) and A Q: B = Q^T A Q = W Lambda
+ * W^T, u = Q W Lambda, v = Q W on the eigenvalues above bound (u v^T
+ * symmetric as A is).  The rank, or -1 (p - 1 or more, no room). */
+int gtoe_sym_from(const double *q, const double *aq, int m, int p, double bound,
+                  gtoe_factors *f)
+{
+    const double one = 1.0, zero = 0.0;
+    double *b = malloc((size_t)p * (size_t)p * sizeof(double)), *ev = malloc((size_t)p * sizeof(double));
+    double *wk = NULL, wq;
+    int *ord = malloc((size_t)p * sizeof(int)), i, j, k, r = -1, info = 1, lwork = -1;
+    if (b && ev && ord) {
+        dgemm_("T", "N", &p, &p, &m, &one, q, &m, aq, &m, &zero, b, &p);
+        for (j = 0; j < p; j++)
+            for (i = 0; i < j; i++)
+                b[(size_t)i + (size_t)j * (size_t)p] = b[(size_t)j + (size_t)i * (size_t)p] =
+                    0.5 * (b[(size_t)i + (size_t)j * (size_t)p] + b[(size_t)j + (size_t)i * (size_t)p]);
+        dsyev_("V", "U", &p, b, &p, ev, &wq, &lwork, &info);
+        lwork = (int)wq;
+        if (!info && (wk = malloc((size_t)lwork * sizeof(double))))
+            dsyev_("V", "U", &p, b, &p, ev, wk, &lwork, &info);
+        else info = 1;
+    }
+    if (!info) {
+        for (k = 0, r = 0; k < p; k++)
+            if (fabs(ev[k]) > bound) ord[r++] = k;
+        f->nrow = f->ncol = m;
+        if (r >= p - 1 || gtoe_factors_alloc(f, r)) r = -1;
+        for (k = 0; r > 0 && k < r; k++)   /* v(:, k) = Q W(:, ord k), u = v lambda */
+            for (i = 0; i < m; i++) {
+                const double *wcol = b + (size_t)ord[k] * (size_t)p;
+                double sum = 0;
+                for (j = 0; j < p; j++) sum += q[(size_t)j * (size_t)m + (size_t)i] * wcol[j];
+                f->v[(size_t)k * (size_t)m + (size_t)i] = sum;
+                f->u[(size_t)k * (size_t)m + (size_t)i] = sum * ev[ord[k]];
+            }
+    }
+    free(b); free(ev); free(ord); free(wk);
+    return r;
+}
+
+/* A (m x L) ~ Q Q^T A = Q C^T from Q (m x p) and C = A^T Q (L x p) =
+ * Uc S Vt: u = Q Vt^T, v = Uc S on the singular values above bound.  C is
+ * overwritten.  The rank, or -1 (p, no room). */
+int gtoe_gen_from(const double *q, double *c, int m, int L, int p, double bound,
+                  gtoe_factors *f)
+{
+    double *sv = malloc((size_t)p * sizeof(double)), *uc = malloc((size_t)L * (size_t)p * sizeof(double));
+    double *vt = malloc((size_t)p * (size_t)p * sizeof(double)), *wk = NULL, wq;
+    int *iw = malloc(8 * (size_t)p * sizeof(int)), i, j, k = -1, r, info = 1, lwork = -1;
+    if (sv && uc && vt && iw) {
+        dgesdd_("S", &L, &p, c, &L, sv, uc, &L, vt, &p, &wq, &lwork, iw, &info);
+        lwork = (int)wq;
+        if (!info && (wk = malloc((size_t)lwork * sizeof(double))))
+            dgesdd_("S", &L, &p, c, &L, sv, uc, &L, vt, &p, wk, &lwork, iw, &info);
+        else info = 1;
+    }
+    if (!info) {
+        for (k = 0; k < p && sv[k] > bound; k++) {}
+        f->nrow = m;
+        f->ncol = L;
+        if (k == p || gtoe_factors_alloc(f, k)) k = -1;
+        for (r = 0; r < k; r++) {     /* u(:, r) = Q Vt(r, :)^T */
+            for (i = 0; i < m; i++) {
+                double sum = 0;
+                for (j = 0; j < p; j++) sum += q[(size_t)j * (size_t)m + (size_t)i] * vt[(size_t)r + (size_t)j * (size_t)p];
+                f->u[(size_t)r * (size_t)m + (size_t)i] = sum;
+            }
+            for (i = 0; i < L; i++) f->v[(size_t)r * (size_t)L + (size_t)i] = sv[r] * uc[(size_t)r * (size_t)L + (size_t)i];
+        }
+    }
+    free(sv); free(uc); free(vt); free(iw); free(wk);
+    return k;
+}
+
+/* A symmetric block: gtoe_sym_from on A Q (u v^T symmetric as A is: a
+ * non-symmetric compliance would make an elastic contact lose energy
+ * around a cycle, 1e-8 of W_hat at 1e-10 of max|G|). */
 static int gtoe_factor_symmetric(const gtoe_block *blk, gtoe_sketch *sk, gtoe_factors *f)
 {
     const double one = 1.0, zero = 0.0;
     const int m = blk->nrow, L = blk->ncol, p = sk->ncols;
-    double *b = sk->vt, *q = sk->q, *wk, wq;
-    int *ord = sk->iw, i, j, k, r, info, lwork = -1;
-    dgemm_("N", "N", &m, &p, &L, &one, blk->a, &blk->lda, q, &m, &zero, sk->c, &m);
-    dgemm_("T", "N", &p, &p, &m, &one, q, &m, sk->c, &m, &zero, b, &p);
-    for (j = 0; j < p; j++)
-        for (i = 0; i < j; i++)
-            b[(size_t)i + (size_t)j * (size_t)p] = b[(size_t)j + (size_t)i * (size_t)p] =
-                0.5 * (b[(size_t)i + (size_t)j * (size_t)p] + b[(size_t)j + (size_t)i * (size_t)p]);
-    dsyev_("V", "U", &p, b, &p, sk->sv, &wq, &lwork, &info);
-    lwork = (int)wq;
-    if (!(wk = malloc((size_t)lwork * sizeof(double)))) return -1;
-    dsyev_("V", "U", &p, b, &p, sk->sv, wk, &lwork, &info);
-    free(wk);
-    if (info) return -1;
-    for (k = 0, r = 0; k < p; k++)     /* the eigenpairs above bound */
-        if (fabs(sk->sv[k]) > blk->bound) ord[r++] = k;
-    if (r >= p - 1 || gtoe_factors_alloc(f, r)) return -1;
-    for (k = 0; k < r; k++)
-        for (i = 0; i < m; i++) {
-            double s = 0;
-            for (j = 0; j < p; j++)
-                s += q[(size_t)j * (size_t)m + (size_t)i] * b[(size_t)j + (size_t)ord[k] * (size_t)p];
-            f->v[(size_t)k * (size_t)L + (size_t)i] = s;
-            f->u[(size_t)k * (size_t)m + (size_t)i] = s * sk->sv[ord[k]];
-        }
-    return r;
+    dgemm_("N", "N", &m, &p, &L, &one, blk->a, &blk->lda, sk->q, &m, &zero, sk->c, &m);
+    return gtoe_sym_from(sk->q, sk->c, m, p, blk->bound, f);
 }
 
-/* A ~ Q Q^T A = Q C^T with C = A^T Q = Uc S Vt: A ~ (Q Vt^T) S Uc^T, u =
- * Q Vt^T and v = Uc S on the singular values above bound.  The rank, or
- * -1 (a rank of ncols, no room). */
+/* A general block: gtoe_gen_from on C = A^T Q. */
 static int gtoe_factor_general(const gtoe_block *blk, gtoe_sketch *sk, gtoe_factors *f)
 {
     const double one = 1.0, zero = 0.0;
     const int m = blk->nrow, L = blk->ncol, p = sk->ncols;
-    double *q = sk->q, *c = sk->c, *uc = sk->omega, *vt = sk->vt, *wk, wq;
-    int i, j, k, r, info, lwork = -1;
-    dgemm_("T", "N", &L, &p, &m, &one, blk->a, &blk->lda, q, &m, &zero, c, &L);
-    dgesdd_("S", &L, &p, c, &L, sk->sv, uc, &L, vt, &p, &wq, &lwork, sk->iw, &info);
-    lwork = (int)wq;
-    if (!(wk = malloc((size_t)lwork * sizeof(double)))) return -1;
-    dgesdd_("S", &L, &p, c, &L, sk->sv, uc, &L, vt, &p, wk, &lwork, sk->iw, &info);
-    free(wk);
-    for (k = 0; k < p && sk->sv[k] > blk->bound; k++) {}
-    if (info || k == p || gtoe_factors_alloc(f, k)) return -1;
-    for (r = 0; r < k; r++) {
-        for (i = 0; i < m; i++) {
-            double s = 0;
-            for (j = 0; j < p; j++) s += q[(size_t)j * (size_t)m + (size_t)i] * vt[(size_t)r + (size_t)j * (size_t)p];
-            f->u[(size_t)r * (size_t)m + (size_t)i] = s;
-        }
-        for (i = 0; i < L; i++)
-            f->v[(size_t)r * (size_t)L + (size_t)i] = sk->sv[r] * uc[(size_t)r * (size_t)L + (size_t)i];
-    }
-    return k;
+    dgemm_("T", "N", &L, &p, &m, &one, blk->a, &blk->lda, sk->q, &m, &zero, sk->c, &L);
+    return gtoe_gen_from(sk->q, sk->c, m, L, p, blk->bound, f);
 }
 
 /* f checked on two random x: max |A x - u v^T x| <= 2 bound |x|_2 (the
