@@ -110,7 +110,6 @@ newton_work *newton_free(newton_work *w)
     free(w->g_active);
     free(w->lu);
     free(w->lu_vec);
-    free(w->lu_rdiag);
     free(w->lj_vectors);
     free(w->gmres_work);
     free(w->single_vec);
@@ -157,7 +156,6 @@ int newton_state_restore(newton_work *w, FILE *f)
     w->lu_order = n;
     newton_read(w->lu, (size_t)n * (size_t)n * sizeof(float), f, &bad);
     newton_read(w->ipiv, (size_t)n * sizeof(int), f, &bad);
-    if (!bad) newton_lu_rdiag(w);
     return bad;
 }
 

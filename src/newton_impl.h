@@ -47,7 +47,6 @@ struct newton_work {
     float *lu;            /* [lu_cap^2] single-precision LU of an LJ tangent */
     int *ipiv;            /* [ns+1] its pivots */
     float *lu_vec;        /* [lu_cap] a preconditioner solve's vector */
-    float *lu_rdiag;      /* [lu_cap] 1 / the diagonal of lu's U */
     int lu_cap;
     int lu_order;         /* order of the LU factor held in lu (0: none) */
     int lu_bordered;      /* it was bordered by the force equation */
@@ -64,8 +63,6 @@ struct newton_work {
     int gmres_last_iters; /* iterations of the last GMRES solve */
 };
 
-#define NEWTON_LU_OWN_MAX 1024 /* the window's order up to which newton_precond solves
-                                    with its own loops (newton_window.c) */
 #define NEWTON_GMRES_MAXIT 30    /* GMRES iterations before a fresh factorization */
 #define NEWTON_GMRES_RESTARTS 3  /* restarts of GMRES on a fresh factor before the
                                     tangent is called ill-conditioned */
@@ -172,9 +169,6 @@ int newton_g_ready(newton_work *w, char *msg);
  * (newton_window.c). */
 int newton_reserve_lu(newton_work *w, int n);
 
-/* w->lu_rdiag from the LU held (of order w->lu_order): after a factor
- * or a restore. */
-void newton_lu_rdiag(newton_work *w);
 
 /* rhs = J^-1 rhs for the SURFACE window's tangent J (newton_window.c).
  * 0, or NEWTON_SINGULAR with msg. */

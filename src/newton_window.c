@@ -20,101 +20,19 @@ int newton_reserve_lu(newton_work *w, int n)
     z = realloc(w->lu_vec, (size_t)n * sizeof(float));
     if (!z) return -1;
     w->lu_vec = z;
-    z = realloc(w->lu_rdiag, (size_t)n * sizeof(float));
-    if (!z) return -1;
-    w->lu_rdiag = z;
     w->lu_cap = n;
     return 0;
 }
 
-void newton_lu_rdiag(newton_work *w)
-{
-    const size_t n = (size_t)w->lu_order;
-    size_t i;
-    for (i = 0; i < n; i++) w->lu_rdiag[i] = 1.0f / w->lu[i * (n + 1)];
-}
-
-/* y[0..n-1] -= c0 a0 + c1 a1 + c2 a2 + c3 a3 (columns c0..c3), four
- * rows at a time: one pass over y for four columns; the compiler makes
- * a vector operation of each group of four at -O2. */
-static void newton_cols4_sub(int n, const float *restrict c0, const float *restrict c1,
-                             const float *restrict c2, const float *restrict c3, const float a[4],
-                             float *restrict y)
-{
-    const float a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
-    int i = 0;
-    for (; i + 4 <= n; i += 4) {
-        y[i] -= c0[i] * a0 + c1[i] * a1 + c2[i] * a2 + c3[i] * a3;
-        y[i + 1] -= c0[i + 1] * a0 + c1[i + 1] * a1 + c2[i + 1] * a2 + c3[i + 1] * a3;
-        y[i + 2] -= c0[i + 2] * a0 + c1[i + 2] * a1 + c2[i + 2] * a2 + c3[i + 2] * a3;
-        y[i + 3] -= c0[i + 3] * a0 + c1[i + 3] * a1 + c2[i + 3] * a2 + c3[i + 3] * a3;
-    }
-    for (; i < n; i++) y[i] -= c0[i] * a0 + c1[i] * a1 + c2[i] * a2 + c3[i] * a3;
-}
-
-/* x = M^-1 x for sgetrf's LU of M (order n, ld n, pivots ipiv, 1-based;
- * rd the reciprocals of U's diagonal): the row interchanges, then L
- * (unit lower) and U, four columns at a time, each 4-by-4 diagonal block
- * in registers.  The LAPACK call (sgetrs) costs several times the
- * arithmetic at the windows' orders of a few hundred; these loops are
- * the same sums, in one fixed order on every machine. */
-static void newton_lu_solve(const float *lu, const float *rd, const int *ipiv, int n, float *x)
-{
-    const size_t ld = (size_t)n;
-#define LU(i, j) lu[(size_t)(i) + (size_t)(j) * ld]
-    int i, j, k;
-    float a[4];
-    for (i = 0; i < n; i++) {
-        const int p = ipiv[i] - 1;
-        if (p != i) {
-            const float t = x[i];
-            x[i] = x[p];
-            x[p] = t;
-        }
-    }
-    for (j = 0; j + 4 <= n; j += 4) {       /* L: columns j..j+3 */
-        a[0] = x[j];
-        a[1] = x[j + 1] - LU(j + 1, j) * a[0];
-        a[2] = x[j + 2] - LU(j + 2, j) * a[0] - LU(j + 2, j + 1) * a[1];
-        a[3] = x[j + 3] - LU(j + 3, j) * a[0] - LU(j + 3, j + 1) * a[1] - LU(j + 3, j + 2) * a[2];
-        for (k = 1; k < 4; k++) x[j + k] = a[k];
-        newton_cols4_sub(n - j - 4, &LU(j + 4, j), &LU(j + 4, j + 1), &LU(j + 4, j + 2),
-                         &LU(j + 4, j + 3), a, x + j + 4);
-    }
-    for (; j < n; j++)
-        for (i = j + 1; i < n; i++) x[i] -= LU(i, j) * x[j];
-    for (j = n - 1; j >= 3; j -= 4) {       /* U: columns j..j-3 */
-        a[0] = x[j] * rd[j];
-        a[1] = (x[j - 1] - LU(j - 1, j) * a[0]) * rd[j - 1];
-        a[2] = (x[j - 2] - LU(j - 2, j) * a[0] - LU(j - 2, j - 1) * a[1]) * rd[j - 2];
-        a[3] = (x[j - 3] - LU(j - 3, j) * a[0] - LU(j - 3, j - 1) * a[1] -
-                LU(j - 3, j - 2) * a[2]) * rd[j - 3];
-        for (k = 0; k < 4; k++) x[j - k] = a[k];
-        newton_cols4_sub(j - 3, &LU(0, j), &LU(0, j - 1), &LU(0, j - 2), &LU(0, j - 3), a, x);
-    }
-    for (; j >= 0; j--) {
-        x[j] *= rd[j];
-        for (i = 0; i < j; i++) x[i] -= LU(i, j) * x[j];
-    }
-#undef LU
-}
-
 /* z = M^-1 z for the stored LU M of order n (single precision: it only
- * preconditions; GMRES applies the tangent itself in double).  Above
- * NEWTON_LU_OWN_MAX the factor outgrows the caches and sgetrs's blocked
- * solves are faster than these loops. */
+ * preconditions; GMRES applies the tangent itself in double). */
 static void newton_precond(newton_work *w, int n, double *z)
 {
-    int i;
+    const int one = 1;
+    int i, info;
+    char tr = 'N';
     for (i = 0; i < n; i++) w->lu_vec[i] = (float)z[i];
-    if (n <= NEWTON_LU_OWN_MAX)
-        newton_lu_solve(w->lu, w->lu_rdiag, w->ipiv, n, w->lu_vec);
-    else {
-        const int one = 1;
-        int info;
-        char tr = 'N';
-        sgetrs_(&tr, &n, &one, w->lu, &n, w->ipiv, w->lu_vec, &n, &info);
-    }
+    sgetrs_(&tr, &n, &one, w->lu, &n, w->ipiv, w->lu_vec, &n, &info);
     for (i = 0; i < n; i++) z[i] = (double)w->lu_vec[i];
 }
 
@@ -311,7 +229,6 @@ static int newton_surface_factor(newton_work *w, const newton_lj *lj, const sol_
         return info;
     }
     w->lu_order = nn;
-    newton_lu_rdiag(w);
     w->lu_bordered = lj->force_ctl;
     w->nfactor++;
     return 0;
