@@ -13,6 +13,10 @@
 # check T=NAME).
 # Sanitizer reports written to BUILD/sanitizer.* (the Makefile's log_path
 # under SANITIZE=1) fail the suite even where a check ignored the crash.
+# The suite has a cache of G and of loaded starts of its own, fresh at every
+# run and removed after it (unless RECIP_GCACHE is set): what the user's
+# cache holds, perhaps from another build or another BLAS kernel, must not
+# decide a result.
 build=${1:-build/opt}
 bin=${2:-bin/recip}
 # the build folder, where the checks find the programs the Makefile builds
@@ -20,6 +24,12 @@ bin=${2:-bin/recip}
 RECIP_BUILD=$build; export RECIP_BUILD
 slow="check_accuracy check_adapt check_claims check_cycle check_elastic check_extremes check_hunter check_loadpath check_paths check_restart check_slurm check_valgrind"
 rm -f "$build"/sanitizer.*
+if [ -z "${RECIP_GCACHE:-}" ]; then
+    gc=$(mktemp -d "${TMPDIR:-/tmp}/recip-test-cache.XXXXXX") || exit 2
+    trap 'rm -rf "$gc"' EXIT
+    trap 'exit 130' INT TERM
+    RECIP_GCACHE=$gc/cache; export RECIP_GCACHE
+fi
 pass=0
 fail=0
 skip=0
