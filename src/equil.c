@@ -57,12 +57,20 @@ static int equil_jump_lost(double delta, const char *why, char *msg, int rc)
     return rc;
 }
 
-/* Proximal steps at approach delta from the state where the plain Newton
- * failed (why): the same equations with e + c and a pull c u_prev towards
- * the last iterate, a descent of the energy (doc/theory.md sec. 5), c
- * halved as they succeed, until a plain Newton converges: the state the
- * surface jumps to. */
-static int equil_jump(run_ctx *r, double delta, const char *why, char *msg)
+/* A jump's solve: force control at target, or the approach in hand. */
+static int equil_jump_solve(run_ctx *r, int force_ctl, double target, double prox, char *msg)
+{
+    return equil_solve(r, force_ctl, force_ctl ? target : 0.0, prox, msg);
+}
+
+/* Proximal steps at approach delta (force_ctl 0), or at the force target
+ * (force_ctl 1), from the state where the plain Newton failed (why): the
+ * same equations with e + c and a pull c u_prev towards the last iterate,
+ * a descent of the energy (doc/theory.md sec. 5), c halved as they
+ * succeed, until a plain Newton converges: the state the surface jumps
+ * to. */
+static int equil_jump(run_ctx *r, int force_ctl, double target, double delta, const char *why,
+                      char *msg)
 {
     const int nd = r->m->mesh->ndof;
     sol_t *s = r->st.s;
@@ -70,7 +78,7 @@ static int equil_jump(run_ctx *r, double delta, const char *why, char *msg)
     int k, rc;
     for (k = 0; k < 400; k++) {
         sol_copy(r->solve_start, s, nd);
-        rc = equil_solve(r, 0, 0.0, c, msg);
+        rc = equil_jump_solve(r, force_ctl, target, c, msg);
         /* a jump can take hundreds of proximal steps: SIGTERM stops it */
         if (rc == NEWTON_INTERRUPTED) return rc;
         if (rc) {
@@ -81,7 +89,7 @@ static int equil_jump(run_ctx *r, double delta, const char *why, char *msg)
         }
         if (equil_maxdiff(s->uy, r->solve_start->uy, s->ns) < 1e-3) {
             sol_copy(r->solve_start, s, nd);
-            rc = equil_solve(r, 0, 0.0, 0.0, msg);
+            rc = equil_jump_solve(r, force_ctl, target, 0.0, msg);
             if (!rc || rc == NEWTON_INTERRUPTED) return rc;
             sol_copy(s, r->solve_start, nd);
         }
@@ -116,7 +124,25 @@ int equil_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
      * step and the next is linear (visco.h) */
     if (r->history_term && visco_relinearize(r->st.vis, &r->e))
         visco_history(r->st.vis, r->history_term);
-    return equil_jump(r, delta, why, msg);
+    return equil_jump(r, 0, 0.0, delta, why, msg);
+}
+
+/* A force-controlled step at target that the plain Newton, and every cut
+ * of the step, failed (why in msg): the same jump as equil_disp_step's,
+ * under force control, from the state in hand.  A short-range law's edge
+ * that lets go of a node ends its branch between two steps, whatever
+ * their length (doc/theory.md sec. 7).  0 (the state jumped to), or the
+ * failure's code with msg as it came. */
+int equil_force_jump(run_ctx *r, double target, char *msg)
+{
+    char why[NEWTON_MSG];
+    int rc;
+    snprintf(why, sizeof why, "%s", msg);
+    if (r->history_term && visco_relinearize(r->st.vis, &r->e))
+        visco_history(r->st.vis, r->history_term);
+    rc = equil_jump(r, 1, target, r->st.s->delta, why, msg);
+    if (rc && rc != NEWTON_INTERRUPTED) snprintf(msg, NEWTON_MSG, "%s", why);
+    return rc;
 }
 
 /* The message of a force ramp that found no equilibrium at target, the

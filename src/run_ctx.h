@@ -159,6 +159,11 @@ int equil_solve(run_ctx *r, int force_ctl, double target, double prox, char *msg
  * the stable branch ends (*jumped set).  A newton.h status. */
 int equil_disp_step(run_ctx *r, double delta, int *jumped, char *msg);
 
+/* A force-controlled step at target that every cut failed (msg: why),
+ * taken again through a jump from the state in hand.  A newton.h status;
+ * on failure msg as it came. */
+int equil_force_jump(run_ctx *r, double target, char *msg);
+
 /* The indenter, its axis where s has it, brought to its load on the
  * relaxed substrate: force control to target, or (force_ctl 0) the
  * SLIDING card's DELTA/EPS.  A newton.h status. */

@@ -143,6 +143,13 @@ int step_take(run_ctx *r, double c1, double d1, double dt, int force_ctl,
         s->c = c1;
         rc = step_solve(r, d1, force_ctl, target, msg);
     }
+    if (rc && rc != NEWTON_INTERRUPTED && force_ctl && r->m->adhesion && depth >= r->d->ncut) {
+        /* no cut is left: the branch ends within the step, a jump */
+        sol_copy(s, r->step_start, nd);
+        s->c = c1;
+        rc = equil_force_jump(r, target, msg);
+        if (!rc) r->jumped = r->jumped_now = 1;
+    }
     st->pred.have = 0;
     r->tail_fixed = 0;
     if (rc) {

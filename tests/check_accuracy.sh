@@ -36,6 +36,11 @@
 # (g) The issue's failing refinement: mu_T 6.08 (cutoff 4), F_hat -0.009,
 #     V_hat 100, DSTEP h/2, h/4, h/8 of the automatic h (2 cycles, no
 #     estimate): every run exits 0, and W_hat agrees within 1e-4 of itself.
+#     Again at h/4 and h/8 with SOLVER NCUT 0, where a step's branch ends
+#     and no cut is left (before the jump of the force-controlled step,
+#     both exited 3 here): each exits 0, its W_hat within 1e-5 of the
+#     run's at NCUT 8 (measured 1e-11 to 8.4e-7 under three OpenBLAS kernels;
+#     the two cycles are far from settled, and kernels alone move it 4e-7).
 # (h) A cycle at the half step that fails puts the run back where it stood
 #     before the halving: (c)'s scene with CYCLE ACCEL OFF (so that no
 #     accelerated start's rollback catches the failure first) run whole
@@ -117,11 +122,21 @@ if exit0 g "(g)"; then
         ds=$(awk -v h="$hg" -v k=$k 'BEGIN { printf "%.7f", h / k }')
         { scene g$k; card ADHESION 6.08 4.0; card LOAD -0.009; card SLIDING 100 60.0 2 "$ds"
           card ACCURACY 1E-2 "" "" OFF; echo END; } >"$tmp/g$k.deck"
+        { grep -v '^END' "$tmp/g$k.deck"; card SOLVER SURFACE "" "" "" 0; echo END; } >"$tmp/g${k}n.deck"
     done
-    { one g2; } &
+    { one g2; one g4n; } &
     lane=$!
-    one g4; one g8
+    one g4; one g8; one g8n
     wait $lane
+    for k in 4 8; do
+        exit0 g${k}n "(g) NCUT 0:" || continue
+        awk -v w="$(key "$tmp/g$k" W_hat)" -v wn="$(key "$tmp/g${k}n" W_hat)" -v k=$k 'BEGIN {
+            d = (wn - w) / w; if (d < 0) d = -d
+            ok = (w > 1e-3 && d <= 1e-5)
+            printf "%s (g) DSTEP h/%d at NCUT 0 (its step through a jump): exits 0, W_hat %.10e against %.10e at NCUT 8 (%.1e of it, tol 1e-5)\n",
+                ok ? "ok  " : "FAIL", k, wn, w, d
+            exit !ok }' || bad=1
+    done
     if exit0 g2 "(g)" && exit0 g4 "(g)" && exit0 g8 "(g)"; then
         awk -v w2="$(key "$tmp/g2" W_hat)" -v w4="$(key "$tmp/g4" W_hat)" -v w8="$(key "$tmp/g8" W_hat)" \
             -v h="$hg" 'BEGIN {
