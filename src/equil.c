@@ -167,6 +167,7 @@ static void equil_ramp_failed(const run_ctx *r, double target, double fgood, cha
  * quasi-static path puts them (doc/theory.md sec. 8: 64 do, 8 and 16 land
  * on the same state, 16 in 31% fewer iterations). */
 #define EQUIL_RAMP_DL 16
+#define EQUIL_RAMP_AIM 0.8     /* the share of EQUIL_RAMP_DL an increment aims at */
 #define EQUIL_FOLD_STEPS 40    /* displacement steps to pass one fold of the ramp */
 #define EQUIL_FOLDS 50         /* folds passed in one ramp at most */
 
@@ -199,7 +200,8 @@ static int equil_force_ramp(run_ctx *r, double target, char *msg)
     const int nd = r->m->mesh->ndof;
     const double h_elem = r->m->mesh->h;
     sol_t *s = r->st.s;
-    double f = s->fn, df = (target - f) / 4, fgood = f;
+    const double dl_max = EQUIL_RAMP_DL * h_elem;
+    double f = s->fn, df = (target - f) / 4, fgood = f, dl;
     int cuts = 0, rc = 0, folds = 0;
     while (fabs(target - fgood) > 0) {
         double fnew = fabs(target - fgood) <= fabs(df) ? target : fgood + df;
@@ -209,17 +211,21 @@ static int equil_force_ramp(run_ctx *r, double target, char *msg)
             sol_copy(s, r->step_start, nd);
             return rc;
         }
-        if (!rc && r->m->adhesion && fabs(df) > 1e-9 * fabs(target - f) &&
-            fabs(sol_contact_length(s, 1) - sol_contact_length(r->step_start, 1)) >
-                EQUIL_RAMP_DL * h_elem) {
-            sol_copy(s, r->step_start, nd);  /* too far at once: half of it */
-            df *= 0.5;
+        dl = rc ? 0.0 : fabs(sol_contact_length(s, 1) - sol_contact_length(r->step_start, 1));
+        if (!rc && r->m->adhesion && fabs(df) > 1e-9 * fabs(target - f) && dl > dl_max) {
+            sol_copy(s, r->step_start, nd);  /* too far at once: at most half of it */
+            df *= fmin(0.5, EQUIL_RAMP_AIM * dl_max / dl);
             continue;
         }
         if (!rc) {
+            /* the next increment 1.5 times this one, but aimed at moving the
+             * edges by EQUIL_RAMP_AIM of the limit as this one moved them:
+             * an increment taken and thrown away costs a whole solve */
+            double grow = 1.5;
+            if (r->m->adhesion && dl > 0) grow = fmin(grow, EQUIL_RAMP_AIM * dl_max / dl);
+            df = (fnew - fgood) * grow;
             fgood = fnew;
             cuts = 0;
-            df *= 1.5;
             continue;
         }
         sol_copy(s, r->step_start, nd);
