@@ -497,18 +497,19 @@ static int steady_window_holds(const steady_ws *ws, const sol_t *s)
 /* s and vis from the window's converged forces: u and w_k by the sweep on
  * the whole fine zone.  Their force-space twins (visco.h) are zeta =
  * G^-1 u and z_k = G^-1 w_k on the fine zone, so that u = G zeta and w_k =
- * G z_k hold there exactly and the energy books agree with the history:
- * the wake's part from behind the fine zone, which its nodes cannot hold,
- * becomes forces near its left end that relax as the wake does.  0, or
- * NEWTON_NOMEM / NEWTON_SINGULAR (msg). */
+ * G z_k hold there (to rounding) and the energy books agree with the
+ * history: the wake's part from behind the fine zone, which its nodes
+ * cannot hold, becomes forces near its left end that relax as the wake
+ * does.  They come from K1 (surf_solve_g: a banded factor, where G's
+ * dense Cholesky costs ns^3/3).  0, or NEWTON_NOMEM / NEWTON_SINGULAR
+ * (msg). */
 static int steady_export(steady_ws *ws, sol_t *s, visco_t *vis, char *msg)
 {
     const model_t *m = ws->m;
     surf_t *sf = ws->pb->sf;
     const int ns = ws->ns, nnx = ws->nnx, n = ws->window_len, nrhs = ws->narm + 1;
-    double *gch = NULL, *rhs = NULL;
+    double *rhs = NULL;
     int i, j, k, info;
-    char up = 'U';
     for (j = ws->fine_first; j < nnx; j++) ws->g_chain[j] = 0;
     for (k = 0; k < n; k++) {
         int ik = ws->window_first + k;
@@ -529,30 +530,16 @@ static int steady_export(steady_ws *ws, sol_t *s, visco_t *vis, char *msg)
     }
     visco_set(vis, s->uy, ws->chain_w + ws->fine_first, nnx);
     if (!visco_surface(vis)) return 0;
-    for (i = 0; i < ns; i++) ws->nodes[i] = i;
-    if ((info = surf_need(sf, ws->nodes, ns, msg)))
-        return info < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
-    gch = malloc((size_t)ns * (size_t)ns * sizeof(double));
     rhs = malloc((size_t)ns * (size_t)nrhs * sizeof(double));
-    if (!gch || !rhs) {
-        free(gch);
-        free(rhs);
-        return NEWTON_NOMEM;
-    }
-    memcpy(gch, sf->g, (size_t)ns * (size_t)ns * sizeof(double));
+    if (!rhs) return NEWTON_NOMEM;
     memcpy(rhs, s->uy, (size_t)ns * sizeof(double));
     for (k = 0; k < ws->narm; k++)
         memcpy(rhs + (size_t)(k + 1) * (size_t)ns,
                ws->chain_w + (size_t)k * (size_t)nnx + (size_t)ws->fine_first, (size_t)ns * sizeof(double));
-    dpotrf_(&up, &ns, gch, &ns, &info);
-    if (info == 0) dpotrs_(&up, &ns, &nrhs, gch, &ns, rhs, &ns, &info);
-    if (info == 0)
-        visco_set_twins(vis, rhs, rhs + ns);
-    else
-        snprintf(msg, NEWTON_MSG, "dpotrf: G of the fine zone not positive definite at "
-                 "pivot %d", info);
-    free(gch);
+    info = surf_solve_g(sf, rhs, nrhs, msg);
+    if (info == 0) visco_set_twins(vis, rhs, rhs + ns);
     free(rhs);
+    if (info < 0) return NEWTON_NOMEM;
     return info ? NEWTON_SINGULAR : 0;
 }
 

@@ -5,6 +5,7 @@
 #include "big.h"
 
 #include "cache.h"
+#include "elem.h"
 #include "gtoe.h"
 #include "hash.h"
 #include "lapack.h"
@@ -524,4 +525,56 @@ int surf_need(surf_t *s, const int *idx, int n, char *msg)
         }
     }
     return 0;
+}
+
+/* The Dirichlet problem's right-hand sides: b[:, r] = -(K1 U0_r) off the
+ * fine zone's y dofs and K1(d,d) x[d, r] on them, U0_r holding x[:, r]
+ * there and zero elsewhere (u is ndof of room). */
+static void surf_dirichlet_rhs(const surf_t *s, const band_t *k, const double *x, int nrhs,
+                               double *b, double *u)
+{
+    const mesh_t *me = s->m->mesh;
+    const int nd = me->ndof;
+    int i, r;
+    for (r = 0; r < nrhs; r++) {
+        double *br = b + (size_t)r * (size_t)nd;
+        memset(u, 0, (size_t)nd * sizeof(double));
+        for (i = 0; i < s->ns; i++) u[mesh_sdof(me, me->fine_first + i, 1)] = x[(size_t)r * (size_t)s->ns + (size_t)i];
+        band_mv(k, -1.0, u, 0.0, br);
+        for (i = 0; i < s->ns; i++) {
+            const int d = mesh_sdof(me, me->fine_first + i, 1);
+            br[d] = band_get(k, d, d) * u[d];
+        }
+    }
+}
+
+int surf_solve_g(const surf_t *s, double *x, int nrhs, char *msg)
+{
+    const model_t *m = s->m;
+    const mesh_t *me = m->mesh;
+    const int nd = me->ndof;
+    band_t *k = band_alloc(nd, me->kd, 0);
+    double *b = big_calloc((size_t)nd * (size_t)(nrhs + 1), sizeof(double));
+    double *u = b ? b + (size_t)nd * (size_t)nrhs : NULL;
+    int i, r, info = -1;
+    if (!k || !b || elem_assemble(me, m->nu, m->bbar, k)) goto done;
+    surf_dirichlet_rhs(s, k, x, nrhs, b, u);
+    for (i = 0; i < s->ns; i++) band_dirichlet(k, mesh_sdof(me, me->fine_first + i, 1));
+    if ((info = band_factor(k))) {
+        snprintf(msg, MODEL_MSG, "dpbtrf: K1 with the fine zone's surface held not positive "
+                 "definite at pivot %d", info);
+        goto done;
+    }
+    if ((info = band_solve(k, b, nrhs)) != 0) goto done;
+    band_zero(k);               /* K1 again: the reactions K1 U on the held dofs */
+    if ((info = elem_assemble(me, m->nu, m->bbar, k)) != 0) { info = -1; goto done; }
+    for (r = 0; r < nrhs; r++) {
+        band_mv(k, 1.0, b + (size_t)r * (size_t)nd, 0.0, u);
+        for (i = 0; i < s->ns; i++)
+            x[(size_t)r * (size_t)s->ns + (size_t)i] = u[mesh_sdof(me, me->fine_first + i, 1)];
+    }
+done:
+    band_free(k);
+    big_free(b);
+    return info;
 }

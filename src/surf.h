@@ -103,4 +103,13 @@ int surf_need(surf_t *s, const int *idx, int n, char *msg);
  * NULL). */
 int surf_need_single(surf_t *s);
 
+/* x = G^-1 x for nrhs vectors of ns (leading dimension ns): the forces on
+ * the fine zone's surface nodes that give them the displacements x, every
+ * other node free of load.  They are the reactions of the Dirichlet
+ * problem K1 U = F with U's y dofs there held at x (G^-1 is the Schur
+ * complement of K1 onto those dofs): one banded factor of a freshly
+ * assembled K1, not G's dense Cholesky, whatever form G is held in.  0,
+ * -1 out of memory, or dpbtrf's INFO > 0 with msg. */
+int surf_solve_g(const surf_t *s, double *x, int nrhs, char *msg);
+
 #endif
