@@ -2,6 +2,7 @@
  * products, its single-precision LU, GMRES preconditioned by an earlier
  * window's factor (doc/theory.md sec. 8). */
 #include "newton_impl.h"
+#include "krylov.h"
 #include "lapack.h"
 
 #include <math.h>
@@ -75,93 +76,56 @@ static void newton_tangent_mv(const newton_work *w, const newton_lj *lj, const d
     if (force) out[n] = force_row - lj->dforce_sum * v_delta;
 }
 
-/* Solve J x = b (b overwritten by x) by GMRES, right-preconditioned by
- * the single-precision LU factor of an earlier tangent held in lu; the
- * preconditioned vectors z_j = M^-1 v_j are kept, so that x = sum y_j z_j
- * costs no preconditioner solve more (a fifth of them at 4 iterations a
- * solve) and satisfies the Arnoldi relation J Z = V H that GMRES's
- * residual estimate rests on, M^-1 in single precision included.
- * Returns 0, or 1 if NEWTON_GMRES_MAXIT iterations did not reduce the residual by the
- * factor lj->eta (b left as it was). */
-static int newton_gmres(newton_work *w, const newton_lj *lj, double *b, double tol_abs, int partial)
+/* GMRES's view of the window's tangent and preconditioner */
+typedef struct {
+    newton_work *w;
+    const newton_lj *lj;
+} newton_krylov;
+
+static void newton_krylov_op(void *ctx, const double *x, double *y, double *t)
 {
-    const int m = NEWTON_GMRES_MAXIT, nn = lj->order;
-    double *v, *hess, *cs, *sn, *g, *y, *z, *t, beta, tol;
-    int j, i, k, conv = 0;
-    v = w->gmres_work;                           /* the Krylov basis, m+1 columns */
-    hess = v + (size_t)(m + 1) * (size_t)nn; /* the Hessenberg matrix, ld m+1 */
-    cs = hess + (size_t)(m + 1) * (size_t)m; /* its Givens rotations */
-    sn = cs + m;
-    g = sn + m;                             /* the rotated residual */
-    y = g + m + 1;
-    t = y + m + 1;
-    z = t + nn + 1;                         /* the z_j, m columns */
-    beta = 0;
-    for (i = 0; i < nn; i++) beta += b[i] * b[i];
-    beta = sqrt(beta);
-    if (beta == 0) return 0;
-    tol = tol_abs >= 0 ? tol_abs : lj->eta * beta;
-    for (i = 0; i < nn; i++) v[i] = b[i] / beta;
-    memset(g, 0, (size_t)(m + 1) * sizeof(double));
-    g[0] = beta;
-    for (j = 0; j < m; j++) {
-        double *vj = v + (size_t)j * (size_t)nn, *vn = v + (size_t)(j + 1) * (size_t)nn, hn;
-        double *zj = z + (size_t)j * (size_t)nn;
-        memcpy(zj, vj, (size_t)nn * sizeof(double));
-        newton_precond(w, nn, zj);
-        newton_tangent_mv(w, lj, zj, vn, t);
-        w->ngmres_iters++;
-        for (k = 0; k <= j; k++) {          /* modified Gram-Schmidt */
-            const double *vk = v + (size_t)k * (size_t)nn;
-            double hk = 0;
-            for (i = 0; i < nn; i++) hk += vk[i] * vn[i];
-            for (i = 0; i < nn; i++) vn[i] -= hk * vk[i];
-            hess[k + (long)j * (m + 1)] = hk;
-        }
-        hn = 0;
-        for (i = 0; i < nn; i++) hn += vn[i] * vn[i];
-        hn = sqrt(hn);
-        hess[j + 1 + (long)j * (m + 1)] = hn;
-        if (hn > 0)
-            for (i = 0; i < nn; i++) vn[i] /= hn;
-        for (k = 0; k < j; k++) {           /* earlier Givens rotations */
-            double *a0 = hess + k + (long)j * (m + 1), *a1 = a0 + 1, t0 = *a0;
-            *a0 = cs[k] * t0 + sn[k] * *a1;
-            *a1 = -sn[k] * t0 + cs[k] * *a1;
-        }
-        {
-            double *a0 = hess + j + (long)j * (m + 1), *a1 = a0 + 1;
-            double r = hypot(*a0, *a1);
-            cs[j] = *a0 / r;
-            sn[j] = *a1 / r;
-            *a0 = r;
-            *a1 = 0;
-            g[j + 1] = -sn[j] * g[j];
-            g[j] = cs[j] * g[j];
-        }
-        if (fabs(g[j + 1]) <= tol) { conv = 1; j++; break; }
-    }
-    w->gmres_last_iters = j;
-    if (!conv && !partial) return 1;
-    for (k = j - 1; k >= 0; k--) {          /* y = H \ g */
-        double sum = g[k];
-        for (i = k + 1; i < j; i++) sum -= hess[k + (long)i * (m + 1)] * y[i];
-        y[k] = sum / hess[k + (long)k * (m + 1)];
-    }
-    memset(b, 0, (size_t)nn * sizeof(double));
-    for (k = 0; k < j; k++)
-        for (i = 0; i < nn; i++) b[i] += y[k] * z[(size_t)i + (size_t)k * (size_t)nn];
-    w->ngmres++;
-    return !conv;
+    const newton_krylov *c = ctx;
+    newton_tangent_mv(c->w, c->lj, x, y, t);
 }
 
-/* doubles of w->gmres_work that newton_gmres lays out for order nn (v,
- * the Hessenberg matrix, its rotations, g, y, t, z): the restarts' room
- * follows (newton.c sizes the work for both) */
+static void newton_krylov_prec(void *ctx, double *x)
+{
+    const newton_krylov *c = ctx;
+    newton_precond(c->w, c->lj->order, x);
+}
+
+/* Solve J x = b (b overwritten by x) by GMRES (krylov.h),
+ * right-preconditioned by the single-precision LU factor of an earlier
+ * tangent held in lu (at 4 iterations a solve, keeping the z_j saves a
+ * fifth of the preconditioner's solves).  Returns 0, or 1 if
+ * NEWTON_GMRES_MAXIT iterations did not reduce the residual by the factor
+ * lj->eta (b left as it was, unless partial). */
+static int newton_gmres(newton_work *w, const newton_lj *lj, double *b, double tol_abs, int partial)
+{
+    newton_krylov c;
+    krylov_gmres_t p;
+    int rc, iters;
+    c.w = w;
+    c.lj = lj;
+    p.n = lj->order;
+    p.m = NEWTON_GMRES_MAXIT;
+    p.op = newton_krylov_op;
+    p.prec = newton_krylov_prec;
+    p.ctx = &c;
+    p.work = w->gmres_work;
+    rc = krylov_gmres(&p, b, tol_abs, lj->eta, partial, &iters);
+    if (iters == 0) return rc;
+    w->ngmres_iters += iters;
+    w->gmres_last_iters = iters;
+    if (!rc || partial) w->ngmres++;
+    return rc;
+}
+
+/* doubles of w->gmres_work that newton_gmres lays out for order nn: the
+ * restarts' room follows (newton.c sizes the work for both) */
 static size_t newton_gmres_size_used(int nn)
 {
-    const size_t m = NEWTON_GMRES_MAXIT;
-    return (2 * m + 2) * (size_t)nn + m * m + 5 * m + 3;
+    return krylov_gmres_size(nn, NEWTON_GMRES_MAXIT);
 }
 
 /* b = J^-1 b to ETA by GMRES restarted from its last iterate, at most

@@ -1,6 +1,7 @@
 /* steady.c -- steady sliding directly (see steady.h). */
 #include "steady.h"
 #include "big.h"
+#include "krylov.h"
 #include "lapack.h"
 #include "lj.h"
 
@@ -22,6 +23,10 @@
 #define STEADY_JUMP_C_MAX 1e8
 #define STEADY_JUMP_NEAR 1e-3
 #define STEADY_REFINE_MAX 30   /* refinement steps on one single-precision factor (as dsgesv) */
+#define STEADY_GMRES_MAXIT 30  /* GMRES iterations on a held factor before a fresh one */
+#define STEADY_GMRES_REFACTOR 12 /* a solve that took more: factor the next tangent (at
+                                  the slow edge's windows, 3000 nodes, an iteration
+                                  costs about a sixteenth of a factor) */
 
 /* The workspace of one solve: the chain of surface nodes from the mesh's
  * right end down to the window's left end, its intervals' coefficients,
@@ -50,6 +55,8 @@ typedef struct {
     float *lu_single;   /* [(n+1)^2] single-precision LU of this or an earlier tangent */
     int *lu_ipiv;       /* [n+1] its pivots */
     int lu_order;       /* its order (0: none) */
+    int lu_stale;       /* the last GMRES on it was slow: factor the next tangent */
+    double *gmres;      /* [krylov_gmres_size(n+1, STEADY_GMRES_MAXIT)] */
     double *refine;     /* [2(n+1)] the refinement's x and r */
     float *refine_single; /* [n+1] its correction */
     double *vectors;    /* [6*(n+1)] steady_vecs */
@@ -79,6 +86,7 @@ static void steady_ws_free(steady_ws *ws)
     free(ws->g_chain); free(ws->chain_u); free(ws->chain_w); big_free(ws->response);
     big_free(ws->response_relaxed); big_free(ws->tangent); free(ws->ipiv); free(ws->vectors);
     big_free(ws->lu_single); free(ws->lu_ipiv); free(ws->refine); free(ws->refine_single);
+    free(ws->gmres);
     free(ws->nodes);
 }
 
@@ -218,7 +226,9 @@ static int steady_response(steady_ws *ws)
     big_free(ws->response); big_free(ws->response_relaxed); big_free(ws->tangent);
     free(ws->ipiv); free(ws->vectors);
     big_free(ws->lu_single); free(ws->lu_ipiv); free(ws->refine); free(ws->refine_single);
+    free(ws->gmres);
     ws->lu_order = 0;
+    ws->gmres = malloc(krylov_gmres_size(n + 1, STEADY_GMRES_MAXIT) * sizeof(double));
     ws->lu_single = big_calloc((size_t)(n + 1) * (size_t)(n + 1), sizeof(float));
     ws->lu_ipiv = malloc((size_t)(n + 1) * sizeof(int));
     ws->refine = malloc(2 * (size_t)(n + 1) * sizeof(double));
@@ -229,7 +239,7 @@ static int steady_response(steady_ws *ws)
     ws->ipiv = malloc((size_t)(n + 1) * sizeof(int));
     ws->vectors = malloc(6 * (size_t)(n + 1) * sizeof(double));
     if (!ws->response || !ws->response_relaxed || !ws->tangent || !ws->ipiv || !ws->vectors ||
-        !ws->lu_single || !ws->lu_ipiv || !ws->refine || !ws->refine_single)
+        !ws->lu_single || !ws->lu_ipiv || !ws->refine || !ws->refine_single || !ws->gmres)
         return -1;
     for (k = 0; k < n; k++) {
         steady_g_chain(ws, ws->window_first + k, jlo);
@@ -391,10 +401,62 @@ static double steady_refine_cte(steady_ws *ws, int nn)
     return sqrt((double)nn) * anrm * DBL_EPSILON * 0.5;
 }
 
-/* v->res = the Newton step, tangent \ residual: steady_refine on the
- * single-precision factor held, made again from this tangent when it
- * does not serve, dgetrf's LU as the last resort.  0, or NEWTON_NAN (a
- * residual not finite at iteration it) / NEWTON_SINGULAR, with msg. */
+/* GMRES's view of the tangent (order nn) and of the factor held */
+typedef struct {
+    steady_ws *ws;
+    int nn;
+} steady_krylov;
+
+static void steady_krylov_op(void *ctx, const double *x, double *y, double *t)
+{
+    const steady_krylov *c = ctx;
+    const double pone = 1.0, zero = 0.0;
+    const int one = 1;
+    char tr = 'N';
+    (void)t;
+    dgemv_(&tr, &c->nn, &c->nn, &pone, c->ws->tangent, &c->nn, x, &one, &zero, y, &one);
+}
+
+static void steady_krylov_prec(void *ctx, double *x)
+{
+    const steady_krylov *c = ctx;
+    float *d = c->ws->refine_single;
+    const int one = 1;
+    int i, info;
+    char tr = 'N';
+    for (i = 0; i < c->nn; i++) d[i] = (float)x[i];
+    sgetrs_(&tr, &c->nn, &one, c->ws->lu_single, &c->nn, c->ws->lu_ipiv, d, &c->nn, &info);
+    for (i = 0; i < c->nn; i++) x[i] = (double)d[i];
+}
+
+/* v->res = the Newton step, tangent \ residual (order nn), to ETA of it by
+ * GMRES preconditioned by the factor held (an earlier iterate's tangent:
+ * the inexact Newton of the window's solves).  0, or 1 if there is none
+ * or it no longer serves (v->res unchanged). */
+static int steady_gmres(steady_ws *ws, int nn, steady_vecs *v)
+{
+    steady_krylov c;
+    krylov_gmres_t p;
+    int rc, iters;
+    if (ws->lu_order != nn || ws->lu_stale) return 1;
+    c.ws = ws;
+    c.nn = nn;
+    p.n = nn;
+    p.m = STEADY_GMRES_MAXIT;
+    p.op = steady_krylov_op;
+    p.prec = steady_krylov_prec;
+    p.ctx = &c;
+    p.work = ws->gmres;
+    rc = krylov_gmres(&p, v->res, -1.0, ws->pb->opt->eta, 0, &iters);
+    ws->lu_stale = iters > STEADY_GMRES_REFACTOR;
+    return rc;
+}
+
+/* v->res = the Newton step, tangent \ residual: GMRES on the
+ * single-precision factor held while it serves (steady_gmres), else
+ * steady_refine on a factor made from this tangent, dgetrf's LU as the
+ * last resort.  0, or NEWTON_NAN (a residual not finite at iteration it)
+ * / NEWTON_SINGULAR, with msg. */
 static int steady_linear_solve(steady_ws *ws, const sol_t *s, steady_vecs *v, int it, char *msg)
 {
     const int nn = ws->window_len + (ws->pb->force_ctl ? 1 : 0), one = 1;
@@ -407,8 +469,9 @@ static int steady_linear_solve(steady_ws *ws, const sol_t *s, steady_vecs *v, in
                      it, s->c);
             return NEWTON_NAN;
         }
+    if (!steady_gmres(ws, nn, v)) return 0;
     cte = steady_refine_cte(ws, nn);
-    if (ws->lu_order == nn && !steady_refine(ws, nn, cte, v->res)) return 0;
+    ws->lu_stale = 0;
     if (!steady_factor_single(ws, nn) && !steady_refine(ws, nn, cte, v->res)) return 0;
     ws->lu_order = 0;
     dgetrf_(&nn, &nn, ws->tangent, &nn, ws->ipiv, &info);
