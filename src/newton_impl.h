@@ -84,6 +84,7 @@ struct newton_work {
                          with a window that only grew, 22.0 s at 0.75) */
 #define NEWTON_G_BLOCK 64        /* columns of G taken from its compressed form at once */
 #define NEWTON_LJ_PASSES 3       /* LJ: node selections (passes) per solve */
+#define NEWTON_PROX_MAXIT 25     /* LJ: iterations of a proximal step at most (newton_lj.c) */
 #ifndef NEWTON_DDELTA_MAX
 #define NEWTON_DDELTA_MAX 0.5 /* LJ, force control: the largest change of delta in one
                                  Newton iteration, in cutoffs (doc/theory.md sec. 8) */

@@ -143,10 +143,14 @@ static int newton_lj_iterate(newton_work *w, const lj_path *path, newton_lj *lj,
                              char *msg)
 {
     const newton_opts *o = &w->opt;
+    /* a proximal step that has not converged by then fails, and the next
+     * one is stiffer: the ones that converge take at most 13 (a jump-in at
+     * mu_T = 6.08), and a failed one is thrown away whatever it cost */
+    const int maxit = lj->prox > 0 && o->maxit > NEWTON_PROX_MAXIT ? NEWTON_PROX_MAXIT : o->maxit;
     double du = 0, tol = 0, du_full = NAN;
     int it, k, rc;
     lj->res_max = 0;
-    for (it = 1; it <= o->maxit; it++) {
+    for (it = 1; it <= maxit; it++) {
         double a, umax = 0;
         if (newton_stopped(w)) return newton_interrupted(s, msg);
         rc = path->direction(w, lj, s, it, msg);
@@ -190,7 +194,7 @@ static int newton_lj_iterate(newton_work *w, const lj_path *path, newton_lj *lj,
     }
     snprintf(msg, NEWTON_MSG, "Newton did not converge in %d iterations "
              "(last |du|/eps = %.3g against %.3g, residual max|r| = %.3g; "
-             "c/eps = %g, delta/eps = %g)", o->maxit, du, tol, lj->res_max, s->c, s->delta);
+             "c/eps = %g, delta/eps = %g)", maxit, du, tol, lj->res_max, s->c, s->delta);
     return NEWTON_MAXIT;
 }
 
