@@ -169,15 +169,18 @@ static int newton_surface_factor(newton_work *w, const newton_lj *lj, const sol_
     const int n = lj->n, nn = lj->order;
     int i, k, info;
     for (k = 0; k < n; k++) {
-        /* compressed: the window's columns (its nodes are contiguous) from
-         * the form, NEWTON_G_BLOCK at a time, rows from offset 0 */
-        const int off = sf->compressed ? w->nodes[0] : 0, kb = k % NEWTON_G_BLOCK;
-        const double *ck = sf->compressed ? w->g_block + (size_t)kb * (size_t)n : sf->col[w->nodes[k]];
+        /* the window's nodes are contiguous (newton_select_window): column
+         * k's rows are n entries in a row of G's column, or, compressed, of
+         * the columns taken from the form NEWTON_G_BLOCK at a time */
+        const int kb = k % NEWTON_G_BLOCK;
+        const double *ck = sf->compressed ? w->g_block + (size_t)kb * (size_t)n
+                                          : sf->col[w->nodes[k]] + w->nodes[0];
+        const double dk = lj->dforce[k];
         float *jk = w->lu + (long)k * nn;
         if (sf->compressed && kb == 0)
-            gtoe_entries(w->toeplitz, off, n, w->nodes[k], n - k < NEWTON_G_BLOCK ? n - k : NEWTON_G_BLOCK,
-                         w->g_block, n);
-        for (i = 0; i < n; i++) jk[i] = (float)(-ck[w->nodes[i] - off] * lj->dforce[k]);
+            gtoe_entries(w->toeplitz, w->nodes[0], n, w->nodes[k],
+                         n - k < NEWTON_G_BLOCK ? n - k : NEWTON_G_BLOCK, w->g_block, n);
+        for (i = 0; i < n; i++) jk[i] = (float)(-ck[i] * dk);
         jk[k] += (float)(lj->e + lj->prox);
         if (lj->force_ctl) jk[n] = (float)-lj->dforce[k];
     }
