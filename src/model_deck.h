@@ -26,7 +26,7 @@ int model_check(const deck_t *d, FILE *err);
  * nodes for deck d: SOLVER PRODUCT COMPRESS, or AUTO on a fine zone of
  * MODEL_G_AUTO_NS nodes or more (below it the dense G is the cheaper);
  * never with PRODUCT DENSE or FFT (G dense: the reference) or EPSREL 0,
- * nor with RUNIN STEADY (its history sweep factors G whole). */
+ * nor with RUNIN STEADY (its history sweep reads G's columns on the window whole, and K1's factor). */
 #define MODEL_G_AUTO_NS 6144
 int model_g_compressed(const deck_t *d, int ns);
 
