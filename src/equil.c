@@ -57,28 +57,26 @@ static int equil_jump_lost(double delta, const char *why, char *msg, int rc)
     return rc;
 }
 
-/* A jump's solve: force control at target, or the approach in hand. */
-static int equil_jump_solve(run_ctx *r, int force_ctl, double target, double prox, char *msg)
-{
-    return equil_solve(r, force_ctl, force_ctl ? target : 0.0, prox, msg);
-}
-
-/* Proximal steps at approach delta (force_ctl 0), or at the force target
- * (force_ctl 1), from the state where the plain Newton failed (why): the
- * same equations with e + c and a pull c u_prev towards the last iterate,
- * a descent of the energy (doc/theory.md sec. 5), c halved as they
- * succeed, until a plain Newton converges: the state the surface jumps
- * to. */
+/* Proximal steps at approach delta (force_ctl 0, target 0), or at the
+ * force target (force_ctl 1), from the state where the plain Newton
+ * failed (why): the same equations with e + c and a pull c u_prev towards
+ * the last iterate, a descent of the energy (doc/theory.md sec. 5), c
+ * halved as they succeed, until a plain Newton converges: the state the
+ * surface jumps to.  A jump is a kink of the path: the history's
+ * interpolant over this step and the next is linear (visco.h). */
 static int equil_jump(run_ctx *r, int force_ctl, double target, double delta, const char *why,
                       char *msg)
 {
     const int nd = r->m->mesh->ndof;
     sol_t *s = r->st.s;
-    double c = 10.0 * r->e;
+    double c;
     int k, rc;
+    if (r->history_term && visco_relinearize(r->st.vis, &r->e))
+        visco_history(r->st.vis, r->history_term);
+    c = 10.0 * r->e;
     for (k = 0; k < 400; k++) {
         sol_copy(r->solve_start, s, nd);
-        rc = equil_jump_solve(r, force_ctl, target, c, msg);
+        rc = equil_solve(r, force_ctl, target, c, msg);
         /* a jump can take hundreds of proximal steps: SIGTERM stops it */
         if (rc == NEWTON_INTERRUPTED) return rc;
         if (rc) {
@@ -89,7 +87,7 @@ static int equil_jump(run_ctx *r, int force_ctl, double target, double delta, co
         }
         if (equil_maxdiff(s->uy, r->solve_start->uy, s->ns) < 1e-3) {
             sol_copy(r->solve_start, s, nd);
-            rc = equil_jump_solve(r, force_ctl, target, 0.0, msg);
+            rc = equil_solve(r, force_ctl, target, 0.0, msg);
             if (!rc || rc == NEWTON_INTERRUPTED) return rc;
             sol_copy(s, r->solve_start, nd);
         }
@@ -120,10 +118,6 @@ int equil_disp_step(run_ctx *r, double delta, int *jumped, char *msg)
     sol_copy(s, r->solve_start, nd);
     s->delta = delta;
     *jumped = 1;
-    /* a jump is a kink of the path: the history's interpolant over this
-     * step and the next is linear (visco.h) */
-    if (r->history_term && visco_relinearize(r->st.vis, &r->e))
-        visco_history(r->st.vis, r->history_term);
     return equil_jump(r, 0, 0.0, delta, why, msg);
 }
 
@@ -138,8 +132,6 @@ int equil_force_jump(run_ctx *r, double target, char *msg)
     char why[NEWTON_MSG];
     int rc;
     snprintf(why, sizeof why, "%s", msg);
-    if (r->history_term && visco_relinearize(r->st.vis, &r->e))
-        visco_history(r->st.vis, r->history_term);
     rc = equil_jump(r, 1, target, r->st.s->delta, why, msg);
     if (rc && rc != NEWTON_INTERRUPTED) snprintf(msg, NEWTON_MSG, "%s", why);
     return rc;

@@ -1,5 +1,6 @@
 /* krylov.c -- GMRES, right-preconditioned (see krylov.h). */
 #include "krylov.h"
+#include "lapack.h"
 
 #include <math.h>
 #include <string.h>
@@ -80,4 +81,14 @@ int krylov_gmres(const krylov_gmres_t *p, double *b, double tol_abs, double tol_
     for (k = 0; k < j; k++)
         for (i = 0; i < n; i++) b[i] += y[k] * z[(size_t)i + (size_t)k * (size_t)n];
     return !conv;
+}
+
+void krylov_lu_single(int n, const float *lu, const int *ipiv, float *t, double *x)
+{
+    const int one = 1;
+    int i, info;
+    char tr = 'N';
+    for (i = 0; i < n; i++) t[i] = (float)x[i];
+    sgetrs_(&tr, &n, &one, lu, &n, ipiv, t, &n, &info);
+    for (i = 0; i < n; i++) x[i] = (double)t[i];
 }

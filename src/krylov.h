@@ -47,4 +47,10 @@ typedef struct {
 int krylov_gmres(const krylov_gmres_t *p, double *b, double tol_abs, double tol_rel, int partial,
                  int *iters);
 
+/* x = M^-1 x for sgetrf's single-precision LU of M (order n, ld n,
+ * pivots ipiv): x rounded to single precision into t (n floats), solved
+ * by sgetrs, and back.  The preconditioner of the dense tangents: it only
+ * preconditions, GMRES applies the tangent itself in double. */
+void krylov_lu_single(int n, const float *lu, const int *ipiv, float *t, double *x);
+
 #endif

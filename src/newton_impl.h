@@ -170,7 +170,6 @@ int newton_g_ready(newton_work *w, char *msg);
  * (newton_window.c). */
 int newton_reserve_lu(newton_work *w, int n);
 
-
 /* rhs = J^-1 rhs for the SURFACE window's tangent J (newton_window.c).
  * 0, or NEWTON_SINGULAR with msg. */
 int newton_surface_solve(newton_work *w, const newton_lj *lj, const sol_t *s, double *rhs,

@@ -25,19 +25,6 @@ int newton_reserve_lu(newton_work *w, int n)
     return 0;
 }
 
-/* z = M^-1 z for the stored LU M of order n (single precision: it only
- * preconditions; GMRES applies the tangent itself in double). */
-static void newton_precond(newton_work *w, int n, double *z)
-{
-    const int one = 1;
-    int i, info;
-    char tr = 'N';
-    for (i = 0; i < n; i++) w->lu_vec[i] = (float)z[i];
-    sgetrs_(&tr, &n, &one, w->lu, &n, w->ipiv, w->lu_vec, &n, &info);
-    for (i = 0; i < n; i++) z[i] = (double)w->lu_vec[i];
-}
-
-
 /* ---------------------------------------------------------------------- */
 /* LJ, SURFACE path: dense tangent e I - G diag(df/du) on the window      */
 
@@ -91,7 +78,7 @@ static void newton_krylov_op(void *ctx, const double *x, double *y, double *t)
 static void newton_krylov_prec(void *ctx, double *x)
 {
     const newton_krylov *c = ctx;
-    newton_precond(c->w, c->lj->order, x);
+    krylov_lu_single(c->lj->order, c->w->lu, c->w->ipiv, c->w->lu_vec, x);
 }
 
 /* Solve J x = b (b overwritten by x) by GMRES (krylov.h),

@@ -420,13 +420,7 @@ static void steady_krylov_op(void *ctx, const double *x, double *y, double *t)
 static void steady_krylov_prec(void *ctx, double *x)
 {
     const steady_krylov *c = ctx;
-    float *d = c->ws->refine_single;
-    const int one = 1;
-    int i, info;
-    char tr = 'N';
-    for (i = 0; i < c->nn; i++) d[i] = (float)x[i];
-    sgetrs_(&tr, &c->nn, &one, c->ws->lu_single, &c->nn, c->ws->lu_ipiv, d, &c->nn, &info);
-    for (i = 0; i < c->nn; i++) x[i] = (double)d[i];
+    krylov_lu_single(c->nn, c->ws->lu_single, c->ws->lu_ipiv, c->ws->refine_single, x);
 }
 
 /* v->res = the Newton step, tangent \ residual (order nn), to ETA of it by

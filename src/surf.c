@@ -529,13 +529,15 @@ int surf_need(surf_t *s, const int *idx, int n, char *msg)
 
 /* The Dirichlet problem's right-hand sides: b[:, r] = -(K1 U0_r) off the
  * fine zone's y dofs and K1(d,d) x[d, r] on them, U0_r holding x[:, r]
- * there and zero elsewhere (u is ndof of room). */
+ * there and zero elsewhere (u is ndof of room); and K1's rows at those
+ * dofs, row i's entries at columns d-kd..d+kd in rows[i (2kd+1) ..], for
+ * the reactions once K1 is held there. */
 static void surf_dirichlet_rhs(const surf_t *s, const band_t *k, const double *x, int nrhs,
-                               double *b, double *u)
+                               double *b, double *u, double *rows)
 {
     const mesh_t *me = s->m->mesh;
-    const int nd = me->ndof;
-    int i, r;
+    const int nd = me->ndof, kd = k->kd, w = 2 * kd + 1;
+    int i, j, r;
     for (r = 0; r < nrhs; r++) {
         double *br = b + (size_t)r * (size_t)nd;
         memset(u, 0, (size_t)nd * sizeof(double));
@@ -546,19 +548,27 @@ static void surf_dirichlet_rhs(const surf_t *s, const band_t *k, const double *x
             br[d] = band_get(k, d, d) * u[d];
         }
     }
+    for (i = 0; i < s->ns; i++) {
+        const int d = mesh_sdof(me, me->fine_first + i, 1);
+        for (j = 0; j < w; j++) {
+            const int c = d - kd + j;
+            rows[(size_t)i * (size_t)w + (size_t)j] = c >= 0 && c < nd ? band_get(k, d, c) : 0.0;
+        }
+    }
 }
 
 int surf_solve_g(const surf_t *s, double *x, int nrhs, char *msg)
 {
     const model_t *m = s->m;
     const mesh_t *me = m->mesh;
-    const int nd = me->ndof;
-    band_t *k = band_alloc(nd, me->kd, 0);
+    const int nd = me->ndof, kd = me->kd, w = 2 * kd + 1;
+    band_t *k = band_alloc(nd, kd, 0);
     double *b = big_calloc((size_t)nd * (size_t)(nrhs + 1), sizeof(double));
+    double *rows = malloc((size_t)s->ns * (size_t)w * sizeof(double));
     double *u = b ? b + (size_t)nd * (size_t)nrhs : NULL;
-    int i, r, info = -1;
-    if (!k || !b || elem_assemble(me, m->nu, m->bbar, k)) goto done;
-    surf_dirichlet_rhs(s, k, x, nrhs, b, u);
+    int i, j, r, info = -1;
+    if (!k || !b || !rows || elem_assemble(me, m->nu, m->bbar, k)) goto done;
+    surf_dirichlet_rhs(s, k, x, nrhs, b, u, rows);
     for (i = 0; i < s->ns; i++) band_dirichlet(k, mesh_sdof(me, me->fine_first + i, 1));
     if ((info = band_factor(k))) {
         snprintf(msg, MODEL_MSG, "dpbtrf: K1 with the fine zone's surface held not positive "
@@ -566,15 +576,20 @@ int surf_solve_g(const surf_t *s, double *x, int nrhs, char *msg)
         goto done;
     }
     if ((info = band_solve(k, b, nrhs)) != 0) goto done;
-    band_zero(k);               /* K1 again: the reactions K1 U on the held dofs */
-    if ((info = elem_assemble(me, m->nu, m->bbar, k)) != 0) { info = -1; goto done; }
-    for (r = 0; r < nrhs; r++) {
-        band_mv(k, 1.0, b + (size_t)r * (size_t)nd, 0.0, u);
-        for (i = 0; i < s->ns; i++)
-            x[(size_t)r * (size_t)s->ns + (size_t)i] = u[mesh_sdof(me, me->fine_first + i, 1)];
+    for (r = 0; r < nrhs; r++) {            /* the reactions K1 U on the held dofs */
+        const double *ur = b + (size_t)r * (size_t)nd;
+        for (i = 0; i < s->ns; i++) {
+            const int d = mesh_sdof(me, me->fine_first + i, 1);
+            const double *row = rows + (size_t)i * (size_t)w;
+            double f = 0;
+            for (j = 0; j < w; j++)
+                if (d - kd + j >= 0 && d - kd + j < nd) f += row[j] * ur[d - kd + j];
+            x[(size_t)r * (size_t)s->ns + (size_t)i] = f;
+        }
     }
 done:
     band_free(k);
     big_free(b);
+    free(rows);
     return info;
 }
