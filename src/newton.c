@@ -139,6 +139,8 @@ int newton_state_save(const newton_work *w, FILE *f)
     newton_write(&w->window_half, sizeof w->window_half, f, &bad);
     newton_write(&w->lu_bordered, sizeof w->lu_bordered, f, &bad);
     newton_write(&w->gmres_last_iters, sizeof w->gmres_last_iters, f, &bad);
+    newton_write(&w->gmres_fresh_iters, sizeof w->gmres_fresh_iters, f, &bad);
+    newton_write(&w->gmres_excess, sizeof w->gmres_excess, f, &bad);
     newton_write(&n, sizeof n, f, &bad);
     newton_write(w->lu, (size_t)n * (size_t)n * sizeof(float), f, &bad);
     newton_write(w->ipiv, (size_t)n * sizeof(int), f, &bad);
@@ -151,6 +153,8 @@ int newton_state_restore(newton_work *w, FILE *f)
     newton_read(&w->window_half, sizeof w->window_half, f, &bad);
     newton_read(&w->lu_bordered, sizeof w->lu_bordered, f, &bad);
     newton_read(&w->gmres_last_iters, sizeof w->gmres_last_iters, f, &bad);
+    newton_read(&w->gmres_fresh_iters, sizeof w->gmres_fresh_iters, f, &bad);
+    newton_read(&w->gmres_excess, sizeof w->gmres_excess, f, &bad);
     newton_read(&n, sizeof n, f, &bad);
     if (bad || n < 0 || n > w->ns + 1 || newton_reserve_lu(w, n > 0 ? n : 1)) return 1;
     w->lu_order = n;

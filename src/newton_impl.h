@@ -61,6 +61,9 @@ struct newton_work {
     long nfactor, ngmres; /* factorizations and GMRES solves done */
     long ngmres_iters;    /* GMRES iterations, all solves */
     int gmres_last_iters; /* iterations of the last GMRES solve */
+    int gmres_fresh_iters; /* iterations of the first solve on the factor held */
+    long gmres_excess;    /* iterations beyond those, summed over the later
+                             solves on that factor */
 };
 
 #define NEWTON_GMRES_MAXIT 30    /* GMRES iterations before a fresh factorization */
@@ -68,7 +71,13 @@ struct newton_work {
                                     tangent is called ill-conditioned */
 #define NEWTON_GMRES_REFACTOR 6  /* a solve that took more: factor the next tangent
                                     (a stale factor costs more iterations than a
-                                    fresh one costs to make: doc/theory.md sec. 8) */
+                                    fresh one costs to make: doc/theory.md sec. 8),
+                                    once the iterations it cost beyond the fresh
+                                    factor's pay for a factor */
+#define NEWTON_FACTOR_ITERS_PER_NODE 0.03125 /* a factor of order n costs about
+                                    n/32 GMRES iterations (order 2270: 82 ms, an
+                                    iteration 0.4 ms of triangular solves and
+                                    0.2 ms more; n^3 against n^2) */
 #define NEWTON_FFT_TOL_PER_EPSREL 1e-2 /* FFT products accurate to this times EPSREL
                                     max|G| |x|_2: far inside the Newton tolerance,
                                     and at the default EPSREL (1e-10 of max|G|)

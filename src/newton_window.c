@@ -104,6 +104,7 @@ static int newton_gmres(newton_work *w, const newton_lj *lj, double *b, double t
     if (iters == 0) return rc;
     w->ngmres_iters += iters;
     w->gmres_last_iters = iters;
+    if (iters > w->gmres_fresh_iters) w->gmres_excess += iters - w->gmres_fresh_iters;
     if (!rc || partial) w->ngmres++;
     return rc;
 }
@@ -185,7 +186,18 @@ static int newton_surface_factor(newton_work *w, const newton_lj *lj, const sol_
     w->lu_order = nn;
     w->lu_bordered = lj->force_ctl;
     w->nfactor++;
+    w->gmres_fresh_iters = NEWTON_GMRES_MAXIT;    /* until its first solve is done */
+    w->gmres_excess = 0;
     return 0;
+}
+
+/* The tangent is to be factored afresh: the last solve on the factor held
+ * took more than NEWTON_GMRES_REFACTOR iterations, and the iterations the
+ * factor cost beyond its first solve's pay for a factor of this order. */
+static int newton_refactor_due(const newton_work *w, int nn)
+{
+    return w->gmres_last_iters > NEWTON_GMRES_REFACTOR &&
+           (double)w->gmres_excess >= NEWTON_FACTOR_ITERS_PER_NODE * nn;
 }
 
 /* rhs = J^-1 rhs for the tangent J: an earlier factor of the same shape
@@ -194,11 +206,15 @@ static int newton_surface_factor(newton_work *w, const newton_lj *lj, const sol_
 int newton_surface_solve(newton_work *w, const newton_lj *lj, const sol_t *s, double *rhs,
                             char *msg)
 {
+    int rc;
     if (w->lu_order == lj->order && w->lu_bordered == lj->force_ctl &&
-        w->gmres_last_iters <= NEWTON_GMRES_REFACTOR && !newton_gmres(w, lj, rhs, -1.0, 0))
+        !newton_refactor_due(w, lj->order) && !newton_gmres(w, lj, rhs, -1.0, 0))
         return 0;
     if (newton_surface_factor(w, lj, s, msg)) return NEWTON_SINGULAR;
-    if (newton_gmres_restarted(w, lj, rhs)) {
+    rc = newton_gmres_restarted(w, lj, rhs);
+    w->gmres_fresh_iters = w->gmres_last_iters;
+    w->gmres_excess = 0;
+    if (rc) {
         snprintf(msg, NEWTON_MSG, "GMRES preconditioned by this very "
                  "tangent's factor did not converge: ill-conditioned "
                  "(c/eps = %g, delta/eps = %g)", s->c, s->delta);
