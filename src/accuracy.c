@@ -18,6 +18,7 @@ double accuracy_zone(double mu_t, double r, double v, int narm, const double *de
     double zone0 = 0.37 * pow(mu_t, -1.5) * sqrt(r), lo = zone0, hi, mid;
     int it;
     if (!(v > 0) || narm == 0) return zone0;
+    if (accuracy_modulus(zone0 / v, narm, de, tau) <= 1 + ACCURACY_ZONE_RELAXED) return zone0;
     /* f(z) = z - zone0 e(z/v) rises from below 0 at zone0 to above 0 at
      * zone0 e(0): bisection */
     hi = zone0 * accuracy_modulus(0.0, narm, de, tau);

@@ -39,6 +39,12 @@
 double accuracy_zone(double mu_t, double r, double v, int narm, const double *de,
                      const double *tau);
 
+/* A zone whose modulus e(zone0/v) is within this of the relaxed one is
+ * taken as the relaxed zone0 (0.4% wider at most): the slow tasks of a
+ * speed sweep then share one mesh, and with it G and the loaded start
+ * from the cache. */
+#define ACCURACY_ZONE_RELAXED 1e-2
+
 /* Elements across the cohesive zone the automatic size asks for: a
  * sliding run's W_hat (at low speed the edges' dissipation: +2.2% at two
  * elements on the mu_T 6.08 scene, +0.55% at four, second order) and a

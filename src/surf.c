@@ -157,13 +157,13 @@ static int surf_write_body(const surf_t *s, FILE *f)
 /* Every column held (loaded ones included) into the cache, through a
  * temporary file and a rename: readers see an old file or a whole new one,
  * and concurrent writers of one mesh each leave a valid file. */
-int surf_save(const surf_t *s, char *msg)
+int surf_save(surf_t *s, char *msg)
 {
     const char *dir = surf_dir();
     out_t o;
     char name[64];
     int bad = 0, fresh;
-    if (!dir || s->ncol == 0 || (s->compressed && !s->cg)) return 0;
+    if (!dir || s->ncol == 0 || s->ncol == s->nsaved || (s->compressed && !s->cg)) return 0;
     surf_cache_name(s, name, sizeof name);
     if (out_mkdir(dir) || out_open(&o, dir, name)) {
         snprintf(msg, MODEL_MSG, "cannot write the cache of G (RECIP_GCACHE): %s", out_error());
@@ -182,6 +182,7 @@ int surf_save(const surf_t *s, char *msg)
     fresh = access(o.dst, F_OK) != 0;
     if (!out_close(&o)) {
         cache_stored(o.dst, fresh);
+        s->nsaved = s->ncol;
         return 0;
     }
     snprintf(msg, MODEL_MSG, "cannot write the cache of G (RECIP_GCACHE): %s", out_error());
@@ -488,8 +489,13 @@ int surf_need(surf_t *s, const int *idx, int n, char *msg)
     if (s->by_propagation) {
         for (k = 0; k < n && s->done[idx[k]]; k++) ;
         if (k == n) return 0;
-        if ((info = model_factor(s->m, msg))) return info;
-        return surf_propagate(s, msg);
+        if ((info = model_factor(s->m, msg)) || (info = surf_propagate(s, msg))) return info;
+        {   /* into the cache at once, for the runs on this mesh that start
+             * before this one ends (the run's end tries again, and warns) */
+            char why[MODEL_MSG];
+            (void)surf_save(s, why);
+        }
+        return 0;
     }
     k = 0;
     while (k < n) {

@@ -49,6 +49,7 @@ typedef struct {
     char *done;        /* [ns] column j computed */
     long ncol;         /* columns computed so far */
     long nload;        /* columns read from the cache */
+    long nsaved;       /* ncol when surf_save last wrote the cache (0: never) */
     unsigned long long key; /* cache key of the mesh */
     int by_propagation; /* 1: all of G at once by block propagation (surf.c),
                           0: column by column by banded solves */
@@ -78,12 +79,14 @@ surf_t *surf_alloc(model_t *m, const surf_opts *o);
 int surf_need_compressed(surf_t *s, char *msg);
 
 
-/* Write the columns held (when some were computed here) into the cache
- * file of the mesh, through a rename.  Returns 0; or -1 when it cannot be
+/* Write the columns held (when some were computed here since the last
+ * write) into the cache file of the mesh, through a rename: surf_need
+ * writes all of G as soon as block propagation made it, and the run's end
+ * what was added since.  Returns 0; or -1 when it cannot be
  * written, the partial file removed and msg saying which file and why.
  * A cache that cannot be written costs time, not the run: the caller
  * warns and goes on. */
-int surf_save(const surf_t *s, char *msg);
+int surf_save(surf_t *s, char *msg);
 
 /* The cache's folder (cache_dir), NULL when there is none. */
 const char *surf_dir(void);
