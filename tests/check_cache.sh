@@ -16,7 +16,13 @@
 # check_cli.sh (9)) leaves none of the entries it made (its loaded start,
 # its G); one interrupted (exit 4) keeps them for its --restart.  (4)
 # `recip --cache` lists the entries, `recip --cache clear` removes them,
-# `--cache` with a deck is bad usage (exit 2).  About 1 s.
+# `--cache` with a deck is bad usage (exit 2).  (5) The slow tasks of a
+# speed sweep share one mesh, so that they share its G and loaded start:
+# at mu_T 6.08 (R 100 eps, E0/Einf 0.1, cutoff 4) the relaxed cohesive
+# zone is 0.2468 eps; at V_hat 0.01 and 0.0316 the modulus its edges see
+# is within 1e-10 and 3.7e-3 of the relaxed one (taken as it: one mesh),
+# at 0.1 it is 1.33 times it (another mesh), by the deck.echo's MESH
+# comment of each task (no run).  About 1 s.
 . tests/lib.sh
 case $bin in /*) ;; */*) bin=$(pwd)/$bin ;; esac
 unset RECIP_GCACHE RECIP_GCACHE_MAX XDG_CACHE_HOME
@@ -88,4 +94,12 @@ if [ $r1 -eq 0 ] && grep -q "$(basename "$fa")" "$tmp/l1" && grep -q "$(basename
    [ "$(entries "$tmp/c")" = 0 ] && [ $r3 -eq 0 ] && grep -q 'recip: 0 entries' "$tmp/l3" && [ $r4 -eq 2 ]; then
     ok "(4) --cache lists the 2 entries, --cache clear removes them, --cache DECK exits 2"
 else fail "(4) --cache: exits $r1 $r2 $r3 $r4: $(cat "$tmp/l1" "$tmp/l2" "$tmp/l3")"; fi
+# (5) one mesh for the slow tasks of a speed sweep
+{ card MATERIAL 0.1 0.49; card INDENTER 100; card ADHESION 6.08 4; card LOAD 0.012
+  card SLIDING 1.0 120 20; card RUNIN 0 STEADY; card SWEEP V_HAT LIST 0.01 0.0316 0.1
+  echo END; } >"$tmp/v.deck"
+for t in 0 1 2; do "$bin" --echo --task $t "$tmp/v.deck" | grep '^\$   MESH' >"$tmp/v$t"; done
+if [ -s "$tmp/v0" ] && cmp -s "$tmp/v0" "$tmp/v1" && ! cmp -s "$tmp/v0" "$tmp/v2"; then
+    ok "(5) V_hat 0.01 and 0.0316 on one mesh, 0.1 on its own"
+else fail "(5) the sweep's meshes: $(cat "$tmp/v0" "$tmp/v1" "$tmp/v2")"; fi
 exit $bad
