@@ -57,6 +57,16 @@ static int equil_jump_lost(double delta, const char *why, char *msg, int rc)
     return rc;
 }
 
+/* A progress line of the load under way (not with -q; not once sliding
+ * has begun, whose lines count travel), after a solve; target NAN: none. */
+static void equil_progress(run_ctx *r, const char *phase, double target)
+{
+    const sol_t *s = r->st.s;
+    if (!r->quiet && !r->sliding)
+        report_load_progress(&r->load_clock, phase, s->fn / r->m->r, target / r->m->r,
+                             sol_contact_length(s, r->m->adhesion), s->delta);
+}
+
 /* Proximal steps at approach delta (force_ctl 0, target 0), or at the
  * force target (force_ctl 1), from the state where the plain Newton
  * failed (why): the same equations with e + c and a pull c u_prev towards
@@ -85,6 +95,7 @@ static int equil_jump(run_ctx *r, int force_ctl, double target, double delta, co
             if (c > 1e12 * r->e) return equil_jump_lost(delta, why, msg, rc);
             continue;
         }
+        equil_progress(r, "a jump's proximal steps", force_ctl ? target : NAN);
         if (equil_maxdiff(s->uy, r->solve_start->uy, s->ns) < 1e-3) {
             sol_copy(r->solve_start, s, nd);
             rc = equil_solve(r, force_ctl, target, 0.0, msg);
@@ -218,6 +229,7 @@ static int equil_force_ramp(run_ctx *r, double target, char *msg)
             df = (fnew - fgood) * grow;
             fgood = fnew;
             cuts = 0;
+            equil_progress(r, "force ramp", target);
             continue;
         }
         sol_copy(s, r->step_start, nd);
@@ -259,6 +271,7 @@ static int equil_engage(run_ctx *r, double flow, char *msg)
     for (k = 0; k < 100000; k++) {
         rc = equil_disp_step(r, delta, &jumped, msg);
         if (rc) return rc;
+        equil_progress(r, "into contact", NAN);
         if (sol_contact_length(s, r->m->adhesion) > 0 && s->fn >= flow &&
             !jumped && prev && s->fn > fprev)
             return 0;

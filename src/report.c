@@ -502,6 +502,18 @@ void report_progress(report_clock *ck, const char *phase, double done, double to
     ck->tlast = t;
 }
 
+void report_load_progress(report_clock *ck, const char *phase, double f, double target,
+                          double len, double delta)
+{
+    double t = out_clock(0);
+    char to[48] = "";
+    if (t - ck->tlast < REPORT_LOAD_EVERY) return;
+    if (target == target) snprintf(to, sizeof to, " (to %.4g)", target);
+    fprintf(stderr, "recip: load: %s: F_hat %.4g%s, contact %.4g eps, delta/eps %.4g, "
+                    "%.0f s\n", phase, f, to, len, delta, t - ck->t0);
+    ck->tlast = t;
+}
+
 /* Warnings for a deck that runs but whose answer will be poor, each naming
  * the card and field to change (doc/output.md, stderr).  The thresholds
  * are measured in doc/verification.md (sec. 3, mesh convergence; sec. 6,

@@ -170,6 +170,15 @@ void report_clock_start(report_clock *ck, long steps);
 void report_progress(report_clock *ck, const char *phase, double done, double total,
                      long steps, int iters, int force);
 
+/* Progress of a load (the engagement, the jumps, the force ramp: no
+ * travel to count), from its start ck: at most one line every
+ * REPORT_LOAD_EVERY seconds, the first once it has run that long (a load
+ * of a few seconds prints none).  f and target are F/(E0* R) (target NAN:
+ * none, under displacement control). */
+#define REPORT_LOAD_EVERY 10.0
+void report_load_progress(report_clock *ck, const char *phase, double f, double target,
+                          double len, double delta);
+
 /* Warnings (with -q too: they are about the answer), each after the
  * deck's path (a sweep task's names the task): a deck whose answer will
  * be poor, each naming the card and field to change. */

@@ -187,6 +187,7 @@ int run_ctx_init(run_ctx *r, const deck_t *d, int quiet)
     r->d = d;
     r->ncycles = d->ncycles;
     r->quiet = quiet;
+    report_clock_start(&r->load_clock, 0);
     r->path = path_from_deck(d);
     path_opts_from_deck(d, &opt);
     opt.stop = run_stopped;

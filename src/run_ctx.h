@@ -51,6 +51,7 @@ typedef struct {
     const path_ops *path; /* SURFACE or FULL, chosen once (path.h) */
     int quiet;
     int companion;        /* a run of the error estimate's (its warnings are the run's) */
+    report_clock load_clock; /* equil_load's progress lines (report_load_progress) */
     double e;             /* modulus of the current solve */
     double *history_term; /* [nh] h of the current step (visco_history; NULL: elastic) */
     double *fsurf;        /* [ns] surface nodal forces of the state */
