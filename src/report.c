@@ -508,7 +508,7 @@ void report_load_progress(report_clock *ck, const char *phase, double f, double 
     double t = out_clock(0);
     char to[48] = "";
     if (t - ck->tlast < REPORT_LOAD_EVERY) return;
-    if (target == target) snprintf(to, sizeof to, " (to %.4g)", target);
+    if (!isnan(target)) snprintf(to, sizeof to, " (to %.4g)", target);
     fprintf(stderr, "recip: load: %s: F_hat %.4g%s, contact %.4g eps, delta/eps %.4g, "
                     "%.0f s\n", phase, f, to, len, delta, t - ck->t0);
     ck->tlast = t;
