@@ -186,8 +186,8 @@ static int newton_surface_factor(newton_work *w, const newton_lj *lj, const sol_
     w->lu_order = nn;
     w->lu_bordered = lj->force_ctl;
     w->nfactor++;
-    w->gmres_fresh_iters = NEWTON_GMRES_MAXIT;    /* until its first solve is done */
-    w->gmres_excess = 0;
+    w->gmres_fresh_iters = NEWTON_GMRES_MAXIT;    /* no solve exceeds it: its first  */
+    w->gmres_excess = 0;                          /* solve adds no excess */
     return 0;
 }
 
@@ -211,9 +211,8 @@ int newton_surface_solve(newton_work *w, const newton_lj *lj, const sol_t *s, do
         !newton_refactor_due(w, lj->order) && !newton_gmres(w, lj, rhs, -1.0, 0))
         return 0;
     if (newton_surface_factor(w, lj, s, msg)) return NEWTON_SINGULAR;
-    rc = newton_gmres_restarted(w, lj, rhs);
+    rc = newton_gmres_restarted(w, lj, rhs);   /* no excess counted: see the factor */
     w->gmres_fresh_iters = w->gmres_last_iters;
-    w->gmres_excess = 0;
     if (rc) {
         snprintf(msg, NEWTON_MSG, "GMRES preconditioned by this very "
                  "tangent's factor did not converge: ill-conditioned "
