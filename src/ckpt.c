@@ -15,7 +15,8 @@
  * control (ADAPT); format 6 the first cycle's W_hat (CYCLE CHECK MESH);
  * format 7 the run's NCYCLES in the header (left out of the deck's hash)
  * and whether the cycle map's memory follows; format 8 the window
- * factor's iteration books (newton_state_save). */
+ * factor's iteration books (newton_state_save); format 9 whether that
+ * factor is a HODLR one, and then its data instead of the LU. */
 static const char ckpt_magic[8] = { 'R', 'E', 'C', 'I', 'P', 'C', 'K', 'V' };
 static const char ckpt_magic1[8] = "RECIPCK";
 

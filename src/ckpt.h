@@ -22,7 +22,7 @@
 #include "deck.h"
 #include "state.h"
 
-#define CKPT_FORMAT 8u
+#define CKPT_FORMAT 9u
 #define CKPT_VLEN 64
 #define CKPT_MSG 5120
 

@@ -4,6 +4,7 @@
 #include "mem.h"
 #include "model_deck.h"
 #include "accuracy.h"
+#include "newton.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -141,8 +142,9 @@ int model_g_compressed(const deck_t *d, int ns);
  * once (factored in place), the banded solves' work (at most 256 MiB),
  * the build's two rounds of products at its widest sketch, the form
  * (about six segments of ns/2 nodes, three blocks each, rank 64 at most)
- * and the window's tangent, its LU and G on it, for a window 1.2 times
- * the contact's estimated width with the cutoff's reach. */
+ * and the window's factor (its LU and G on it, or from 1024 nodes on the
+ * HODLR factor, linear in the window), for a window 1.2 times the
+ * contact's estimated width with the cutoff's reach. */
 static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *d, int *compressed)
 {
     const double ns = (double)(me->fine_last - me->fine_first + 1), nd = (double)me->ndof;
@@ -151,8 +153,11 @@ static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *
     if (!*compressed)
         return (d->solver == DECK_FULL ? 16.0 : 8.0) * (me->kd + 1.0) * nd + 20.0 * ns * ns;
     win = fmin(ns, 2.4 * (m->a_est + m->cutoff) / me->h + 128.0);
+    /* the window's G block (8 n^2 a block of columns at most: n^2 bounds
+     * it) only where the LU is made, then its factor */
     return 8.0 * (me->kd + 1.0) * nd + fmin(256.0 * 1048576.0, 8.0 * 128.0 * nd) +
-           2 * 8.0 * ns * (3 * 128 + 2) + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) + 12.0 * win * win +
+           2 * 8.0 * ns * (3 * 128 + 2) + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) +
+           newton_window_bytes((int)win, 1) + (win >= newton_hodlr_min() ? 0.0 : 8.0 * win * win) +
            8.0 * 64 * ns;
 }
 

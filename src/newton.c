@@ -2,8 +2,10 @@
  * counters, and the state a restart needs.  The solvers are in the other
  * newton_*.c files (newton_impl.h says which). */
 #include "newton_impl.h"
+#include "hodlr.h"
 
 #include <math.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,6 +34,20 @@ static void newton_toeplitz_dense(newton_work *w)
     w->toeplitz_owned = 1;
 }
 
+/* Windows of this many nodes or more take the HODLR factor (G
+ * compressed): NEWTON_HODLR_MIN, or $RECIP_HODLR_MIN (a count, or "off":
+ * the dense LU always, the reference). */
+int newton_hodlr_min(void)
+{
+    const char *e = getenv("RECIP_HODLR_MIN");
+    char *end;
+    long v;
+    if (!e || !*e) return NEWTON_HODLR_MIN;
+    if (!strcmp(e, "off")) return INT_MAX;
+    v = strtol(e, &end, 10);
+    return *end || v < 1 || v > INT_MAX ? NEWTON_HODLR_MIN : (int)v;
+}
+
 newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
 {
     newton_work *w = calloc(1, sizeof *w);
@@ -43,6 +59,7 @@ newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
     w->ns = ns;
     w->ndof = n;
     w->g0 = m->adhesion ? 1.0 : 0.0;
+    w->hodlr_min = newton_hodlr_min();
     w->rhs_pair = malloc(2 * (size_t)n * sizeof(double));
     w->res_pair = malloc(2 * (size_t)n * sizeof(double));
     w->k1_operand = malloc((size_t)n * sizeof(double));
@@ -116,6 +133,8 @@ newton_work *newton_free(newton_work *w)
     if (w->toeplitz_owned) gtoe_free(w->toeplitz);
     free(w->g_column);
     free(w->g_block);
+    hodlr_free(w->hodlr);
+    free(w->hodlr_vec);
     free(w);
     return NULL;
 }
@@ -134,7 +153,7 @@ static void newton_read(void *p, size_t n, FILE *f, int *bad)
 
 int newton_state_save(const newton_work *w, FILE *f)
 {
-    const int n = w->lu_order;
+    const int n = w->lu_order, held = n > 0 && w->hodlr_held;
     int bad = 0;
     newton_write(&w->window_half, sizeof w->window_half, f, &bad);
     newton_write(&w->lu_bordered, sizeof w->lu_bordered, f, &bad);
@@ -142,6 +161,15 @@ int newton_state_save(const newton_work *w, FILE *f)
     newton_write(&w->gmres_fresh_iters, sizeof w->gmres_fresh_iters, f, &bad);
     newton_write(&w->gmres_excess, sizeof w->gmres_excess, f, &bad);
     newton_write(&n, sizeof n, f, &bad);
+    newton_write(&held, sizeof held, f, &bad);
+    if (held) {    /* the factor's data: newton_window.c makes it again */
+        newton_write(&w->hodlr_first, sizeof w->hodlr_first, f, &bad);
+        newton_write(&w->hodlr_count, sizeof w->hodlr_count, f, &bad);
+        newton_write(&w->hodlr_e, sizeof w->hodlr_e, f, &bad);
+        newton_write(&w->hodlr_corner, sizeof w->hodlr_corner, f, &bad);
+        newton_write(w->hodlr_vec, 3 * (size_t)w->hodlr_count * sizeof(double), f, &bad);
+        return bad;
+    }
     newton_write(w->lu, (size_t)n * (size_t)n * sizeof(float), f, &bad);
     newton_write(w->ipiv, (size_t)n * sizeof(int), f, &bad);
     return bad;
@@ -149,17 +177,37 @@ int newton_state_save(const newton_work *w, FILE *f)
 
 int newton_state_restore(newton_work *w, FILE *f)
 {
-    int bad = 0, n = w->lu_order;
+    int bad = 0, n = w->lu_order, held = 0;
     newton_read(&w->window_half, sizeof w->window_half, f, &bad);
     newton_read(&w->lu_bordered, sizeof w->lu_bordered, f, &bad);
     newton_read(&w->gmres_last_iters, sizeof w->gmres_last_iters, f, &bad);
     newton_read(&w->gmres_fresh_iters, sizeof w->gmres_fresh_iters, f, &bad);
     newton_read(&w->gmres_excess, sizeof w->gmres_excess, f, &bad);
     newton_read(&n, sizeof n, f, &bad);
-    if (bad || n < 0 || n > w->ns + 1 || newton_reserve_lu(w, n > 0 ? n : 1)) return 1;
+    newton_read(&held, sizeof held, f, &bad);
+    if (bad || n < 0 || n > w->ns + 1) return 1;
+    w->hodlr_held = w->hodlr_pending = 0;
+    w->hodlr = hodlr_free(w->hodlr);
+    if (held) {
+        int first = -1, count = 0;
+        double *v;
+        newton_read(&first, sizeof first, f, &bad);
+        newton_read(&count, sizeof count, f, &bad);
+        if (bad || first < 0 || count < 1 || first + count > w->ns) return 1;
+        if (!(v = realloc(w->hodlr_vec, 5 * (size_t)count * sizeof(double)))) return 1;
+        w->hodlr_vec = v;
+        w->hodlr_first = first;
+        w->hodlr_count = count;
+        newton_read(&w->hodlr_e, sizeof w->hodlr_e, f, &bad);
+        newton_read(&w->hodlr_corner, sizeof w->hodlr_corner, f, &bad);
+        newton_read(w->hodlr_vec, 3 * (size_t)count * sizeof(double), f, &bad);
+        w->lu_order = bad ? 0 : n;
+        w->hodlr_pending = !bad && n > 0;
+        return bad;
+    }
+    if (newton_reserve_lu(w, n > 0 ? n : 1)) return 1;
     w->lu_order = n;
     newton_read(w->lu, (size_t)n * (size_t)n * sizeof(float), f, &bad);
     newton_read(w->ipiv, (size_t)n * sizeof(int), f, &bad);
     return bad;
 }
-

@@ -25,7 +25,7 @@ static void newton_surface_g_window(const newton_work *w, int n, const double *x
     if (x2) dgemv_(&tr, &n, &n, &one, ga, &sf->ns, x2, &inc, &zero, y2, &inc);
 }
 
-/* lj_path.begin: the tangent's order, room for its LU, the window's
+/* lj_path.begin: the tangent's order, the window's
  * columns of G, and which G GMRES applies.  0, or NEWTON_NOMEM /
  * NEWTON_SINGULAR (K1 would not factor) with msg. */
 static int newton_surface_begin(newton_work *w, newton_lj *lj, char *msg)
@@ -33,10 +33,6 @@ static int newton_surface_begin(newton_work *w, newton_lj *lj, char *msg)
     int info;
     lj->order = lj->n + (lj->force_ctl ? 1 : 0);
     w->window_first = lj->n > 0 ? w->nodes[0] : 0;
-    if (newton_reserve_lu(w, lj->order > 0 ? lj->order : 1)) {
-        snprintf(msg, NEWTON_MSG, "out of memory for the tangent of %d nodes", lj->n);
-        return NEWTON_NOMEM;
-    }
     if ((info = newton_g_ready(w, msg))) return info;
     if (newton_compressed(w)) {     /* every product from the form, in double */
         w->gmres_single = 0;
@@ -180,7 +176,7 @@ int newton_lj_surface(newton_work *w, double e, const double *h,
     rc = newton_lj_solve(w, &newton_lj_on_surface, &lj, s, msg);
     /* the factor of a failed solve may be of a diverged tangent: it must not
      * precondition the next solve (it gave NaNs after a jump-in) */
-    if (rc) w->lu_order = 0;
+    if (rc) w->lu_order = w->hodlr_held = 0;
     return rc;
 }
 

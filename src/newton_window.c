@@ -2,6 +2,7 @@
  * products, its single-precision LU, GMRES preconditioned by an earlier
  * window's factor (doc/theory.md sec. 8). */
 #include "newton_impl.h"
+#include "hodlr.h"
 #include "krylov.h"
 #include "lapack.h"
 
@@ -75,10 +76,36 @@ static void newton_krylov_op(void *ctx, const double *x, double *y, double *t)
     newton_tangent_mv(c->w, c->lj, x, y, t);
 }
 
+/* x = M^-1 x for the HODLR factor held, M = [A c; r^T corner] on the
+ * range (the border when the factor was bordered): the window's x set into
+ * the range, zero elsewhere.  On the factor's own window this is J^-1
+ * exactly: A's rows there do not see the nodes outside, where d = 0. */
+static void newton_hodlr_prec(newton_work *w, int n, double *x)
+{
+    const int nr = w->hodlr_count, off = w->window_first - w->hodlr_first;
+    const double *r = w->hodlr_vec + 2 * (size_t)nr, *z = r + nr;
+    double *y = w->hodlr_vec + 4 * (size_t)nr;
+    int i, k;
+    memset(y, 0, (size_t)nr * sizeof(double));
+    for (k = 0; k < n; k++) y[off + k] = x[k];
+    hodlr_solve(w->hodlr, y, 1, nr);
+    if (w->lu_bordered) {
+        double xi = x[n];
+        for (i = 0; i < nr; i++) xi -= r[i] * y[i];
+        xi /= w->hodlr_schur;
+        for (i = 0; i < nr; i++) y[i] -= z[i] * xi;
+        x[n] = xi;
+    }
+    for (k = 0; k < n; k++) x[k] = y[off + k];
+}
+
 static void newton_krylov_prec(void *ctx, double *x)
 {
     const newton_krylov *c = ctx;
-    krylov_lu_single(c->lj->order, c->w->lu, c->w->ipiv, c->w->lu_vec, x);
+    if (c->w->hodlr_held)
+        newton_hodlr_prec(c->w, c->lj->n, x);
+    else
+        krylov_lu_single(c->lj->order, c->w->lu, c->w->ipiv, c->w->lu_vec, x);
 }
 
 /* Solve J x = b (b overwritten by x) by GMRES (krylov.h),
@@ -149,13 +176,19 @@ static int newton_gmres_restarted(newton_work *w, const newton_lj *lj, double *b
     return 1;
 }
 
-/* The single-precision LU of this tangent into w->lu.  0, or sgetrf's
- * INFO > 0 with msg (no factor held then). */
+/* The single-precision LU of this tangent into w->lu.  0, -1 out of
+ * memory, or sgetrf's INFO > 0 with msg (no factor held then). */
 static int newton_surface_factor(newton_work *w, const newton_lj *lj, const sol_t *s, char *msg)
 {
     const surf_t *sf = w->sf;
     const int n = lj->n, nn = lj->order;
     int i, k, info;
+    w->hodlr_held = 0;
+    w->lu_order = 0;
+    if (newton_reserve_lu(w, nn > 0 ? nn : 1)) {
+        snprintf(msg, NEWTON_MSG, "out of memory for the tangent of %d nodes", n);
+        return -1;
+    }
     for (k = 0; k < n; k++) {
         /* the window's nodes are contiguous (newton_select_window): column
          * k's rows are n entries in a row of G's column, or, compressed, of
@@ -191,13 +224,147 @@ static int newton_surface_factor(newton_work *w, const newton_lj *lj, const sol_
     return 0;
 }
 
+/* G's entries for hodlr_alloc: from the compressed form. */
+static int newton_g_entries(void *arg, int r0, int nr, int c0, int nc, double *a, int lda)
+{
+    newton_work *w = arg;
+    return gtoe_entries(w->toeplitz, r0, nr, c0, nc, a, lda);
+}
+
+double newton_window_bytes(int n, int compressed)
+{
+    const double range = fmin(n * (1.0 + 2.0 * NEWTON_HODLR_PAD), 1e9);
+    if (compressed && n >= newton_hodlr_min())   /* ranks at most 32 (18-20 measured) */
+        return hodlr_bytes_est((int)range, 32) + 5.0 * 8.0 * range;
+    return 4.0 * n * (double)n;
+}
+
+/* 1 if the HODLR range held covers the window of n nodes. */
+static int newton_hodlr_covers(const newton_work *w, int n)
+{
+    return w->hodlr && w->window_first >= w->hodlr_first &&
+           w->window_first + n <= w->hodlr_first + w->hodlr_count;
+}
+
+/* G compressed on the range first..first+count-1, with room for its
+ * vectors.  0, or -1 (none held then). */
+static int newton_hodlr_make(newton_work *w, int first, int count)
+{
+    double *v;
+    int info;
+    w->hodlr = hodlr_free(w->hodlr);
+    w->hodlr_held = 0;
+    if (!(v = realloc(w->hodlr_vec, 5 * (size_t)count * sizeof(double)))) return -1;
+    w->hodlr_vec = v;
+    w->hodlr = hodlr_alloc(first, count, NEWTON_HODLR_TOL, newton_g_entries, w, &info);
+    if (!w->hodlr) return -1;
+    w->hodlr_first = first;
+    w->hodlr_count = count;
+    w->ncompress++;
+    return 0;
+}
+
+/* The HODLR factor of the tangent for the vectors held (hodlr_vec,
+ * hodlr_e, hodlr_corner), bordered or not: its d, then z = A^-1 c and the
+ * Schur complement.  0, or INFO > 0 with msg (no factor held then). */
+static int newton_hodlr_refactor(newton_work *w, int bordered, int order, const sol_t *s,
+                                 char *msg)
+{
+    const int nr = w->hodlr_count;
+    const double *d = w->hodlr_vec, *c = d + nr, *r = c + nr;
+    double *z = w->hodlr_vec + 3 * (size_t)nr, schur = w->hodlr_corner;
+    int i, info;
+    w->hodlr_held = 0;
+    w->lu_order = 0;
+    if ((info = hodlr_factor(w->hodlr, w->hodlr_e, d)) == 0 && bordered) {
+        memcpy(z, c, (size_t)nr * sizeof(double));
+        hodlr_solve(w->hodlr, z, 1, nr);
+        for (i = 0; i < nr; i++) schur -= r[i] * z[i];
+        if (!(fabs(schur) > 0) || !isfinite(schur)) info = nr + 1;
+    }
+    if (info) {
+        snprintf(msg, NEWTON_MSG, "HODLR factor: singular tangent at node %d "
+                 "(c/eps = %g, delta/eps = %g)", w->hodlr_first + info - 1, s->c, s->delta);
+        return info;
+    }
+    w->hodlr_schur = schur;
+    w->hodlr_held = 1;
+    w->lu_order = order;
+    w->lu_bordered = bordered;
+    w->nfactor++;
+    w->gmres_fresh_iters = NEWTON_GMRES_MAXIT;    /* as newton_surface_factor */
+    w->gmres_excess = 0;
+    return 0;
+}
+
+/* The HODLR factor of this tangent, on the range held while it covers the
+ * window and the window is at least half of it, else on the window and
+ * NEWTON_HODLR_PAD of it either side.  0, -1 no room (the caller factors
+ * dense), or INFO > 0 with msg. */
+static int newton_hodlr_factor(newton_work *w, const newton_lj *lj, const sol_t *s, char *msg)
+{
+    const int n = lj->n;
+    int nr, off, k;
+    double *d, *c, *r;
+    if (!newton_hodlr_covers(w, n) || 2 * n < w->hodlr_count) {
+        const int pad = (int)(NEWTON_HODLR_PAD * n);
+        const int p0 = w->window_first - pad > 0 ? w->window_first - pad : 0;
+        const int p1 = w->window_first + n + pad < w->ns ? w->window_first + n + pad : w->ns;
+        if (newton_hodlr_make(w, p0, p1 - p0)) return -1;
+    }
+    nr = w->hodlr_count;
+    off = w->window_first - w->hodlr_first;
+    d = w->hodlr_vec;
+    c = d + nr;
+    r = c + nr;
+    memset(d, 0, 3 * (size_t)nr * sizeof(double));
+    for (k = 0; k < n; k++) {
+        d[off + k] = lj->dforce[k];
+        if (lj->force_ctl) {
+            c[off + k] = -lj->gdforce[k];
+            r[off + k] = -lj->dforce[k];
+        }
+    }
+    w->hodlr_e = lj->e + lj->prox;
+    w->hodlr_corner = -lj->dforce_sum;
+    return newton_hodlr_refactor(w, lj->force_ctl, lj->order, s, msg);
+}
+
+/* A restored HODLR factor made again: the same compression and factor
+ * (the same products, the same d).  0, or nonzero (none held then). */
+static int newton_hodlr_restored(newton_work *w, const sol_t *s, char *msg)
+{
+    const int order = w->lu_order, bordered = w->lu_bordered;
+    const int fresh = w->gmres_fresh_iters;   /* the books restored, not a new factor's */
+    const long excess = w->gmres_excess, nfactor = w->nfactor;
+    double *keep;
+    int rc;
+    w->hodlr_pending = 0;
+    /* newton_hodlr_make may move hodlr_vec: keep d, c, r across it */
+    if (!(keep = malloc(3 * (size_t)w->hodlr_count * sizeof(double)))) return -1;
+    memcpy(keep, w->hodlr_vec, 3 * (size_t)w->hodlr_count * sizeof(double));
+    rc = newton_hodlr_make(w, w->hodlr_first, w->hodlr_count);
+    if (!rc) {
+        memcpy(w->hodlr_vec, keep, 3 * (size_t)w->hodlr_count * sizeof(double));
+        rc = newton_hodlr_refactor(w, bordered, order, s, msg);
+        w->gmres_fresh_iters = fresh;
+        w->gmres_excess = excess;
+        w->nfactor = nfactor;
+    }
+    free(keep);
+    if (rc) w->lu_order = 0;
+    return rc;
+}
+
 /* The tangent is to be factored afresh: the last solve on the factor held
  * took more than NEWTON_GMRES_REFACTOR iterations, and the iterations the
- * factor cost beyond its first solve's pay for a factor of this order. */
+ * factor cost beyond its first solve's pay for a factor of this order
+ * (a HODLR factor: NEWTON_HODLR_FACTOR_ITERS). */
 static int newton_refactor_due(const newton_work *w, int nn)
 {
-    return w->gmres_last_iters > NEWTON_GMRES_REFACTOR &&
-           (double)w->gmres_excess >= NEWTON_FACTOR_ITERS_PER_NODE * nn;
+    const double cost = w->hodlr_held ? NEWTON_HODLR_FACTOR_ITERS
+                                      : NEWTON_FACTOR_ITERS_PER_NODE * nn;
+    return w->gmres_last_iters > NEWTON_GMRES_REFACTOR && (double)w->gmres_excess >= cost;
 }
 
 /* rhs = J^-1 rhs for the tangent J: an earlier factor of the same shape
@@ -207,10 +374,15 @@ int newton_surface_solve(newton_work *w, const newton_lj *lj, const sol_t *s, do
                             char *msg)
 {
     int rc;
+    if (w->hodlr_pending && newton_hodlr_restored(w, s, msg)) msg[0] = '\0';
     if (w->lu_order == lj->order && w->lu_bordered == lj->force_ctl &&
+        (!w->hodlr_held || newton_hodlr_covers(w, lj->n)) &&
         !newton_refactor_due(w, lj->order) && !newton_gmres(w, lj, rhs, -1.0, 0))
         return 0;
-    if (newton_surface_factor(w, lj, s, msg)) return NEWTON_SINGULAR;
+    rc = newton_compressed(w) && lj->n >= w->hodlr_min ? newton_hodlr_factor(w, lj, s, msg) : -1;
+    if (rc > 0) return NEWTON_SINGULAR;
+    if (rc < 0 && (rc = newton_surface_factor(w, lj, s, msg)))
+        return rc < 0 ? NEWTON_NOMEM : NEWTON_SINGULAR;
     rc = newton_gmres_restarted(w, lj, rhs);   /* no excess counted: see the factor */
     w->gmres_fresh_iters = w->gmres_last_iters;
     if (rc) {

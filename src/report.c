@@ -29,7 +29,7 @@ const report_keydef report_keys[REPORT_NKEY] = {
     { "relax_len_eps", 0, "SLIDING: relaxation length V tau Einf/E0 of the slowest arm, eps" },
     { "steps", 1, "SLIDING: time steps, sub-steps included" },
     { "step_cuts", 1, "SLIDING: step bisections" },
-    { "dense_lu", 1, "single-precision factorizations of the surface tangent" },
+    { "dense_lu", 1, "factorizations of the surface tangent (its single-precision LU, or HODLR: G compressed, a large window)" },
     { "gmres_solves", 1, "preconditioned GMRES solves" },
     { "gmres_iters", 1, "GMRES iterations" },
     { "h_eps", 0, "element size of the fine zone, eps" },

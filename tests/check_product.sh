@@ -18,6 +18,11 @@
 # digits (else the form did not serve).  Not on the scene above with a
 # run-in: its force ramp on the relaxed substrate at h = eps/4 is
 # path-dependent (DENSE and FFT land 1e-3 apart in delta).
+# And the window's HODLR factor (G compressed, windows of 1024 nodes or
+# more; RECIP_HODLR_MIN=64 here, so that this scene's windows of a few
+# hundred nodes take it): W_hat, L0 and pmax equal the FFT run's within
+# 1e-8 (measured 0 to 8e-12), and its history differs from the
+# compressed run's with the LU (else the HODLR factor did not serve).
 . tests/lib.sh
 export RECIP_GCACHE="$tmp/cache"
 scene() {
@@ -67,10 +72,12 @@ else ok "cycles.dat differs in the last digits: the FFT served"; fi
 scene COMPRESS >"$tmp/cst.deck"
 scene1 FFT >"$tmp/ffull.deck"
 scene1 COMPRESS >"$tmp/cfull.deck"
+scene1 COMPRESS >"$tmp/hfull.deck"
 one cst
 one ffull
 one cfull
-for r in cst ffull cfull; do
+(export RECIP_HODLR_MIN=64; one hfull)
+for r in cst ffull cfull hfull; do
     [ "$(cat "$tmp/$r.rc")" = 0 ] || { echo "FAIL PRODUCT run $r: exit $(cat "$tmp/$r.rc"): $(head -c 300 "$tmp/$r.err")"; exit 1; }
 done
 same=1
@@ -84,4 +91,10 @@ grep -v '^#' "$tmp/ffull/history.dat" >"$tmp/a"; grep -v '^#' "$tmp/cfull/histor
 if cmp -s "$tmp/a" "$tmp/b"; then
     fail "G compressed: history.dat identical bit for bit: the form did not serve"
 else ok "G compressed: $(key "$tmp/cfull" G_columns) banded solves for the form, history.dat differs in the last digits"; fi
+close hfull ffull "with the HODLR factor" "with G dense"
+grep -v '^#' "$tmp/hfull/history.dat" >"$tmp/b"
+grep -v '^#' "$tmp/cfull/history.dat" >"$tmp/a"
+if cmp -s "$tmp/a" "$tmp/b"; then
+    fail "HODLR factor: history.dat identical bit for bit to the LU's: it did not serve"
+else ok "HODLR factor: $(key "$tmp/hfull" dense_lu) factors, history.dat differs in the last digits from the LU's"; fi
 exit $bad

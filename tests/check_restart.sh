@@ -25,7 +25,10 @@
 # (a scene whose cycles Anderson accelerates, V_hat 10 over a 10 eps
 # stroke: NCYCLES 3 -> 8, and 0 -> 3, run-in only at first); the same
 # NCYCLES, fewer, or another change (V_HAT) are refused, exit 2, the folder
-# unchanged; a run whose cycles settled keeps no such state.
+# unchanged; a run whose cycles settled keeps no such state.  (7) The
+# window's HODLR factor (G compressed, RECIP_HODLR_MIN=64 so that this
+# scene's windows take it): the checkpoint holds its data, the restart
+# makes it again, and the tables equal the uninterrupted run's bit for bit.
 . tests/lib.sh
 # the default deck on a finer mesh (MESH 0.25: 1205 time steps), stopped
 # by a signal the run raises itself at the end of step 700, in the first
@@ -172,4 +175,23 @@ sed 's/^SLIDING .*/SLIDING         1.25      60.0         8/' input/default.deck
     grep -q "no checkpoint" "$tmp/err" &&
     echo "ok   a run whose cycles settled (2 of NCYCLES 5) keeps no end state: --restart with more cycles exits 2" ||
     { echo "FAIL the settled run: cycles $(key "$tmp/settled" cycles_run), $(ls "$tmp/settled" | tr '\n' ' '), --restart exit $rc"; bad=1; }
+# (7) the HODLR factor across a restart
+hdeck=$tmp/hodlr.deck
+grep -v '^END' "$deck" >"$hdeck"
+card SOLVER SURFACE "" "" "" "" "" COMPRESS >>"$hdeck"
+echo END >>"$hdeck"
+(
+    export RECIP_HODLR_MIN=64
+    "$bin" -q -o "$tmp/hfull" "$hdeck" &&
+        { RECIP_TEST_RAISE="TERM $at" "$bin" -q -o "$tmp/hcut" "$hdeck"; [ $? -eq 4 ]; } &&
+        "$bin" -q -o "$tmp/hcut" --restart "$hdeck"
+) || { echo "FAIL HODLR factor: the runs around a restart failed"; bad=1; }
+same=1
+for t in history.dat cycles.dat summary.dat; do
+    grep -Ev "$counters" "$tmp/hfull/$t" >"$tmp/a" 2>/dev/null
+    grep -Ev "$counters" "$tmp/hcut/$t" >"$tmp/b" 2>/dev/null
+    cmp -s "$tmp/a" "$tmp/b" || same=0
+done
+[ $same = 1 ] && [ -s "$tmp/a" ] && echo "ok   HODLR factor: SIGTERM + --restart, history, cycles and summary identical to the uninterrupted run" ||
+    { echo "FAIL HODLR factor: the restarted run's tables differ"; bad=1; }
 exit $bad
