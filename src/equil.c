@@ -67,6 +67,12 @@ static void equil_progress(run_ctx *r, const char *phase, double target)
                              sol_contact_length(s, r->m->adhesion), s->delta);
 }
 
+#define EQUIL_PROX_STEPS 4000 /* proximal steps of one jump at most: the
+                                 jump into contact at mu_T = 20 takes 1000-1200
+                                 (its contact zips up to 170 eps, 0.1-0.5 eps a
+                                 step); those of the figure decks and at mu_T 10
+                                 fewer than 400 */
+
 /* Proximal steps at approach delta (force_ctl 0, target 0), or at the
  * force target (force_ctl 1), from the state where the plain Newton
  * failed (why): the same equations with e + c and a pull c u_prev towards
@@ -84,7 +90,7 @@ static int equil_jump(run_ctx *r, int force_ctl, double target, double delta, co
     if (r->history_term && visco_relinearize(r->st.vis, &r->e))
         visco_history(r->st.vis, r->history_term);
     c = 10.0 * r->e;
-    for (k = 0; k < 400; k++) {
+    for (k = 0; k < EQUIL_PROX_STEPS; k++) {
         sol_copy(r->solve_start, s, nd);
         rc = equil_solve(r, force_ctl, target, c, msg);
         /* a jump can take hundreds of proximal steps: SIGTERM stops it */
