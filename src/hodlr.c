@@ -4,6 +4,7 @@
 #include "hodlr.h"
 #include "lapack.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -75,15 +76,26 @@ static double hodlr_random(uint64_t *s)
     return (double)(*s >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
-/* Columns j..j+nc-1 of node p's block B = G(L,R): in the whole block
- * held, or fetched into buf (*bad set if get fails). */
-static const double *hodlr_panel(const hodlr_t *h, const hodlr_node *p, const double *whole,
-                                 double *buf, int j, int nc, hodlr_entries get, void *arg,
-                                 int *bad)
+/* Where a node's block B = G(L,R) is read from: the whole block held, or
+ * G's entries panel by panel into buf. */
+typedef struct {
+    const hodlr_t *h;
+    const hodlr_node *p;
+    const double *whole;
+    double *buf;
+    hodlr_entries get;
+    void *arg;
+    int bad;              /* set if get failed */
+} hodlr_block;
+
+/* Columns j..j+nc-1 of the block. */
+static const double *hodlr_panel(hodlr_block *b, int j, int nc)
 {
-    if (whole) return whole + IX(0, j, p->m1);
-    if (get(arg, h->i0 + p->i0, p->m1, h->i0 + p->i0 + p->m1 + j, nc, buf, p->m1)) *bad = 1;
-    return buf;
+    const hodlr_node *p = b->p;
+    if (b->whole) return b->whole + IX(0, j, p->m1);
+    if (b->get(b->arg, b->h->i0 + p->i0, p->m1, b->h->i0 + p->i0 + p->m1 + j, nc, b->buf, p->m1))
+        b->bad = 1;
+    return b->buf;
 }
 
 /* G(L,R) = U V^T on node p to |.|_F <= tol_abs: a range Q of the block B
@@ -103,12 +115,19 @@ static int hodlr_compress(hodlr_t *h, hodlr_node *p, double tol_abs, hodlr_entri
     double *om = NULL, *q = NULL, *c = NULL, *tau = NULL, *s = NULL, *uc = NULL, *vt = NULL;
     double *work = NULL, wq;
     int *iwork = NULL, k = HODLR_SKETCH < mn ? HODLR_SKETCH : mn, info, lwork, i, j, r, rc = -1;
-    int bad = 0;
+    hodlr_block blk;
     uint64_t seed = UINT64_C(0x9e3779b97f4a7c15) ^ ((uint64_t)(unsigned)p->i0 << 20) ^
                     (uint64_t)(unsigned)p->m;
     char nn = 'N', tt = 'T', jz = 'S';
     if ((!whole && !buf) || !res) goto done;
     if (whole && get(arg, h->i0 + p->i0, m1, h->i0 + p->i0 + m1, m2, whole, m1)) { rc = 1; goto done; }
+    blk.h = h;
+    blk.p = p;
+    blk.whole = whole;
+    blk.buf = buf;
+    blk.get = get;
+    blk.arg = arg;
+    blk.bad = 0;
     for (;;) {
         double fro = 0;
         free(om); free(q); free(c); free(tau);
@@ -120,10 +139,10 @@ static int hodlr_compress(hodlr_t *h, hodlr_node *p, double tol_abs, hodlr_entri
         for (i = 0; i < m2 * k; i++) om[i] = hodlr_random(&seed);
         for (j = 0; j < m2; j += HODLR_PANEL) {    /* Y = B Omega */
             const int nc = m2 - j < HODLR_PANEL ? m2 - j : HODLR_PANEL;
-            const double *bp = hodlr_panel(h, p, whole, buf, j, nc, get, arg, &bad);
+            const double *bp = hodlr_panel(&blk, j, nc);
             dgemm_(&nn, &nn, &m1, &k, &nc, &one, bp, &m1, om + j, &m2, j ? &one : &zero, q, &m1);
         }
-        if (bad) { rc = 1; goto done; }
+        if (blk.bad) { rc = 1; goto done; }
         lwork = -1;
         dgeqrf_(&m1, &k, q, &m1, tau, &wq, &lwork, &info);
         lwork = (int)wq;
@@ -134,13 +153,13 @@ static int hodlr_compress(hodlr_t *h, hodlr_node *p, double tol_abs, hodlr_entri
         for (j = 0; j < m2; j += HODLR_PANEL) {    /* C = Q^T B, |B - Q C|_F */
             const int nc = m2 - j < HODLR_PANEL ? m2 - j : HODLR_PANEL;
             const size_t np = (size_t)m1 * (size_t)nc;
-            const double *bp = hodlr_panel(h, p, whole, buf, j, nc, get, arg, &bad);
+            const double *bp = hodlr_panel(&blk, j, nc);
             dgemm_(&tt, &nn, &k, &nc, &m1, &one, q, &m1, bp, &m1, &zero, c + IX(0, j, k), &k);
             memcpy(res, bp, np * sizeof(double));
             dgemm_(&nn, &nn, &m1, &nc, &k, &mone, q, &m1, c + IX(0, j, k), &k, &one, res, &m1);
             for (i = 0; i < (int)np; i++) fro += res[i] * res[i];
         }
-        if (bad) { rc = 1; goto done; }
+        if (blk.bad) { rc = 1; goto done; }
         if (sqrt(fro) <= 0.5 * tol_abs || k == mn) break;
         k = 2 * k < mn ? 2 * k : mn;
     }
@@ -343,6 +362,25 @@ double hodlr_bytes_est(int n, int rank)
     for (m = n; m > HODLR_LEAF; m = (m + 1) / 2) levels++;
     return 8.0 * n * (2.0 * HODLR_LEAF + 3.0 * rank * levels) +
            8.0 * 0.5 * n * (4.0 * HODLR_SKETCH * 4 + 2.0 * HODLR_PANEL) + (double)HODLR_WHOLE * 8.0;
+}
+
+int hodlr_window_min(void)
+{
+    const char *e = getenv("RECIP_HODLR_MIN");
+    char *end;
+    long v;
+    if (!e || !*e) return HODLR_WINDOW_MIN;
+    if (!strcmp(e, "off")) return INT_MAX;
+    v = strtol(e, &end, 10);
+    return *end || v < 1 || v > INT_MAX ? HODLR_WINDOW_MIN : (int)v;
+}
+
+double hodlr_window_bytes(int n, int compressed)
+{
+    const double range = fmin(n * (1.0 + 2.0 * HODLR_RANGE_PAD), 1e9);
+    if (compressed && n >= hodlr_window_min())   /* ranks 18-22 measured */
+        return hodlr_bytes_est((int)range, 32) + 5.0 * 8.0 * range;
+    return 12.0 * n * (double)n;
 }
 
 int hodlr_first(const hodlr_t *h) { return h->i0; }

@@ -20,6 +20,11 @@
 #include <stddef.h>
 
 #define HODLR_LEAF 64      /* nodes of a leaf at most */
+#define HODLR_WINDOW_MIN 1024 /* windows of this many nodes or more take the
+                              HODLR factor (G compressed); below, the LU */
+#define HODLR_RANGE_PAD 0.25  /* the range: the window and this share of it
+                              on either side, so that one compression serves
+                              while the contact slides */
 
 /* a(0:nr, 0:nc) = G(r0:r0+nr, c0:c0+nc), leading dimension lda (absolute
  * node indices).  0, or nonzero on failure. */
@@ -56,6 +61,17 @@ int hodlr_count(const hodlr_t *h);
  * rank: the leaves, six n x rank arrays a level, the range finder's
  * scratch at its widest sketch. */
 double hodlr_bytes_est(int n, int rank);
+
+/* Windows of this many interacting nodes or more, on a compressed G, take
+ * the HODLR factor: HODLR_WINDOW_MIN, or $RECIP_HODLR_MIN (a count, or
+ * "off": INT_MAX, the dense LU always; a malformed value: the default). */
+int hodlr_window_min(void);
+
+/* About the bytes of the window's factor for a window of n nodes: on a
+ * compressed G from hodlr_window_min() nodes on the HODLR factor on its
+ * range (ranks up to 32) and its vectors, else the single-precision LU
+ * and the block of G it is made from (8 n^2 at most). */
+double hodlr_window_bytes(int n, int compressed);
 
 /* The largest off-diagonal rank, and the bytes h holds. */
 int hodlr_rank_max(const hodlr_t *h);

@@ -4,7 +4,7 @@
 #include "mem.h"
 #include "model_deck.h"
 #include "accuracy.h"
-#include "newton.h"
+#include "hodlr.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -153,11 +153,9 @@ static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *
     if (!*compressed)
         return (d->solver == DECK_FULL ? 16.0 : 8.0) * (me->kd + 1.0) * nd + 20.0 * ns * ns;
     win = fmin(ns, 2.4 * (m->a_est + m->cutoff) / me->h + 128.0);
-    /* the window's G block (8 n^2 a block of columns at most: n^2 bounds
-     * it) only where the LU is made, then its factor */
     return 8.0 * (me->kd + 1.0) * nd + fmin(256.0 * 1048576.0, 8.0 * 128.0 * nd) +
            2 * 8.0 * ns * (3 * 128 + 2) + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) +
-           newton_window_bytes((int)win, 1) + (win >= newton_hodlr_min() ? 0.0 : 8.0 * win * win) +
+           hodlr_window_bytes((int)win, 1) +
            8.0 * 64 * ns;
 }
 

@@ -5,7 +5,6 @@
 #include "hodlr.h"
 
 #include <math.h>
-#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,20 +33,6 @@ static void newton_toeplitz_dense(newton_work *w)
     w->toeplitz_owned = 1;
 }
 
-/* Windows of this many nodes or more take the HODLR factor (G
- * compressed): NEWTON_HODLR_MIN, or $RECIP_HODLR_MIN (a count, or "off":
- * the dense LU always, the reference). */
-int newton_hodlr_min(void)
-{
-    const char *e = getenv("RECIP_HODLR_MIN");
-    char *end;
-    long v;
-    if (!e || !*e) return NEWTON_HODLR_MIN;
-    if (!strcmp(e, "off")) return INT_MAX;
-    v = strtol(e, &end, 10);
-    return *end || v < 1 || v > INT_MAX ? NEWTON_HODLR_MIN : (int)v;
-}
-
 newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
 {
     newton_work *w = calloc(1, sizeof *w);
@@ -59,7 +44,7 @@ newton_work *newton_alloc(model_t *m, surf_t *sf, const newton_opts *opt)
     w->ns = ns;
     w->ndof = n;
     w->g0 = m->adhesion ? 1.0 : 0.0;
-    w->hodlr_min = newton_hodlr_min();
+    w->hodlr_min = hodlr_window_min();
     w->rhs_pair = malloc(2 * (size_t)n * sizeof(double));
     w->res_pair = malloc(2 * (size_t)n * sizeof(double));
     w->k1_operand = malloc((size_t)n * sizeof(double));

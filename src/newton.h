@@ -73,16 +73,6 @@ typedef struct newton_work newton_work;
  * NEWTON_FFT_TOL_PER_EPSREL). */
 double newton_g_tol(double epsrel);
 
-/* Windows of this many interacting nodes or more, on a compressed G, take
- * the HODLR factor (NEWTON_HODLR_MIN, or $RECIP_HODLR_MIN; INT_MAX for
- * "off"). */
-int newton_hodlr_min(void);
-
-/* Bytes the window's factor takes for a window of n nodes: its LU, or on
- * a compressed G at n >= newton_hodlr_min() the HODLR factor's on its
- * range (newton_window.c). */
-double newton_window_bytes(int n, int compressed);
-
 /* Workspace for model m (allocated once, outside the stepping loop) with
  * the options *opt (copied); sf is the surface cache for the SURFACE
  * solvers (may be NULL for FULL).  Returns NULL if out of memory. */

@@ -64,7 +64,7 @@ struct newton_work {
     int gmres_fresh_iters; /* iterations of the first solve on the factor held */
     long gmres_excess;    /* iterations beyond those, summed over the later
                              solves on that factor */
-    /* SURFACE, G compressed, a window of NEWTON_HODLR_MIN nodes or more:
+    /* SURFACE, G compressed, a window of hodlr_window_min() nodes or more:
      * the tangent's factor as a HODLR matrix on a range about the window
      * (newton_window.c) */
     struct hodlr *hodlr;  /* G compressed on the range (NULL: none) */
@@ -74,7 +74,7 @@ struct newton_work {
     double hodlr_e;       /* the factor's e + prox */
     double hodlr_corner;  /* bordered: the corner -sum fp */
     double hodlr_schur;   /* bordered: the corner less r^T A^-1 c */
-    int hodlr_min;        /* windows this long or longer: HODLR (newton.c) */
+    int hodlr_min;        /* windows this long or longer: HODLR (hodlr_window_min) */
     long ncompress;       /* ranges compressed */
     double *hodlr_vec;    /* [5 hodlr_count]: the factor's d, the border's
                              column c and row r, z = A^-1 c, a solve's vector */
@@ -92,15 +92,10 @@ struct newton_work {
                                     n/32 GMRES iterations (order 2270: 82 ms, an
                                     iteration 0.4 ms of triangular solves and
                                     0.2 ms more; n^3 against n^2) */
-#define NEWTON_HODLR_MIN 1024   /* windows of this many nodes or more: the HODLR
-                                    factor (G compressed); below, the dense LU */
 #define NEWTON_HODLR_TOL 1e-8    /* its compression, relative to max G(i,i): a
                                     preconditioner about as close as the single-
                                     precision LU (GMRES on the exact products
                                     makes the answer) */
-#define NEWTON_HODLR_PAD 0.25    /* its range: the window and this share of it
-                                    on either side, so that the compression serves
-                                    while the contact slides */
 #define NEWTON_HODLR_FACTOR_ITERS 8 /* a HODLR factor costs about this many GMRES
                                     iterations */
 #define NEWTON_FFT_TOL_PER_EPSREL 1e-2 /* FFT products accurate to this times EPSREL

@@ -188,8 +188,11 @@ static int newton_lj_iterate(newton_work *w, const lj_path *path, newton_lj *lj,
         tol = o->epsabs + o->epsrel * umax;
         if (a == 1.0 && du <= tol) return 0;
         /* two full steps in a row contracting by theta: the error left,
-         * about theta du (less, once Newton is quadratic), is within tol */
-        if (a == 1.0 && newton_contracted(du_full, du, tol)) return 0;
+         * about theta du (less, once Newton is quadratic), is within tol.
+         * Not on a HODLR factor: its solves end at ETA more often, the rate
+         * is not Newton's, and a short step stopped there with F_n 5e-4
+         * off its target (fig4b's run-in end) */
+        if (a == 1.0 && !w->hodlr_held && newton_contracted(du_full, du, tol)) return 0;
         du_full = a == 1.0 ? du : NAN;
     }
     snprintf(msg, NEWTON_MSG, "Newton did not converge in %d iterations "

@@ -231,14 +231,6 @@ static int newton_g_entries(void *arg, int r0, int nr, int c0, int nc, double *a
     return gtoe_entries(w->toeplitz, r0, nr, c0, nc, a, lda);
 }
 
-double newton_window_bytes(int n, int compressed)
-{
-    const double range = fmin(n * (1.0 + 2.0 * NEWTON_HODLR_PAD), 1e9);
-    if (compressed && n >= newton_hodlr_min())   /* ranks at most 32 (18-20 measured) */
-        return hodlr_bytes_est((int)range, 32) + 5.0 * 8.0 * range;
-    return 4.0 * n * (double)n;
-}
-
 /* 1 if the HODLR range held covers the window of n nodes. */
 static int newton_hodlr_covers(const newton_work *w, int n)
 {
@@ -299,7 +291,7 @@ static int newton_hodlr_refactor(newton_work *w, int bordered, int order, const 
 
 /* The HODLR factor of this tangent, on the range held while it covers the
  * window and the window is at least half of it, else on the window and
- * NEWTON_HODLR_PAD of it either side.  0, -1 no room (the caller factors
+ * HODLR_RANGE_PAD of it either side.  0, -1 no room (the caller factors
  * dense), or INFO > 0 with msg. */
 static int newton_hodlr_factor(newton_work *w, const newton_lj *lj, const sol_t *s, char *msg)
 {
@@ -307,7 +299,7 @@ static int newton_hodlr_factor(newton_work *w, const newton_lj *lj, const sol_t 
     int nr, off, k;
     double *d, *c, *r;
     if (!newton_hodlr_covers(w, n) || 2 * n < w->hodlr_count) {
-        const int pad = (int)(NEWTON_HODLR_PAD * n);
+        const int pad = (int)(HODLR_RANGE_PAD * n);
         const int p0 = w->window_first - pad > 0 ? w->window_first - pad : 0;
         const int p1 = w->window_first + n + pad < w->ns ? w->window_first + n + pad : w->ns;
         if (newton_hodlr_make(w, p0, p1 - p0)) return -1;

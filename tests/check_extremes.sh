@@ -79,10 +79,12 @@ case_ fine-h1_32 ok "$M" "$I" "$A" "LOAD      $(printf '%10s' $FN)" 'MESH       
 # (MESH H/EPS 0.0585 at mu_T 10, 0.123 at 6.08: the finest the accuracy
 # target picks for them, at low speed), so that their fine zones are
 # large.  Bounds: mu_T = 10 (cutoff 4, F_hat 0.02, V_hat 1.25, stroke 60) at
-# most 1/3 of its dense estimate; mu_T = 20 static within 4.5 GiB (the band
-# of K1 alone is 2.1 GiB there; measured when written: 4.19 against 24
-# dense, refused); a stroke of 4000 eps at mu_T = 6.08 within 2 GiB
-# (1.88 against 25.7 dense, refused).
+# most 1/3 of its dense estimate; mu_T = 20 static within 4 GiB (the band
+# of K1 alone is 2.1 GiB there; measured: 2.63 against 24 dense, refused,
+# the window's factor being the HODLR one), and sliding at V_hat 1.25 on
+# the automatic mesh (h 0.0656 eps) within 4 GiB (measured 0.99); a
+# stroke of 4000 eps at mu_T = 6.08 within 2 GiB (1.88 against 25.7
+# dense, refused).
 est() {   # est NAME CARDS...: "compressed|dense GiB" from --echo
     _n=$1; shift
     { for c in "$@"; do printf '%s\n' "$c"; done; echo END; } >"$tmp/$_n.deck"
@@ -110,11 +112,14 @@ R10='RUNIN          284.0'   # 4 a, the run-in of doc/performance.md's measureme
 H6='MESH           0.123'
 c10=$(est mu10 "$M" "$I" "$A10" 'LOAD            0.02' "$S10" "$H10" "$R10"); d10=$(est mu10d "$M" "$I" "$A10" 'LOAD            0.02' "$S10" "$H10" "$R10" "$(P FFT)")
 c20=$(est mu20 "$M" "$I" "$A20" 'LOAD            0.01'); d20=$(est mu20d "$M" "$I" "$A20" 'LOAD            0.01' "$(P FFT)")
+c20s=$(est mu20s "$M" "$I" "$A20" 'LOAD            0.01' 'SLIDING         1.25      60.0         1')
 c4k=$(est s4k "$M" "$I" "$A6" 'LOAD           0.012' "$S4k" "$H6"); d4k=$(est s4kd "$M" "$I" "$A6" 'LOAD           0.012' "$S4k" "$H6" "$(P FFT)")
 awk -v c="$c10" -v d="$d10" 'BEGIN { split(c, a, " "); split(d, b, " "); exit !(a[1] == "compressed" && b[1] == "dense" && a[2] > 0 && a[2] <= b[2] / 3) }' &&
     ok "mu_T 10, stroke 60: G $c10 GiB against $d10 GiB (at most a third)" || fail "mu_T 10, stroke 60: G $c10 GiB against $d10 GiB"
-awk -v c="$c20" 'BEGIN { split(c, a, " "); exit !(a[1] == "compressed" && a[2] > 0 && a[2] <= 4.5) }' && refused mu20d &&
-    ok "mu_T 20 static: G $c20 GiB (at most 4.5); G dense ($d20 GiB) refused" || fail "mu_T 20 static: G $c20 GiB, dense $d20 GiB: $(head -c 200 "$tmp/mu20d.err")"
+awk -v c="$c20" 'BEGIN { split(c, a, " "); exit !(a[1] == "compressed" && a[2] > 0 && a[2] <= 4) }' && refused mu20d &&
+    ok "mu_T 20 static: G $c20 GiB (at most 4); G dense ($d20 GiB) refused" || fail "mu_T 20 static: G $c20 GiB, dense $d20 GiB: $(head -c 200 "$tmp/mu20d.err")"
+awk -v c="$c20s" 'BEGIN { split(c, a, " "); exit !(a[1] == "compressed" && a[2] > 0 && a[2] <= 4) }' &&
+    ok "mu_T 20 sliding, V_hat 1.25, the automatic mesh: G $c20s GiB (at most 4)" || fail "mu_T 20 sliding: G $c20s GiB"
 awk -v c="$c4k" 'BEGIN { split(c, a, " "); exit !(a[1] == "compressed" && a[2] > 0 && a[2] <= 2) }' && refused s4kd &&
     ok "stroke 4000 eps at mu_T 6.08: G $c4k GiB (at most 2); G dense ($d4k GiB) refused" || fail "stroke 4000 eps: G $c4k GiB, dense $d4k GiB: $(head -c 200 "$tmp/s4kd.err")"
 exit $bad

@@ -21,7 +21,7 @@
 # And the window's HODLR factor (G compressed, windows of 1024 nodes or
 # more; RECIP_HODLR_MIN=64 here, so that this scene's windows of a few
 # hundred nodes take it): W_hat, L0 and pmax equal the FFT run's within
-# 1e-8 (measured 0 to 8e-12), and its history differs from the
+# 1e-8 (measured 0 to 2.3e-10), and its history differs from the
 # compressed run's with the LU (else the HODLR factor did not serve).
 . tests/lib.sh
 export RECIP_GCACHE="$tmp/cache"

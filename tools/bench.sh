@@ -10,9 +10,10 @@
 #   SCENES: 5a (the Fig. 5a scene, mu_T = 1) and/or 6 (mu_T = 6.08); both by default;
 #   x: the extremes of G's storage (doc/performance.md, "G compressed"): the
 #   mu_T = 10 sliding scene with G dense (PRODUCT FFT) and compressed (AUTO),
-#   a stroke of 4000 eps at mu_T = 6.08 (one cycle), and the setup of the
+#   a stroke of 4000 eps at mu_T = 6.08 (one cycle), mu_T = 20 static and
+#   sliding at V_hat 1.25 on the automatic mesh, and the setup of the
 #   compressed G at three fine-zone sizes (tools/gsetup.c); CPU and peak
-#   memory into output/bench/extremes.dat (long: about an hour on one core)
+#   memory into output/bench/extremes.dat (long: about 1.5 hours on one core)
 #   BENCH_REUSE=1: keep the runs already in output/bench whose deck is the
 #   same (only the table and the plot are made again)
 set -u
@@ -109,6 +110,10 @@ extremes() {
     extreme mu10-dense "$(printf "${m10}${P}\nEND\n")"
     extreme mu10 "$(printf "${m10}END\n")"
     extreme stroke4000 "$(printf "${s4k}END\n")"
+    # mu_T 20 on the automatic mesh: static, and sliding at V_hat 1.25
+    m20="${base}ADHESION        20.0\nLOAD            0.01\n"
+    extreme mu20-static "$(printf "${m20}END\n")"
+    extreme mu20-slide "$(printf "${m20}SLIDING         1.25      60.0         1\nEND\n")"
     # the setup at three fine-zone sizes: the form's banded solves and CPU
     objs=$(ls build/opt/[a-z]*.o | grep -v main.o)
     if cc -std=c99 -D_XOPEN_SOURCE=700 -O2 -Isrc -DRECIP_VERSION='"gsetup"' -o "$out/gsetup" tools/gsetup.c \
