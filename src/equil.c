@@ -178,7 +178,11 @@ static void equil_ramp_failed(const run_ctx *r, double target, double fgood, cha
 #define EQUIL_RAMP_DL 16
 #define EQUIL_RAMP_AIM 0.8     /* the share of EQUIL_RAMP_DL an increment aims at */
 #define EQUIL_FOLD_STEPS 40    /* displacement steps to pass one fold of the ramp */
-#define EQUIL_FOLDS 50         /* folds passed in one ramp at most */
+#define EQUIL_FOLDS 50         /* folds passed in one ramp at most, or one a
+                                  fine-zone node if that is more: each tooth is
+                                  an edge caught on a node, and at mu_T 20 on
+                                  elements of 0.066 eps the ramp from the jump
+                                  passes about 70 */
 
 /* From the last equilibrium of a force ramp (at force fgood, in s), where
  * the force can no longer be raised towards target (a fold of F(delta):
@@ -243,7 +247,7 @@ static int equil_force_ramp(run_ctx *r, double target, char *msg)
             /* a fold: past it by displacement, then force control again
              * (the teeth are the mesh's; the quasi-static path jumps) */
             char why[NEWTON_MSG];
-            if (!r->m->adhesion || folds++ >= EQUIL_FOLDS) break;
+            if (!r->m->adhesion || folds++ >= (s->ns > EQUIL_FOLDS ? s->ns : EQUIL_FOLDS)) break;
             snprintf(why, sizeof why, "%s", msg);
             if (equil_ramp_fold(r, target, fgood, msg)) {
                 sol_copy(s, r->step_start, nd);
