@@ -496,9 +496,14 @@ void report_progress(report_clock *ck, const char *phase, double done, double to
     if (!force && t - ck->tlast < 1.0) return;
     rate = (double)(steps - ck->steps0) / fmax(t - ck->t0, 1e-9);
     left = done > 0 ? (t - ck->t0) * (total - done) / done : 0;
-    fprintf(stderr, "recip: %s: travel %.4g of %.4g eps, %.1f steps/s, "
-                    "about %.0f s left, %d Newton iterations\n",
-            phase, done, total, rate, left, iters);
+    if (done > total * (1 + 1e-9))   /* the accuracy target refined the step: more travel */
+        fprintf(stderr, "recip: %s: travel %.4g eps (more than the %.4g planned), "
+                        "%.1f steps/s, %d Newton iterations\n",
+                phase, done, total, rate, iters);
+    else
+        fprintf(stderr, "recip: %s: travel %.4g of %.4g eps, %.1f steps/s, "
+                        "about %.0f s left, %d Newton iterations\n",
+                phase, done, total, rate, left, iters);
     ck->tlast = t;
 }
 
