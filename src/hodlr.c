@@ -121,13 +121,7 @@ static int hodlr_compress(hodlr_t *h, hodlr_node *p, double tol_abs, hodlr_entri
     char nn = 'N', tt = 'T', jz = 'S';
     if ((!whole && !buf) || !res) goto done;
     if (whole && get(arg, h->i0 + p->i0, m1, h->i0 + p->i0 + m1, m2, whole, m1)) { rc = 1; goto done; }
-    blk.h = h;
-    blk.p = p;
-    blk.whole = whole;
-    blk.buf = buf;
-    blk.get = get;
-    blk.arg = arg;
-    blk.bad = 0;
+    blk = (hodlr_block){ h, p, whole, buf, get, arg, 0 };
     for (;;) {
         double fro = 0;
         free(om); free(q); free(c); free(tau);
