@@ -17,6 +17,7 @@
  * past that the build fails and the caller keeps G dense.
  */
 #include "gtoe_impl.h"
+#include "lowrank.h"
 #include "lapack.h"
 
 #include <math.h>
@@ -88,7 +89,7 @@ static int gtoe_round_one(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, uint64_t *seed
     int b, k, i, rc;
     memset(r->x, 0, (size_t)ns * (size_t)p * sizeof(double));
     for (k = 0; k < p; k++)
-        for (i = 0; i < L; i++) r->x[(size_t)k * (size_t)ns + (size_t)(sg->s0 + i)] = gtoe_rand(seed);
+        for (i = 0; i < L; i++) r->x[(size_t)k * (size_t)ns + (size_t)(sg->s0 + i)] = lowrank_rand(seed);
     if ((rc = apply(arg, p, r->x, r->y, msg))) return rc;
     for (b = 0; b < 3; b++) {
         int first, n;
@@ -103,7 +104,7 @@ static int gtoe_round_one(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, uint64_t *seed
                 for (i = 0; i < n; i++) qk[i] -= r->tq[i];
             }
         }
-        if (gtoe_orth(r->q[b], n, p)) return -1;
+        if (lowrank_orth(r->q[b], n, p)) return -1;
     }
     return 0;
 }
@@ -132,7 +133,7 @@ static void gtoe_round_two_x(gtoe_t *t, const gtoe_seg *sg, gtoe_round *r, uint6
     col[3] = c;
     memset(r->x + (size_t)c * (size_t)ns, 0, 2 * (size_t)ns * sizeof(double));
     for (k = 0; k < 2; k++)
-        for (i = 0; i < t->seg_len; i++) r->x[(size_t)(c + k) * (size_t)ns + (size_t)(sg->s0 + i)] = gtoe_rand(seed);
+        for (i = 0; i < t->seg_len; i++) r->x[(size_t)(c + k) * (size_t)ns + (size_t)(sg->s0 + i)] = lowrank_rand(seed);
     r->nq = c + 2;
 }
 

@@ -95,12 +95,6 @@ int gtoe_sym_from(const double *q, const double *aq, int m, int p, double bound,
 int gtoe_gen_from(const double *q, double *c, int m, int L, int p, double bound,
                   gtoe_factors *f);
 
-/* Uniform numbers in [-1, 1) from a seeded xorshift. */
-double gtoe_rand(uint64_t *s);
-
-/* q = an orthonormal basis of the columns of q (L x p), by QR.  0 or -1. */
-int gtoe_orth(double *q, int L, int p);
-
 /* The generator from G's middle column, once G is whole.  0, or 1 when
  * its columns are not all made yet (a built t: 0). */
 int gtoe_generator(gtoe_t *t);

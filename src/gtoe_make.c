@@ -6,36 +6,11 @@
  * the built form's file format (gtoe_write, gtoe_read). */
 #include "gtoe_impl.h"
 #include "lapack.h"
+#include "lowrank.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-/* Uniform numbers in [-1, 1) from a seeded xorshift: the same segments
- * from the same G, run after run. */
-double gtoe_rand(uint64_t *s)
-{
-    *s ^= *s << 13;
-    *s ^= *s >> 7;
-    *s ^= *s << 17;
-    return (double)(*s >> 11) * (2.0 / 9007199254740992.0) - 1.0;
-}
-
-/* q = an orthonormal basis of the columns of q (L x p), by QR.  0 or -1. */
-int gtoe_orth(double *q, int L, int p)
-{
-    double wq, *tau = malloc((size_t)p * sizeof(double)), *wk;
-    int lwork = -1, info;
-    if (!tau) return -1;
-    dgeqrf_(&L, &p, q, &L, tau, &wq, &lwork, &info);
-    lwork = (int)wq > p * 64 ? (int)wq : p * 64;
-    if (!(wk = malloc((size_t)lwork * sizeof(double)))) { free(tau); return -1; }
-    dgeqrf_(&L, &p, q, &L, tau, wk, &lwork, &info);
-    if (!info) dorgqr_(&L, &p, &p, q, &L, tau, wk, &lwork, &info);
-    free(wk);
-    free(tau);
-    return info ? -1 : 0;
-}
 
 /* The generator from G's middle column, once G is whole.  0, or 1 when
  * its columns are not all made yet. */
@@ -99,13 +74,13 @@ static int gtoe_range(const gtoe_block *blk, gtoe_sketch *sk, int power)
     const double one = 1.0, zero = 0.0;
     const int m = blk->nrow, L = blk->ncol, p = sk->ncols;
     int k;
-    for (k = 0; k < L * p; k++) sk->omega[k] = gtoe_rand(blk->seed);
+    for (k = 0; k < L * p; k++) sk->omega[k] = lowrank_rand(blk->seed);
     dgemm_("N", "N", &m, &p, &L, &one, blk->a, &blk->lda, sk->omega, &L, &zero, sk->q, &m);
-    if (gtoe_orth(sk->q, m, p)) return -1;
+    if (lowrank_orth(sk->q, m, p)) return -1;
     if (power) {
         dgemm_("T", "N", &L, &p, &m, &one, blk->a, &blk->lda, sk->q, &m, &zero, sk->c, &L);
         dgemm_("N", "N", &m, &p, &L, &one, blk->a, &blk->lda, sk->c, &L, &zero, sk->q, &m);
-        if (gtoe_orth(sk->q, m, p)) return -1;
+        if (lowrank_orth(sk->q, m, p)) return -1;
     }
     return 0;
 }
@@ -222,7 +197,7 @@ static int gtoe_factors_check(const gtoe_block *blk, gtoe_sketch *sk, const gtoe
     int pass, i, j, k;
     for (pass = 0; pass < 2; pass++) {
         double *x = sk->c, *y = sk->c + L, x2 = 0, e;
-        for (i = 0; i < L; i++) { x[i] = gtoe_rand(blk->seed); x2 += x[i] * x[i]; }
+        for (i = 0; i < L; i++) { x[i] = lowrank_rand(blk->seed); x2 += x[i] * x[i]; }
         dgemv_("N", &m, &L, &one, blk->a, &blk->lda, x, &(int){1}, &zero, y, &(int){1});
         for (k = 0; k < r; k++) {
             double ck = 0;

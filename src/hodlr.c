@@ -3,6 +3,7 @@
  * hodlr.h). */
 #include "hodlr.h"
 #include "lapack.h"
+#include "lowrank.h"
 
 #include <limits.h>
 #include <math.h>
@@ -66,16 +67,6 @@ static int hodlr_tree(hodlr_t *h, int i0, int m)
     return k;
 }
 
-/* Uniform in [-1, 1) from a xorshift state: the sketches are the same on
- * every run. */
-static double hodlr_random(uint64_t *s)
-{
-    *s ^= *s << 13;
-    *s ^= *s >> 7;
-    *s ^= *s << 17;
-    return (double)(*s >> 11) * (2.0 / 9007199254740992.0) - 1.0;
-}
-
 /* Where a node's block B = G(L,R) is read from: the whole block held, or
  * G's entries panel by panel into buf. */
 typedef struct {
@@ -112,7 +103,7 @@ static int hodlr_compress(hodlr_t *h, hodlr_node *p, double tol_abs, hodlr_entri
     double *whole = nb <= HODLR_WHOLE ? malloc(nb * sizeof(double)) : NULL;
     double *buf = whole ? NULL : malloc((size_t)m1 * HODLR_PANEL * sizeof(double));
     double *res = malloc((size_t)m1 * HODLR_PANEL * sizeof(double));
-    double *om = NULL, *q = NULL, *c = NULL, *tau = NULL, *s = NULL, *uc = NULL, *vt = NULL;
+    double *om = NULL, *q = NULL, *c = NULL, *s = NULL, *uc = NULL, *vt = NULL;
     double *work = NULL, wq;
     int *iwork = NULL, k = HODLR_SKETCH < mn ? HODLR_SKETCH : mn, info, lwork, i, j, r, rc = -1;
     hodlr_block blk;
@@ -124,26 +115,19 @@ static int hodlr_compress(hodlr_t *h, hodlr_node *p, double tol_abs, hodlr_entri
     blk = (hodlr_block){ h, p, whole, buf, get, arg, 0 };
     for (;;) {
         double fro = 0;
-        free(om); free(q); free(c); free(tau);
+        free(om); free(q); free(c);
         om = malloc((size_t)m2 * (size_t)k * sizeof(double));
         q = malloc((size_t)m1 * (size_t)k * sizeof(double));
         c = malloc((size_t)k * (size_t)m2 * sizeof(double));
-        tau = malloc((size_t)k * sizeof(double));
-        if (!om || !q || !c || !tau) goto done;
-        for (i = 0; i < m2 * k; i++) om[i] = hodlr_random(&seed);
+        if (!om || !q || !c) goto done;
+        for (i = 0; i < m2 * k; i++) om[i] = lowrank_rand(&seed);
         for (j = 0; j < m2; j += HODLR_PANEL) {    /* Y = B Omega */
             const int nc = m2 - j < HODLR_PANEL ? m2 - j : HODLR_PANEL;
             const double *bp = hodlr_panel(&blk, j, nc);
             dgemm_(&nn, &nn, &m1, &k, &nc, &one, bp, &m1, om + j, &m2, j ? &one : &zero, q, &m1);
         }
         if (blk.bad) { rc = 1; goto done; }
-        lwork = -1;
-        dgeqrf_(&m1, &k, q, &m1, tau, &wq, &lwork, &info);
-        lwork = (int)wq;
-        free(work);
-        if (!(work = malloc((size_t)(lwork > 1 ? lwork : 1) * sizeof(double)))) goto done;
-        dgeqrf_(&m1, &k, q, &m1, tau, work, &lwork, &info);
-        dorgqr_(&m1, &k, &k, q, &m1, tau, work, &lwork, &info);
+        if (lowrank_orth(q, m1, k)) goto done;
         for (j = 0; j < m2; j += HODLR_PANEL) {    /* C = Q^T B, |B - Q C|_F */
             const int nc = m2 - j < HODLR_PANEL ? m2 - j : HODLR_PANEL;
             const size_t np = (size_t)m1 * (size_t)nc;
@@ -187,7 +171,7 @@ static int hodlr_compress(hodlr_t *h, hodlr_node *p, double tol_abs, hodlr_entri
     }
     rc = 0;
 done:
-    free(whole); free(buf); free(res); free(om); free(q); free(c); free(tau);
+    free(whole); free(buf); free(res); free(om); free(q); free(c);
     free(s); free(uc); free(vt); free(work); free(iwork);
     return rc;
 }
@@ -369,10 +353,10 @@ int hodlr_window_min(void)
     return *end || v < 1 || v > INT_MAX ? HODLR_WINDOW_MIN : (int)v;
 }
 
-double hodlr_window_bytes(int n, int compressed)
+double hodlr_window_bytes(int n)
 {
     const double range = fmin(n * (1.0 + 2.0 * HODLR_RANGE_PAD), 1e9);
-    if (compressed && n >= hodlr_window_min())   /* ranks 18-22 measured */
+    if (n >= hodlr_window_min())   /* ranks 18-22 measured */
         return hodlr_bytes_est((int)range, 32) + 5.0 * 8.0 * range;
     return 12.0 * n * (double)n;
 }

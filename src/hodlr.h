@@ -67,11 +67,11 @@ double hodlr_bytes_est(int n, int rank);
  * "off": INT_MAX, the dense LU always; a malformed value: the default). */
 int hodlr_window_min(void);
 
-/* About the bytes of the window's factor for a window of n nodes: on a
- * compressed G from hodlr_window_min() nodes on the HODLR factor on its
- * range (ranks up to 32) and its vectors, else the single-precision LU
- * and the block of G it is made from (8 n^2 at most). */
-double hodlr_window_bytes(int n, int compressed);
+/* About the bytes of the window's factor for a window of n nodes on a
+ * compressed G: from hodlr_window_min() nodes on the HODLR factor on its
+ * range (ranks up to 32) and its vectors, else the single-precision LU and
+ * the block of G it is made from (8 n^2 at most). */
+double hodlr_window_bytes(int n);
 
 /* The largest off-diagonal rank, and the bytes h holds. */
 int hodlr_rank_max(const hodlr_t *h);

@@ -155,7 +155,7 @@ static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *
     win = fmin(ns, 2.4 * (m->a_est + m->cutoff) / me->h + 128.0);
     return 8.0 * (me->kd + 1.0) * nd + fmin(256.0 * 1048576.0, 8.0 * 128.0 * nd) +
            2 * 8.0 * ns * (3 * 128 + 2) + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) +
-           hodlr_window_bytes((int)win, 1) +
+           hodlr_window_bytes((int)win) +
            8.0 * 64 * ns;
 }
 

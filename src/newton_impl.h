@@ -75,7 +75,6 @@ struct newton_work {
     double hodlr_corner;  /* bordered: the corner -sum fp */
     double hodlr_schur;   /* bordered: the corner less r^T A^-1 c */
     int hodlr_min;        /* windows this long or longer: HODLR (hodlr_window_min) */
-    long ncompress;       /* ranges compressed */
     double *hodlr_vec;    /* [5 hodlr_count]: the factor's d, the border's
                              column c and row r, z = A^-1 c, a solve's vector */
 };

@@ -252,7 +252,6 @@ static int newton_hodlr_make(newton_work *w, int first, int count)
     if (!w->hodlr) return -1;
     w->hodlr_first = first;
     w->hodlr_count = count;
-    w->ncompress++;
     return 0;
 }
 
@@ -323,27 +322,23 @@ static int newton_hodlr_factor(newton_work *w, const newton_lj *lj, const sol_t 
 }
 
 /* A restored HODLR factor made again: the same compression and factor
- * (the same products, the same d).  0, or nonzero (none held then). */
+ * (the same products, the same d; newton_hodlr_make keeps hodlr_vec's
+ * contents, its size unchanged), the restored books kept.  0, or nonzero
+ * (none held then). */
 static int newton_hodlr_restored(newton_work *w, const sol_t *s, char *msg)
 {
     const int order = w->lu_order, bordered = w->lu_bordered;
-    const int fresh = w->gmres_fresh_iters;   /* the books restored, not a new factor's */
+    const int fresh = w->gmres_fresh_iters;
     const long excess = w->gmres_excess, nfactor = w->nfactor;
-    double *keep;
     int rc;
     w->hodlr_pending = 0;
-    /* newton_hodlr_make may move hodlr_vec: keep d, c, r across it */
-    if (!(keep = malloc(3 * (size_t)w->hodlr_count * sizeof(double)))) return -1;
-    memcpy(keep, w->hodlr_vec, 3 * (size_t)w->hodlr_count * sizeof(double));
     rc = newton_hodlr_make(w, w->hodlr_first, w->hodlr_count);
     if (!rc) {
-        memcpy(w->hodlr_vec, keep, 3 * (size_t)w->hodlr_count * sizeof(double));
         rc = newton_hodlr_refactor(w, bordered, order, s, msg);
         w->gmres_fresh_iters = fresh;
         w->gmres_excess = excess;
         w->nfactor = nfactor;
     }
-    free(keep);
     if (rc) w->lu_order = 0;
     return rc;
 }

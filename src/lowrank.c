@@ -1,0 +1,29 @@
+/* lowrank.c -- the random numbers and the orthonormal basis of the
+ * randomized range finders (see lowrank.h). */
+#include "lowrank.h"
+#include "lapack.h"
+
+#include <stdlib.h>
+
+double lowrank_rand(uint64_t *s)
+{
+    *s ^= *s << 13;
+    *s ^= *s >> 7;
+    *s ^= *s << 17;
+    return (double)(*s >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+int lowrank_orth(double *q, int L, int p)
+{
+    double wq, *tau = malloc((size_t)p * sizeof(double)), *wk;
+    int lwork = -1, info;
+    if (!tau) return -1;
+    dgeqrf_(&L, &p, q, &L, tau, &wq, &lwork, &info);
+    lwork = (int)wq > p * 64 ? (int)wq : p * 64;
+    if (!(wk = malloc((size_t)lwork * sizeof(double)))) { free(tau); return -1; }
+    dgeqrf_(&L, &p, q, &L, tau, wk, &lwork, &info);
+    if (!info) dorgqr_(&L, &p, &p, q, &L, tau, wk, &lwork, &info);
+    free(wk);
+    free(tau);
+    return info ? -1 : 0;
+}
