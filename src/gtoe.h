@@ -62,7 +62,8 @@ int gtoe_mv_all(gtoe_t *t, int i0, int n, const double *x, double *y);
 /* y = G x for p vectors x (G of the fine zone), x and y [ns * p]
  * column-major: the products a build needs (surf.c: banded solves with
  * K1's factor).  0, or -1 out of memory, or > 0 (an error of the
- * operator's own, written into msg of GTOE_MSG chars). */
+ * operator's own, written into msg of GTOE_MSG chars).  p = 0 (x, y
+ * NULL): no product for a while, the operator may free its scratch. */
 #define GTOE_MSG 400
 typedef int (*gtoe_apply)(void *arg, int p, const double *x, double *y, char *msg);
 
@@ -72,10 +73,12 @@ typedef int (*gtoe_apply)(void *arg, int p, const double *x, double *y, char *ms
 
 /* Every factor of a fine zone of ns nodes made now without G, from
  * products G X by apply (gtoe_build.c): the generator from the middle
- * column, each segment from two rounds of products, every block checked
- * on two random vectors against G x before it serves (max error <= 2 tol
- * max|G| |x|_2), a segment that fails built again with twice the columns,
- * up to 128.  A built t serves every window and column range (none is
+ * column, a hierarchical scaffold of G peeled from about 2p products a
+ * level (log2(ns/128) levels), each segment from two rounds of products
+ * with the scaffold, every segment checked on two random vectors against
+ * G x before it serves (max error <= 2 tol max|G| |x|_2), a segment that
+ * fails built again with twice the columns, up to 128, or from G's own
+ * products.  A built t serves every window and column range (none is
  * handed back) and gives G's entries (gtoe_entries).  Returns t; NULL with
  * *info -1 out of memory, GTOE_NO_BUILD (msg says why), or apply's
  * error. */

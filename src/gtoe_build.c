@@ -1,7 +1,10 @@
 /* gtoe_build.c -- gtoe's factors built without G (see gtoe.h): the middle
- * column by one product, then each segment from two rounds of products
- * G X (banded solves with K1's factor, the caller's), a randomized range
- * finder without forming any block; and the built form's file format.
+ * column by one product G x (a banded solve with K1's factor, the
+ * caller's), a scaffold of G peeled from about 2p products a level
+ * (gtoe_peel.c), then each segment from two rounds of products with the
+ * scaffold instead of G, a randomized range finder without forming any
+ * block, every segment checked against G itself at the end; and the built
+ * form's file format.
  *
  * A segment from s0, of len nodes, has three blocks: R = G - T on its own
  * rows (symmetric), and G on the rows before and after it.  Round one:
@@ -11,10 +14,12 @@
  * factors), G^T Q_B = G Q_B on the segment's rows for each outside block
  * (G is symmetric: an SVD of it gives the block's factors), unit loads on
  * the few rows of a block too short to factor (kept dense), and two random
- * vectors on the segment that check all three blocks against G x before
- * the segment serves.  A segment that fails (a rank of p - 1 or more, or
- * the check) is built again with twice the columns, up to GTOE_RANK_MAX;
- * past that the build fails and the caller keeps G dense.
+ * vectors on the segment that check all three blocks against the products
+ * before the segment serves.  A segment that fails (a rank of p - 1 or
+ * more, or the check) is built again with twice the columns, up to
+ * GTOE_RANK_MAX.  Made from the scaffold, it is checked against G on two
+ * more random loads and built again from G's own products if it fails;
+ * past GTOE_RANK_MAX the build fails and the caller keeps G dense.
  */
 #include "gtoe_impl.h"
 #include "lowrank.h"
@@ -27,7 +32,8 @@
 #define GTOE_BUILD_COLS 32    /* the first sketch's columns: the ranks measured at
                                  1e-10 are 10-21 (R) and 23-26 (outside) */
 #define GTOE_FORMAT 1         /* gtoe_write's layout */
-#define GTOE_RETRY (-3)       /* a segment to build again with more columns */
+#define GTOE_PEEL_TOL 0.0625  /* the scaffold's cut, of the segments' (tol max|G|):
+                                 its error stays well inside theirs */
 
 /* The two rounds' work for one segment with p columns. */
 typedef struct {
@@ -254,10 +260,59 @@ static int gtoe_built_ready(gtoe_t *t)
     return t->col_x && t->col_y && t->col_z && !gtoe_spectrum_band(t) ? 0 : -1;
 }
 
+/* Segment k's factors from apply's products, *p columns first, doubled
+ * until they fit (*p: the columns that did).  0, GTOE_RETRY (none within
+ * GTOE_RANK_MAX), -1, or apply's error. */
+static int gtoe_build_one(gtoe_t *t, int k, int *p, gtoe_apply apply, void *arg, char *msg)
+{
+    int rc = GTOE_RETRY;
+    for (; *p <= GTOE_RANK_MAX; *p *= 2) {
+        rc = gtoe_build_seg(t, t->seg + k, *p, apply, arg, msg);
+        t->nbuild_cols += *p;
+        if (rc != GTOE_RETRY) break;
+    }
+    return rc;
+}
+
+/* The segments made from the scaffold checked against G itself: two
+ * random loads on each, one batch of products; bad[k] set where the error
+ * passes 2 tol max|G| |x|_2.  0, -1, or apply's error. */
+static int gtoe_build_verify(gtoe_t *t, const char *from_peel, gtoe_apply apply, void *arg,
+                             char *msg, char *bad)
+{
+    const size_t ns = (size_t)t->ns, L = (size_t)t->seg_len;
+    const double bound = t->tol * t->gmax;
+    double *x = calloc(ns * 2 * (size_t)t->nseg, sizeof(double));
+    double *y = malloc(ns * 2 * (size_t)t->nseg * sizeof(double));
+    uint64_t seed = 0x452821e638d01377u;
+    int k, j, rc = -1, nc = 0;
+    size_t i;
+    if (x && y) {
+        for (k = 0; k < t->nseg; k++)
+            for (j = 0; j < 2 && from_peel[k]; j++, nc++)
+                for (i = 0; i < L; i++) x[(size_t)nc * ns + (size_t)t->seg[k].s0 + i] = lowrank_rand(&seed);
+        rc = nc ? apply(arg, nc, x, y, msg) : 0;
+    }
+    for (k = 0, nc = 0; !rc && k < t->nseg; k++)
+        for (j = 0; j < 2 && from_peel[k]; j++, nc++) {
+            const double *xk = x + (size_t)nc * ns + (size_t)t->seg[k].s0, *yk = y + (size_t)nc * ns;
+            double x2 = 0, e = 0;
+            for (i = 0; i < L; i++) x2 += xk[i] * xk[i];
+            gtoe_seg_mv_all(t, t->seg + k, t->seg[k].s0, t->seg_len, xk, t->col_y);
+            for (i = 0; i < ns; i++) e = fmax(e, fabs(t->col_y[i] - yk[i]));
+            if (!(e <= 2 * bound * sqrt(x2))) bad[k] = 1;
+        }
+    free(x);
+    free(y);
+    return rc;
+}
+
 gtoe_t *gtoe_build(int ns, double tol, gtoe_apply apply, void *arg, int *info, char *msg)
 {
     gtoe_t *t;
-    int k, p, rc = 0;
+    gtoe_peel *h;
+    char *from_peel, *bad;
+    int k, rc = 0, last = 0, p = GTOE_BUILD_COLS, p0;
     *info = -1;
     if (!(tol > 0) || ns < GTOE_BUILD_MIN) { *info = GTOE_NO_BUILD; return NULL; }
     if (!(t = gtoe_layout(ns, tol))) return NULL;
@@ -265,16 +320,38 @@ gtoe_t *gtoe_build(int ns, double tol, gtoe_apply apply, void *arg, int *info, c
         *info = rc;
         return gtoe_free(t);
     }
-    for (k = 0; k < t->nseg && !rc; k++)
-        for (p = GTOE_BUILD_COLS, rc = GTOE_RETRY; rc == GTOE_RETRY && p <= GTOE_RANK_MAX; p *= 2) {
-            rc = gtoe_build_seg(t, t->seg + k, p, apply, arg, msg);
-            t->nbuild_cols += p;
+    /* the segments from the scaffold's products (no solve each), else, or
+     * where they fail, from G's own; each segment's first try with the
+     * columns its neighbour needed (their ranks are alike) */
+    h = gtoe_peel_build(ns, GTOE_PEEL_TOL * tol * t->gmax, apply, arg, &rc, msg);
+    if (!h && rc != GTOE_NO_BUILD) { *info = rc; return gtoe_free(t); }
+    if (h) apply(arg, 0, NULL, NULL, msg);   /* no solve until the check */
+    from_peel = calloc(2 * (size_t)t->nseg, 1);
+    if (!from_peel) { gtoe_peel_free(h); return gtoe_free(t); }
+    bad = from_peel + t->nseg;
+    for (k = 0, rc = 0; k < t->nseg && !rc; k++) {
+        last = k;
+        p0 = p;
+        rc = h ? gtoe_build_one(t, k, &p, gtoe_peel_apply, h, msg) : GTOE_RETRY;
+        if (!rc) from_peel[k] = 1;
+        else if (rc == GTOE_RETRY) {
+            p = p0;
+            rc = gtoe_build_one(t, k, &p, apply, arg, msg);
         }
+    }
+    h = gtoe_peel_free(h);
     t->built = 1;
+    if (!rc) rc = gtoe_build_verify(t, from_peel, apply, arg, msg, bad);
+    for (k = 0; k < t->nseg && !rc; k++)
+        if (bad[k]) {
+            p = GTOE_BUILD_COLS;
+            rc = gtoe_build_one(t, last = k, &p, apply, arg, msg);
+        }
+    free(from_peel);
     if (rc == GTOE_RETRY)
         snprintf(msg, GTOE_MSG, "the compressed G: segment %d (nodes %d-%d) has no factors "
-                 "of rank below %d within %.3g of max|G|", k, t->seg[k - 1].s0,
-                 t->seg[k - 1].s0 + t->seg_len - 1, GTOE_RANK_MAX, tol);
+                 "of rank below %d within %.3g of max|G|", last + 1, t->seg[last].s0,
+                 t->seg[last].s0 + t->seg_len - 1, GTOE_RANK_MAX, tol);
     *info = rc == GTOE_RETRY ? GTOE_NO_BUILD : rc;
     return rc ? gtoe_free(t) : t;
 }

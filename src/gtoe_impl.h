@@ -23,6 +23,8 @@
 #define GTOE_MAX_LOG2 30
 #define GTOE_RANK_MAX 128    /* the largest rank any factor has (gtoe_build's widest sketch) */
 
+#define GTOE_RETRY (-3)      /* a build's step to take again with more columns */
+
 /* A factorization's state: made when a window first needs it. */
 enum { GTOE_NOT_MADE, GTOE_MADE, GTOE_FAILED /* dgemv serves */ };
 
@@ -116,6 +118,21 @@ void gtoe_toeplitz_seg(gtoe_t *t, int off, int n, const double *x, double *y);
 /* y = G(:, i0:i0+n) x on all ns rows with segment sg, which covers the
  * columns (its outside factors made, the band spectrum made). */
 void gtoe_seg_mv_all(gtoe_t *t, const gtoe_seg *sg, int i0, int n, const double *x, double *y);
+
+/* The hierarchical scaffold of G built by peeling (gtoe_peel.c): from
+ * products G X by apply, its blocks cut at bound (absolute).  NULL with
+ * *info -1 out of memory, GTOE_NO_BUILD (a level's ranks past
+ * GTOE_RANK_MAX), or apply's error. */
+typedef struct gtoe_peel gtoe_peel;
+gtoe_peel *gtoe_peel_build(int ns, double bound, gtoe_apply apply, void *arg, int *info,
+                           char *msg);
+gtoe_peel *gtoe_peel_free(gtoe_peel *h);
+
+/* gtoe_apply of the scaffold: y = H x for p vectors, no solve. */
+int gtoe_peel_apply(void *h, int p, const double *x, double *y, char *msg);
+
+/* The scaffold's largest rank, and its levels in *nlev. */
+int gtoe_peel_rank(const gtoe_peel *h, int *nlev);
 
 /* The usable segment centred nearest the window i0..i0+n-1, its factors
  * made; NULL if none. */

@@ -11,7 +11,7 @@
 # RECIP_KERNELS="Haswell ..." overrides the list.
 build=${1:-build/opt}
 bin=${2:-bin/recip}
-parts="test_fe test_units check_hertz check_hunter check_adhesion check_paths check_pulloff check_claims check_energy check_adapt check_accuracy check_steady regress"
+parts="test_fe test_peel test_units check_hertz check_hunter check_adhesion check_paths check_pulloff check_claims check_energy check_adapt check_accuracy check_steady regress"
 kernels=${RECIP_KERNELS:-"Haswell Prescott SkylakeX"}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
