@@ -134,27 +134,39 @@ static const char *model_how(double given)
 
 int model_g_compressed(const deck_t *d, int ns);
 
+int model_nrhs(int ndof, int compressed)
+{
+    return (int)fmin(MODEL_NRHS_MAX, fmax(compressed ? 16.0 : 4.0, 32.0 * 1048576.0 / (double)ndof));
+}
+
 /* The memory a run of deck d on mesh me needs, about, in bytes, and
  * whether G is compressed (model_g_compressed).  Dense: the band of K1
  * (twice on the FULL path: K1 and its factor; the SURFACE path factors
  * it in place), G in double and single precision and, at
  * worst, a dense tangent on every fine-zone node.  Compressed: the band
- * once (factored in place), the banded solves' work (at most 256 MiB),
- * the build's two rounds of products at its widest sketch, the form
- * (about six segments of ns/2 nodes, three blocks each, rank 64 at most)
- * and the window's factor (its LU and G on it, or from 1024 nodes on the
- * HODLR factor, linear in the window), for a window 1.2 times the
- * contact's estimated width with the cutoff's reach. */
+ * once (factored in place); the form (about six segments of ns/2 nodes,
+ * three blocks each, rank 64 at most); the largest of the build's phases:
+ * the peeled scaffold (a level's blocks of rank 32 or so, 128-node
+ * leaves) with the banded solves' work (model_nrhs) and the peeling's two
+ * batches, the scaffold with the segments' two rounds of products at
+ * their widest sketch (the work freed), or, where a segment is built from
+ * solves, the work with those rounds; and the window's factor (its LU and
+ * G on it, or from 1024 nodes on the HODLR factor, linear in the window),
+ * for a window 1.2 times the contact's estimated width with the cutoff's
+ * reach. */
 static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *d, int *compressed)
 {
     const double ns = (double)(me->fine_last - me->fine_first + 1), nd = (double)me->ndof;
-    double win;
+    double win, scaffold, work, rounds;
     *compressed = model_g_compressed(d, (int)ns);
     if (!*compressed)
         return (d->solver == DECK_FULL ? 16.0 : 8.0) * (me->kd + 1.0) * nd + 20.0 * ns * ns;
     win = fmin(ns, 2.4 * (m->a_est + m->cutoff) / me->h + 128.0);
-    return 8.0 * (me->kd + 1.0) * nd + fmin(256.0 * 1048576.0, 8.0 * 128.0 * nd) +
-           2 * 8.0 * ns * (3 * 128 + 2) + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) +
+    scaffold = 8.0 * ns * (32 * ceil(log2(ns / 128.0)) + 128);
+    work = 8.0 * nd * model_nrhs(me->ndof, 1);
+    rounds = 2 * 8.0 * ns * (3 * 128 + 2);
+    return 8.0 * (me->kd + 1.0) * nd + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) +
+           fmax(fmax(work + 2 * 8.0 * ns * 128 + scaffold, rounds + scaffold), work + rounds) +
            hodlr_window_bytes((int)win) +
            8.0 * 64 * ns;
 }

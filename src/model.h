@@ -67,6 +67,14 @@ int model_factor(model_t *m, char *msg);
  * -1 ("released"). */
 void model_release(model_t *m);
 
+#define MODEL_NRHS_MAX 128  /* right-hand sides per banded solve of G's work, at most */
+
+/* Right-hand sides per banded solve of G's work on ndof unknowns: as many
+ * as fit 256 MiB (each solve streams the factor once, band.h), and for a
+ * compressed build's hundreds of solves at least 16 (on 4 million
+ * unknowns 8 cost 1.5 times as much per solve as 32). */
+int model_nrhs(int ndof, int compressed);
+
 /* The automatic fine element size of the scene of m (what MESH H/EPS 0
  * gives), whatever the deck set. */
 double model_h_auto(const model_t *m);

@@ -377,9 +377,7 @@ surf_t *surf_alloc(model_t *m, const surf_opts *o)
     s->ns = m->mesh->fine_last - m->mesh->fine_first + 1;
     s->compressed = o && o->compressed && o->tol > 0 && s->ns >= GTOE_BUILD_MIN;
     s->tol = s->compressed ? o->tol : 0;
-    /* right-hand sides per banded solve: each solve streams the factor
-     * once (band.h), so as many as 128 fit in 256 MiB of work */
-    s->nrhs = (int)fmin(SURF_NRHS_MAX, fmax(4.0, 32.0 * 1048576.0 / (double)m->mesh->ndof));
+    s->nrhs = model_nrhs(m->mesh->ndof, s->compressed);
     s->done = calloc((size_t)s->ns, 1);
     s->work = big_calloc((size_t)m->mesh->ndof * (size_t)s->nrhs, sizeof(double));
     if (!s->done || !s->work || (!s->compressed && surf_dense_arrays(s))) return surf_free(s);
@@ -403,16 +401,33 @@ surf_t *surf_free(surf_t *s)
     return NULL;
 }
 
+/* The banded solves' work, made again if surf_apply freed it.  NULL if
+ * out of memory. */
+static double *surf_work(surf_t *s)
+{
+    if (!s->work) s->work = big_calloc((size_t)s->m->mesh->ndof * (size_t)s->nrhs, sizeof(double));
+    return s->work;
+}
+
 /* gtoe_apply for the build: y = G x, p vectors, by banded solves with
  * K1's factor, nrhs at a time (loads on the surface y dofs of the fine
- * zone, displacements read there). */
+ * zone, displacements read there); p = 0 frees the work until the next
+ * solve (the build's products come from its scaffold for a while). */
 static int surf_apply(void *arg, int p, const double *x, double *y, char *msg)
 {
     surf_t *s = arg;
     const mesh_t *me = s->m->mesh;
     const int nd = me->ndof, ns = s->ns;
     int c, b, i, nb, info;
+    if (p == 0) {
+        s->work = big_free(s->work);
+        return 0;
+    }
     if ((info = model_factor(s->m, msg))) return info;
+    if (!surf_work(s)) {
+        snprintf(msg, MODEL_MSG, "out of memory in the banded solves for the compressed G");
+        return -1;
+    }
     for (c = 0; c < p; c += nb) {
         nb = p - c < s->nrhs ? p - c : s->nrhs;
         memset(s->work, 0, (size_t)nd * (size_t)nb * sizeof(double));
@@ -514,6 +529,10 @@ int surf_need(surf_t *s, const int *idx, int n, char *msg)
             if (nw < s->nrhs && lo - dd >= 0 && !s->done[lo - dd]) want[nw++] = lo - dd;
         }
         if ((info = model_factor(s->m, msg))) return info;   /* the factor only when needed */
+        if (!surf_work(s)) {
+            snprintf(msg, MODEL_MSG, "out of memory in the banded solves for G's columns");
+            return -1;
+        }
         memset(s->work, 0, (size_t)nd * (size_t)nw * sizeof(double));
         for (b = 0; b < nw; b++)
             s->work[(size_t)b * (size_t)nd + (size_t)mesh_sdof(me, me->fine_first + want[b], 1)] = 1.0;

@@ -29,7 +29,7 @@
 
 #include "model.h"
 
-#define SURF_NRHS_MAX 128   /* right-hand sides per banded solve, at most */
+#define SURF_NRHS_MAX MODEL_NRHS_MAX   /* right-hand sides per banded solve, at most */
 
 /* How G is held: dense (the reference) or compressed, at a truncation
  * tol relative to max|G| (newton_g_tol). */
