@@ -92,9 +92,6 @@ gtoe_t *gtoe_read(int ns, double tol, FILE *fp);
 /* Bytes a built t holds (its factors, generator and buffers). */
 size_t gtoe_bytes(const gtoe_t *t);
 
-/* Sketch columns tried by gtoe_build (the segments' p, summed). */
-long gtoe_build_cols(const gtoe_t *t);
-
 /* y = G(:, c0:c0+n) x on all ns rows, any columns, for a built t (by
  * pieces, each within a segment).  0, or 1 if t is not built. */
 int gtoe_cols(gtoe_t *t, int c0, int n, const double *x, double *y);

@@ -268,7 +268,6 @@ static int gtoe_build_one(gtoe_t *t, int k, int *p, gtoe_apply apply, void *arg,
     int rc = GTOE_RETRY;
     for (; *p <= GTOE_RANK_MAX; *p *= 2) {
         rc = gtoe_build_seg(t, t->seg + k, *p, apply, arg, msg);
-        t->nbuild_cols += *p;
         if (rc != GTOE_RETRY) break;
     }
     return rc;
@@ -438,7 +437,3 @@ size_t gtoe_bytes(const gtoe_t *t)
     return b;
 }
 
-long gtoe_build_cols(const gtoe_t *t)
-{
-    return t ? t->nbuild_cols : 0;
-}

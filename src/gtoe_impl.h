@@ -70,7 +70,6 @@ struct gtoe {
                                 segment's FFT serves go by segments' columns */
     double *col_x, *col_y, *col_z; /* [ns] each: the products by pieces' work
                                 (built only) */
-    long nbuild_cols;        /* sketch columns the build tried, all segments */
 };
 
 /* The layout of a fine zone of ns nodes (segments, generator, FFTs), no
