@@ -176,25 +176,30 @@ static int gtoe_round_two_factors(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, const 
     return 0;
 }
 
+/* 1 if segment sg's product of x (its seg_len entries) is within 2 tol
+ * max|G| |x|_2 of gx = G x on every row, else 0. */
+static int gtoe_seg_ok(gtoe_t *t, const gtoe_seg *sg, const double *x, const double *gx)
+{
+    double x2 = 0, e = 0;
+    int i;
+    for (i = 0; i < t->seg_len; i++) x2 += x[i] * x[i];
+    gtoe_seg_mv_all(t, sg, sg->s0, t->seg_len, x, t->col_y);
+    for (i = 0; i < t->ns; i++) e = fmax(e, fabs(t->col_y[i] - gx[i]));
+    return e <= 2 * t->tol * t->gmax * sqrt(x2);
+}
+
 /* The check: G x (round two's last two products) against the segment's
- * products on every row, max |error| <= 2 bound |x|_2.  0, or -1. */
+ * products on every row (gtoe_seg_ok).  0, or -1. */
 static int gtoe_round_check(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, const int col[4])
 {
-    const int ns = t->ns, L = t->seg_len;
-    const double bound = t->tol * t->gmax;
-    int k, i;
+    const size_t ns = (size_t)t->ns;
+    int k;
+    sg->outside_state = GTOE_MADE;
+    t->built = 1;                                  /* every block's factors, none dense */
     for (k = 0; k < 2; k++) {
-        const double *gx = r->y + (size_t)(col[3] + k) * (size_t)ns;
-        double *x = r->x, x2 = 0, e = 0;          /* round two's x is spent */
-        for (i = 0; i < L; i++) {
-            x[i] = r->x[(size_t)(col[3] + k) * (size_t)ns + (size_t)(sg->s0 + i)];
-            x2 += x[i] * x[i];
-        }
-        sg->outside_state = GTOE_MADE;
-        t->built = 1;                              /* every block's factors, none dense */
-        gtoe_seg_mv_all(t, sg, sg->s0, L, x, t->col_y);
-        for (i = 0; i < ns; i++) e = fmax(e, fabs(t->col_y[i] - gx[i]));
-        if (!(e <= 2 * bound * sqrt(x2))) return -1;
+        const double *xk = r->x + (size_t)(col[3] + k) * ns + (size_t)sg->s0;
+        memmove(r->x, xk, (size_t)t->seg_len * sizeof(double)); /* round two's x is spent */
+        if (!gtoe_seg_ok(t, sg, r->x, r->y + (size_t)(col[3] + k) * ns)) return -1;
     }
     return 0;
 }
@@ -280,7 +285,6 @@ static int gtoe_build_verify(gtoe_t *t, const char *from_peel, gtoe_apply apply,
                              char *msg, char *bad)
 {
     const size_t ns = (size_t)t->ns, L = (size_t)t->seg_len;
-    const double bound = t->tol * t->gmax;
     double *x = calloc(ns * 2 * (size_t)t->nseg, sizeof(double));
     double *y = malloc(ns * 2 * (size_t)t->nseg * sizeof(double));
     uint64_t seed = 0x452821e638d01377u;
@@ -293,14 +297,9 @@ static int gtoe_build_verify(gtoe_t *t, const char *from_peel, gtoe_apply apply,
         rc = nc ? apply(arg, nc, x, y, msg) : 0;
     }
     for (k = 0, nc = 0; !rc && k < t->nseg; k++)
-        for (j = 0; j < 2 && from_peel[k]; j++, nc++) {
-            const double *xk = x + (size_t)nc * ns + (size_t)t->seg[k].s0, *yk = y + (size_t)nc * ns;
-            double x2 = 0, e = 0;
-            for (i = 0; i < L; i++) x2 += xk[i] * xk[i];
-            gtoe_seg_mv_all(t, t->seg + k, t->seg[k].s0, t->seg_len, xk, t->col_y);
-            for (i = 0; i < ns; i++) e = fmax(e, fabs(t->col_y[i] - yk[i]));
-            if (!(e <= 2 * bound * sqrt(x2))) bad[k] = 1;
-        }
+        for (j = 0; j < 2 && from_peel[k]; j++, nc++)
+            if (!gtoe_seg_ok(t, t->seg + k, x + (size_t)nc * ns + (size_t)t->seg[k].s0, y + (size_t)nc * ns))
+                bad[k] = 1;
     free(x);
     free(y);
     return rc;
