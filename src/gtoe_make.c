@@ -140,16 +140,9 @@ int gtoe_gen_from(const double *q, double *c, int m, int L, int p, double bound,
                   gtoe_factors *f)
 {
     double *sv = malloc((size_t)p * sizeof(double)), *uc = malloc((size_t)L * (size_t)p * sizeof(double));
-    double *vt = malloc((size_t)p * (size_t)p * sizeof(double)), *wk = NULL, wq;
-    int *iw = malloc(8 * (size_t)p * sizeof(int)), i, j, k = -1, r, info = 1, lwork = -1;
-    if (sv && uc && vt && iw) {
-        dgesdd_("S", &L, &p, c, &L, sv, uc, &L, vt, &p, &wq, &lwork, iw, &info);
-        lwork = (int)wq;
-        if (!info && (wk = malloc((size_t)lwork * sizeof(double))))
-            dgesdd_("S", &L, &p, c, &L, sv, uc, &L, vt, &p, wk, &lwork, iw, &info);
-        else info = 1;
-    }
-    if (!info) {
+    double *vt = malloc((size_t)p * (size_t)p * sizeof(double));
+    int i, j, k = -1, r;
+    if (sv && uc && vt && !lowrank_svd(L, p, c, sv, uc, vt)) {   /* L >= p */
         for (k = 0; k < p && sv[k] > bound; k++) {}
         f->nrow = m;
         f->ncol = L;
@@ -163,7 +156,7 @@ int gtoe_gen_from(const double *q, double *c, int m, int L, int p, double bound,
             for (i = 0; i < L; i++) f->v[(size_t)r * (size_t)L + (size_t)i] = sv[r] * uc[(size_t)r * (size_t)L + (size_t)i];
         }
     }
-    free(sv); free(uc); free(vt); free(iw); free(wk);
+    free(sv); free(uc); free(vt);
     return k;
 }
 

@@ -104,12 +104,11 @@ static int hodlr_compress(hodlr_t *h, hodlr_node *p, double tol_abs, hodlr_entri
     double *buf = whole ? NULL : malloc((size_t)m1 * HODLR_PANEL * sizeof(double));
     double *res = malloc((size_t)m1 * HODLR_PANEL * sizeof(double));
     double *om = NULL, *q = NULL, *c = NULL, *s = NULL, *uc = NULL, *vt = NULL;
-    double *work = NULL, wq;
-    int *iwork = NULL, k = HODLR_SKETCH < mn ? HODLR_SKETCH : mn, info, lwork, i, j, r, rc = -1;
+    int k = HODLR_SKETCH < mn ? HODLR_SKETCH : mn, i, j, r, rc = -1;
     hodlr_block blk;
     uint64_t seed = UINT64_C(0x9e3779b97f4a7c15) ^ ((uint64_t)(unsigned)p->i0 << 20) ^
                     (uint64_t)(unsigned)p->m;
-    char nn = 'N', tt = 'T', jz = 'S';
+    char nn = 'N', tt = 'T';
     if ((!whole && !buf) || !res) goto done;
     if (whole && get(arg, h->i0 + p->i0, m1, h->i0 + p->i0 + m1, m2, whole, m1)) { rc = 1; goto done; }
     blk = (hodlr_block){ h, p, whole, buf, get, arg, 0 };
@@ -145,15 +144,8 @@ static int hodlr_compress(hodlr_t *h, hodlr_node *p, double tol_abs, hodlr_entri
     s = malloc((size_t)k * sizeof(double));
     uc = malloc((size_t)k * (size_t)k * sizeof(double));
     vt = malloc((size_t)k * (size_t)m2 * sizeof(double));
-    iwork = malloc(8 * (size_t)k * sizeof(int));
-    if (!s || !uc || !vt || !iwork) goto done;
-    lwork = -1;
-    dgesdd_(&jz, &k, &m2, c, &k, s, uc, &k, vt, &k, &wq, &lwork, iwork, &info);
-    lwork = (int)wq;
-    free(work);
-    if (!(work = malloc((size_t)(lwork > 1 ? lwork : 1) * sizeof(double)))) goto done;
-    dgesdd_(&jz, &k, &m2, c, &k, s, uc, &k, vt, &k, work, &lwork, iwork, &info);
-    if (info) { rc = 1; goto done; }
+    if (!s || !uc || !vt) goto done;
+    if ((i = lowrank_svd(k, m2, c, s, uc, vt))) { rc = i < 0 ? -1 : 1; goto done; }
     {
         double tail = 0, cut = 0.8 * tol_abs;
         for (r = k; r > 0 && tail + s[r - 1] * s[r - 1] <= cut * cut; r--) tail += s[r - 1] * s[r - 1];
@@ -172,7 +164,7 @@ static int hodlr_compress(hodlr_t *h, hodlr_node *p, double tol_abs, hodlr_entri
     rc = 0;
 done:
     free(whole); free(buf); free(res); free(om); free(q); free(c);
-    free(s); free(uc); free(vt); free(work); free(iwork);
+    free(s); free(uc); free(vt);
     return rc;
 }
 

@@ -1,5 +1,5 @@
-/* lowrank.c -- the random numbers and the orthonormal basis of the
- * randomized range finders (see lowrank.h). */
+/* lowrank.c -- the random numbers, the orthonormal basis and the thin SVD
+ * of the randomized range finders (see lowrank.h). */
 #include "lowrank.h"
 #include "lapack.h"
 
@@ -26,4 +26,22 @@ int lowrank_orth(double *q, int L, int p)
     free(wk);
     free(tau);
     return info ? -1 : 0;
+}
+
+int lowrank_svd(int m, int n, double *a, double *s, double *u, double *vt)
+{
+    const int k = m < n ? m : n;
+    double wq, *wk = NULL;
+    int *iw = malloc(8 * (size_t)(k > 0 ? k : 1) * sizeof(int)), lwork = -1, info = -1;
+    if (iw) {
+        dgesdd_("S", &m, &n, a, &m, s, u, &m, vt, &k, &wq, &lwork, iw, &info);
+        lwork = (int)wq;
+        if (info) info = info > 0 ? info : -1;
+        else if ((wk = malloc((size_t)(lwork > 1 ? lwork : 1) * sizeof(double))))
+            dgesdd_("S", &m, &n, a, &m, s, u, &m, vt, &k, wk, &lwork, iw, &info);
+        else info = -1;
+    }
+    free(wk);
+    free(iw);
+    return info < 0 ? -1 : info;
 }
