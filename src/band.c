@@ -110,42 +110,70 @@ void band_ublock(const band_t *b, int r0, int m, int c0, int k, double *d)
     }
 }
 
+/* Rows r0..r0+m-1 of the nrhs columns of x (leading dimension ld) and t
+ * (m x nrhs, no overlap with x): dir < 0 copies them to t, dir > 0
+ * subtracts t from them. */
+static void band_slice(double *x, int ld, int r0, int m, int nrhs, double *t, int dir)
+{
+    int c, i;
+    for (c = 0; c < nrhs; c++) {
+        double *restrict xc = x + r0 + (size_t)c * (size_t)ld;
+        double *restrict tc = t + (size_t)c * (size_t)m;
+        if (dir < 0) memcpy(tc, xc, (size_t)m * sizeof(double));
+        else for (i = 0; i < m; i++) xc[i] -= tc[i];
+    }
+}
+
 /* x = A\x, A = U^T U (dpbtrf 'U'), by blocks of nb = kd rows: block R
  * couples only to the blocks before and after it.
  *   forward  U^T y = x:  y_R = U_RR^-T (x_R - U_PR^T y_P)
  *   backward U x = y:    x_R = U_RR^-1 (y_R - U_RN x_N)
- * One pass over the factor for all right-hand sides. */
+ * One pass over the factor for all right-hand sides.  U(i,j) sits at
+ * ab[kd + i + j*kd], so with ld = kd every block is a strided view of the
+ * band storage, read in place: U_RR its upper triangle, U_PR and U_RN
+ * lower trapezoids (j - i <= kd), applied by dtrmm on a copy t of the
+ * nb x nrhs slice of x they multiply, and by dgemm where m < nb. */
 static int band_solve_blocked(const band_t *b, double *x, int nrhs)
 {
-    const int n = b->n, nb = b->kd > 0 ? b->kd : 1, ld = b->n;
-    const double one = 1.0, mone = -1.0;
-    double *urr = malloc((size_t)nb * (size_t)nb * sizeof(double));
-    double *uoff = malloc((size_t)nb * (size_t)nb * sizeof(double));
+    const int n = b->n, kd = b->kd, nb = b->kd, ld = b->n;
+    const double one = 1.0, mone = -1.0, *ab = b->ab;
+    double *t = malloc((size_t)nb * (size_t)nrhs * sizeof(double));
     int r0;
-    if (!urr || !uoff) { free(urr); free(uoff); return -2; }
+    if (!t) return -2;
     for (r0 = 0; r0 < n; r0 += nb) {                 /* forward */
         int m = n - r0 < nb ? n - r0 : nb, p0 = r0 - nb;
         if (p0 >= 0) {
-            band_ublock(b, p0, nb, r0, m, uoff);       /* U_PR, nb x m */
-            dgemm_("T", "N", &m, &nrhs, &nb, &mone, uoff, &nb, x + p0, &ld,
-                   &one, x + r0, &ld);
+            const double *v = ab + kd + p0 + (size_t)r0 * (size_t)kd; /* U_PR, nb x m */
+            band_slice(x, ld, p0, m, nrhs, t, -1);
+            dtrmm_("L", "L", "T", "N", &m, &nrhs, &one, v, &kd, t, &m);
+            if (nb > m) {
+                int q = nb - m;
+                dgemm_("T", "N", &m, &nrhs, &q, &mone, v + m, &kd, x + p0 + m, &ld,
+                       &one, x + r0, &ld);
+            }
+            band_slice(x, ld, r0, m, nrhs, t, 1);
         }
-        band_ublock(b, r0, m, r0, m, urr);
-        dtrsm_("L", "U", "T", "N", &m, &nrhs, &one, urr, &m, x + r0, &ld);
+        dtrsm_("L", "U", "T", "N", &m, &nrhs, &one, ab + kd + r0 + (size_t)r0 * (size_t)kd,
+               &kd, x + r0, &ld);
     }
     for (r0 = ((n - 1) / nb) * nb; r0 >= 0; r0 -= nb) { /* backward */
         int m = n - r0 < nb ? n - r0 : nb, n0 = r0 + nb;
         if (n0 < n) {
             int k = n - n0 < nb ? n - n0 : nb;
-            band_ublock(b, r0, m, n0, k, uoff);        /* U_RN, m x k */
-            dgemm_("N", "N", &m, &nrhs, &k, &mone, uoff, &m, x + n0, &ld,
-                   &one, x + r0, &ld);
+            const double *w = ab + kd + r0 + (size_t)n0 * (size_t)kd; /* U_RN, m x k */
+            band_slice(x, ld, n0, k, nrhs, t, -1);
+            dtrmm_("L", "L", "N", "N", &k, &nrhs, &one, w, &kd, t, &k);
+            band_slice(x, ld, r0, k, nrhs, t, 1);
+            if (m > k) {
+                int q = m - k;
+                dgemm_("N", "N", &q, &nrhs, &k, &mone, w + k, &kd, x + n0, &ld,
+                       &one, x + r0 + k, &ld);
+            }
         }
-        band_ublock(b, r0, m, r0, m, urr);
-        dtrsm_("L", "U", "N", "N", &m, &nrhs, &one, urr, &m, x + r0, &ld);
+        dtrsm_("L", "U", "N", "N", &m, &nrhs, &one, ab + kd + r0 + (size_t)r0 * (size_t)kd,
+               &kd, x + r0, &ld);
     }
-    free(urr);
-    free(uoff);
+    free(t);
     return 0;
 }
 
@@ -163,7 +191,7 @@ int band_solve(const band_t *b, double *x, int nrhs)
     int info = 0;
     if (!b->factored) return -1;
     if (!b->general) {
-        if (nrhs >= BAND_NRHS_BLOCKED) return band_solve_blocked(b, x, nrhs);
+        if (nrhs >= BAND_NRHS_BLOCKED && b->kd > 0) return band_solve_blocked(b, x, nrhs);
         return band_solve_pbtrs(b, x, nrhs);
     } else {
         char tr = 'N';

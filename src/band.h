@@ -53,8 +53,8 @@ int band_factor(band_t *b);
 /* x = A\x with the factor of b, nrhs right-hand sides of length n stored
  * one after the other.  Returns INFO (0 ok), -2 out of memory.  With
  * BAND_NRHS_BLOCKED or more right-hand sides a symmetric factor is applied
- * by kd-by-kd blocks (dtrsm, dgemm: level 3) instead of dpbtrs's one
- * banded triangular solve per right-hand side. */
+ * by kd-by-kd blocks read in place (dtrsm, dtrmm, dgemm: level 3) instead
+ * of dpbtrs's one banded triangular solve per right-hand side. */
 #define BAND_NRHS_BLOCKED 4
 int band_solve(const band_t *b, double *x, int nrhs);
 

@@ -102,11 +102,13 @@ static void test_band_storage(void **state)
     band_free(g);
 }
 
-/* The blocked solve (kd-by-kd blocks, level 3) equals dpbtrs, for n a
- * multiple of kd and not, and for kd = 1. */
+/* The blocked solve (kd-by-kd blocks, level 3, read in place from the
+ * band storage) equals dpbtrs, for n a multiple of kd and not (a last
+ * block of 5 rows and of kd - 1), and for kd = 1. */
 static void test_band_blocked(void **state)
 {
-    static const int cases[][3] = { { 60, 6, 9 }, { 61, 6, 5 }, { 37, 1, 4 }, { 50, 12, 33 } };
+    static const int cases[][3] = { { 60, 6, 9 }, { 61, 6, 5 }, { 37, 1, 4 }, { 50, 12, 33 },
+                                     { 200, 65, 16 }, { 259, 65, 4 } };
     unsigned seed = 11;
     size_t c;
     (void)state;

@@ -58,25 +58,30 @@ int main(int argc, char **argv)
         printf("dgemm  %d^3 (same flops): %.3g s, %.2f Gflop/s\n", s, tg, 2.0 * s * s * s / tg * 1e-9);
         printf("ratio dpbtrf/dgemm rate: %.2f\n", (flops / tf) / (2.0 * s * s * s / tg));
     }
-    /* the columns of G: 128 right-hand sides through the factor, blocked
-     * (dtrsm/dgemm by kd blocks) and by dpbtrs; 4 n kd flops each */
+    /* the columns of G: 128 right-hand sides through the factor, and 16 (a
+     * compressed G's build on a large mesh), blocked (dtrsm/dtrmm/dgemm by
+     * kd blocks) and by dpbtrs; 4 n kd flops each */
     {
-        int nr = 128;
-        double *w = malloc((size_t)n * (size_t)nr * sizeof *w), tb = 1e30, tp = 1e30;
-        double fl = 4.0 * n * kd * nr;
-        for (it = 0; it < reps; it++) {
-            for (k = 0; k < n * nr; k++) w[k] = 1.0 / (k % 97 + 1);
-            t0 = now();
-            band_solve(b, w, nr);
-            tb = fmin(tb, now() - t0);
-            for (k = 0; k < n * nr; k++) w[k] = 1.0 / (k % 97 + 1);
-            t0 = now();
-            band_solve_pbtrs(b, w, nr);
-            tp = fmin(tp, now() - t0);
+        static const int nrs[2] = { 128, 16 };
+        int q;
+        for (q = 0; q < 2; q++) {
+            int nr = nrs[q];
+            double *w = malloc((size_t)n * (size_t)nr * sizeof *w), tb = 1e30, tp = 1e30;
+            double fl = 4.0 * n * kd * nr;
+            for (it = 0; it < reps; it++) {
+                for (k = 0; k < n * nr; k++) w[k] = 1.0 / (k % 97 + 1);
+                t0 = now();
+                band_solve(b, w, nr);
+                tb = fmin(tb, now() - t0);
+                for (k = 0; k < n * nr; k++) w[k] = 1.0 / (k % 97 + 1);
+                t0 = now();
+                band_solve_pbtrs(b, w, nr);
+                tp = fmin(tp, now() - t0);
+            }
+            printf("G columns, %d at once: blocked %.3g s, %.2f Gflop/s; dpbtrs %.3g s, %.2f Gflop/s\n",
+                   nr, tb, fl / tb * 1e-9, tp, fl / tp * 1e-9);
+            free(w);
         }
-        printf("G columns, 128 at once: blocked %.3g s, %.2f Gflop/s; dpbtrs %.3g s, %.2f Gflop/s\n",
-               tb, fl / tb * 1e-9, tp, fl / tp * 1e-9);
-        free(w);
     }
     free(a); free(x); free(c);
     band_free(b);
