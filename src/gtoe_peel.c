@@ -60,14 +60,23 @@ gtoe_peel *gtoe_peel_free(gtoe_peel *h)
     return NULL;
 }
 
-/* y += alpha H x for p vectors (ld ns): the blocks of levels 1..lmax, and
- * the leaves if leaves. */
+/* The part of node lo..lo+n-1 within rows x0..x1-1: *j0 .. *j1-1. */
+static int gtoe_peel_clip(int lo, int n, int x0, int x1, int *j0, int *j1)
+{
+    *j0 = lo > x0 ? lo : x0;
+    *j1 = lo + n < x1 ? lo + n : x1;
+    return *j1 > *j0;
+}
+
+/* y += alpha H x for p vectors (ld ns) zero outside rows rows[0]..
+ * rows[1]-1 (rows NULL: on all): the blocks of levels 1..lmax, and the
+ * leaves if leaves.  A block's half that x does not reach costs nothing. */
 static void gtoe_peel_mv(const gtoe_peel *h, int lmax, int leaves, double alpha, int p,
-                         const double *x, double *y)
+                         const double *x, const int *rows, double *y)
 {
     const double one = 1.0, zero = 0.0;
-    const int ns = h->ns;
-    int l, i;
+    const int ns = h->ns, x0 = rows ? rows[0] : 0, x1 = rows ? rows[1] : ns;
+    int l, i, j0, j1, nj;
     for (l = 1; l <= lmax; l++)
         for (i = 0; i < 1 << (l - 1); i++) {
             const gtoe_factors *f = h->blk + (1 << (l - 1)) - 1 + i;
@@ -76,29 +85,57 @@ static void gtoe_peel_mv(const gtoe_peel *h, int lmax, int leaves, double alpha,
             gtoe_peel_node(ns, l, 2 * i, &a0, &na);
             gtoe_peel_node(ns, l, 2 * i + 1, &b0, &nb);
             /* rows b: u (v^T x_a); rows a: v (u^T x_b) */
-            dgemm_("T", "N", &r, &p, &na, &one, f->v, &na, x + a0, &ns, &zero, h->c, &r);
-            dgemm_("N", "N", &nb, &p, &r, &alpha, f->u, &nb, h->c, &r, &one, y + b0, &ns);
-            dgemm_("T", "N", &r, &p, &nb, &one, f->u, &nb, x + b0, &ns, &zero, h->c, &r);
-            dgemm_("N", "N", &na, &p, &r, &alpha, f->v, &na, h->c, &r, &one, y + a0, &ns);
+            if (gtoe_peel_clip(a0, na, x0, x1, &j0, &j1)) {
+                nj = j1 - j0;
+                dgemm_("T", "N", &r, &p, &nj, &one, f->v + (j0 - a0), &na, x + j0, &ns, &zero,
+                       h->c, &r);
+                dgemm_("N", "N", &nb, &p, &r, &alpha, f->u, &nb, h->c, &r, &one, y + b0, &ns);
+            }
+            if (gtoe_peel_clip(b0, nb, x0, x1, &j0, &j1)) {
+                nj = j1 - j0;
+                dgemm_("T", "N", &r, &p, &nj, &one, f->u + (j0 - b0), &nb, x + j0, &ns, &zero,
+                       h->c, &r);
+                dgemm_("N", "N", &na, &p, &r, &alpha, f->v, &na, h->c, &r, &one, y + a0, &ns);
+            }
         }
     if (leaves)
         for (i = 0; i < 1 << h->nlev; i++) {
             int k0, nk;
             gtoe_peel_node(ns, h->nlev, i, &k0, &nk);
-            dgemm_("N", "N", &nk, &p, &nk, &alpha, h->leaf[i], &nk, x + k0, &ns, &one, y + k0, &ns);
+            if (!gtoe_peel_clip(k0, nk, x0, x1, &j0, &j1)) continue;
+            nj = j1 - j0;
+            dgemm_("N", "N", &nk, &p, &nj, &alpha, h->leaf[i] + (size_t)(j0 - k0) * (size_t)nk,
+                   &nk, x + j0, &ns, &one, y + k0, &ns);
         }
+}
+
+/* The rows x0..*x1-1 outside which the p vectors x (ld ns) are zero. */
+static void gtoe_peel_support(int ns, int p, const double *x, int *x0, int *x1)
+{
+    int k, i;
+    *x0 = ns;
+    *x1 = 0;
+    for (k = 0; k < p; k++) {
+        const double *xk = x + (size_t)k * (size_t)ns;
+        for (i = 0; i < *x0 && xk[i] == 0; i++) {}
+        if (i < *x0) *x0 = i;
+        for (i = ns; i > *x1 && xk[i - 1] == 0; i--) {}
+        if (i > *x1) *x1 = i;
+    }
 }
 
 int gtoe_peel_apply(void *arg, int p, const double *x, double *y, char *msg)
 {
     gtoe_peel *h = arg;
-    int c, nb;
+    int c, nb, rows[2];
     (void)msg;
     memset(y, 0, (size_t)h->ns * (size_t)p * sizeof(double));
     for (c = 0; c < p; c += nb) {        /* h->c holds GTOE_RANK_MAX x ncol */
+        const double *xc = x + (size_t)c * (size_t)h->ns;
         nb = p - c < h->ncol ? p - c : h->ncol;
-        gtoe_peel_mv(h, h->nlev, 1, 1.0, nb, x + (size_t)c * (size_t)h->ns,
-                     y + (size_t)c * (size_t)h->ns);
+        gtoe_peel_support(h->ns, nb, xc, rows, rows + 1);
+        if (rows[1] > rows[0])
+            gtoe_peel_mv(h, h->nlev, 1, 1.0, nb, xc, rows, y + (size_t)c * (size_t)h->ns);
     }
     return 0;
 }
@@ -130,7 +167,7 @@ static int gtoe_peel_level(gtoe_peel *h, int l, int p, gtoe_peel_work *w, int *r
             for (j = 0; j < na; j++) w->x[(size_t)k * (size_t)ns + (size_t)(a0 + j)] = lowrank_rand(&w->seed);
     }
     if ((rc = w->apply(w->arg, p, w->x, w->y, w->msg))) return rc;
-    gtoe_peel_mv(h, l - 1, 0, -1.0, p, w->x, w->y);  /* the coarser levels' part */
+    gtoe_peel_mv(h, l - 1, 0, -1.0, p, w->x, NULL, w->y);  /* the coarser levels' part */
     memset(w->x, 0, sz * sizeof(double));
     for (i = 0; i < npair; i++) {                   /* Q on every b, in place */
         int b0, nb;
@@ -144,7 +181,7 @@ static int gtoe_peel_level(gtoe_peel *h, int l, int p, gtoe_peel_work *w, int *r
                    (size_t)nb * sizeof(double));
     }
     if ((rc = w->apply(w->arg, p, w->x, w->y, w->msg))) return rc;
-    gtoe_peel_mv(h, l - 1, 0, -1.0, p, w->x, w->y);
+    gtoe_peel_mv(h, l - 1, 0, -1.0, p, w->x, NULL, w->y);
     *rmax = 0;
     for (i = 0; i < npair && !rc; i++) {            /* G(a, b) Q -> the factors */
         gtoe_factors *f = h->blk + npair - 1 + i;
@@ -180,7 +217,7 @@ static int gtoe_peel_leaves(gtoe_peel *h, int nmax, gtoe_peel_work *w)
         for (j = 0; j < nk; j++) w->x[(size_t)j * (size_t)ns + (size_t)(k0 + j)] = 1.0;
     }
     if ((rc = w->apply(w->arg, nmax, w->x, w->y, w->msg))) return rc;
-    gtoe_peel_mv(h, h->nlev, 0, -1.0, nmax, w->x, w->y);
+    gtoe_peel_mv(h, h->nlev, 0, -1.0, nmax, w->x, NULL, w->y);
     for (i = 0; i < nleaf; i++) {
         int k0, nk;
         double *d;

@@ -61,7 +61,9 @@ static double rnd(uint64_t *s)
 }
 
 /* The scaffold of an n-node G at tol: its error over nlev bound |x|_2
- * (the largest of four x), its largest rank and the products it took. */
+ * (the largest of six x: four on every node, one on nodes n/3..n/2+16 and
+ * one on the first n/5, which the product takes as zero elsewhere), its
+ * largest rank and the products it took. */
 static double peel_ratio(int n, double tol, int *rmax, long *nprod)
 {
     dense_op op = { n, malloc((size_t)n * (size_t)n * sizeof(double)), 0 };
@@ -79,9 +81,10 @@ static double peel_ratio(int n, double tol, int *rmax, long *nprod)
     assert_non_null(h);
     *rmax = gtoe_peel_rank(h, &nlev);
     *nprod = op.nprod;
-    for (k = 0; k < 4; k++) {
+    for (k = 0; k < 6; k++) {
+        const int lo = k == 4 ? n / 3 : 0, hi = k == 4 ? n / 2 + 17 : k == 5 ? n / 5 : n;
         double x2 = 0, e = 0;
-        for (i = 0; i < n; i++) { x[i] = rnd(&s); x2 += x[i] * x[i]; }
+        for (i = 0; i < n; i++) { x[i] = i >= lo && i < hi ? rnd(&s) : 0; x2 += x[i] * x[i]; }
         dense_apply(&op, 1, x, x + n, msg);
         gtoe_peel_apply(h, 1, x, x + 2 * n, msg);
         for (i = 0; i < n; i++) e = fmax(e, fabs(x[2 * n + i] - x[n + i]));
