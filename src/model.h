@@ -71,8 +71,8 @@ void model_release(model_t *m);
 
 /* Right-hand sides per banded solve of G's work on ndof unknowns: as many
  * as fit 256 MiB (each solve streams the factor once, band.h), and for a
- * compressed build's hundreds of solves at least 16 (on 4 million
- * unknowns 8 cost 1.5 times as much per solve as 32). */
+ * compressed build's hundreds of solves at least 16 (per solve and
+ * unknown, 8 cost 1.7 times as much as 32, 16 1.25 times). */
 int model_nrhs(int ndof, int compressed);
 
 /* The automatic fine element size of the scene of m (what MESH H/EPS 0
