@@ -109,7 +109,7 @@ static void gtoe_peel_mv(const gtoe_peel *h, int lmax, int leaves, double alpha,
         }
 }
 
-/* The rows x0..*x1-1 outside which the p vectors x (ld ns) are zero. */
+/* The rows *x0 .. *x1-1 outside which the p vectors x (ld ns) are zero. */
 static void gtoe_peel_support(int ns, int p, const double *x, int *x0, int *x1)
 {
     int k, i;
