@@ -110,17 +110,14 @@ void band_ublock(const band_t *b, int r0, int m, int c0, int k, double *d)
     }
 }
 
-/* Rows r0..r0+m-1 of the nrhs columns of x (leading dimension ld) and t
- * (m x nrhs, no overlap with x): dir < 0 copies them to t, dir > 0
- * subtracts t from them. */
-static void band_slice(double *x, int ld, int r0, int m, int nrhs, double *t, int dir)
+/* x(r0:r0+m, 0:nrhs) -= t (m x nrhs), x of leading dimension ld. */
+static void band_rows_sub(double *x, int ld, int r0, int m, int nrhs, const double *t)
 {
     int c, i;
     for (c = 0; c < nrhs; c++) {
-        double *restrict xc = x + r0 + (size_t)c * (size_t)ld;
-        double *restrict tc = t + (size_t)c * (size_t)m;
-        if (dir < 0) memcpy(tc, xc, (size_t)m * sizeof(double));
-        else for (i = 0; i < m; i++) xc[i] -= tc[i];
+        double *xc = x + r0 + (size_t)c * (size_t)ld;
+        const double *tc = t + (size_t)c * (size_t)m;
+        for (i = 0; i < m; i++) xc[i] -= tc[i];
     }
 }
 
@@ -144,14 +141,14 @@ static int band_solve_blocked(const band_t *b, double *x, int nrhs)
         int m = n - r0 < nb ? n - r0 : nb, p0 = r0 - nb;
         if (p0 >= 0) {
             const double *v = ab + kd + p0 + (size_t)r0 * (size_t)kd; /* U_PR, nb x m */
-            band_slice(x, ld, p0, m, nrhs, t, -1);
+            dlacpy_("A", &m, &nrhs, x + p0, &ld, t, &m);
             dtrmm_("L", "L", "T", "N", &m, &nrhs, &one, v, &kd, t, &m);
             if (nb > m) {
                 int q = nb - m;
                 dgemm_("T", "N", &m, &nrhs, &q, &mone, v + m, &kd, x + p0 + m, &ld,
                        &one, x + r0, &ld);
             }
-            band_slice(x, ld, r0, m, nrhs, t, 1);
+            band_rows_sub(x, ld, r0, m, nrhs, t);
         }
         dtrsm_("L", "U", "T", "N", &m, &nrhs, &one, ab + kd + r0 + (size_t)r0 * (size_t)kd,
                &kd, x + r0, &ld);
@@ -161,9 +158,9 @@ static int band_solve_blocked(const band_t *b, double *x, int nrhs)
         if (n0 < n) {
             int k = n - n0 < nb ? n - n0 : nb;
             const double *w = ab + kd + r0 + (size_t)n0 * (size_t)kd; /* U_RN, m x k */
-            band_slice(x, ld, n0, k, nrhs, t, -1);
+            dlacpy_("A", &k, &nrhs, x + n0, &ld, t, &k);
             dtrmm_("L", "L", "N", "N", &k, &nrhs, &one, w, &kd, t, &k);
-            band_slice(x, ld, r0, k, nrhs, t, 1);
+            band_rows_sub(x, ld, r0, k, nrhs, t);
             if (m > k) {
                 int q = m - k;
                 dgemm_("N", "N", &q, &nrhs, &k, &mone, w + k, &kd, x + n0, &ld,

@@ -44,6 +44,8 @@ void dgemm_(const char *ta, const char *tb, const int *m, const int *n,
 void dtrsm_(const char *side, const char *uplo, const char *ta, const char *diag,
             const int *m, const int *n, const double *alpha, const double *a,
             const int *lda, double *b, const int *ldb);
+void dlacpy_(const char *uplo, const int *m, const int *n, const double *a,
+             const int *lda, double *b, const int *ldb);
 void dtrmm_(const char *side, const char *uplo, const char *ta, const char *diag,
             const int *m, const int *n, const double *alpha, const double *a,
             const int *lda, double *b, const int *ldb);
