@@ -9,8 +9,9 @@
  *    does; the products G X are dense dgemm, counted.  Each block is cut
  *    at bound = tol max G_ii, tol 1e-10 (gtoe_build asks for 1/16 of
  *    its segments' tol); a row meets one block per level, so the product's error is
- *    at most nlev bound |x|_2 (measured: 0.0024-0.0094 of it, the largest
- *    of four random x, n = 777, 1500 and 3000).
+ *    at most nlev bound |x|_2 (measured: 0.0048-0.0135 of it, the largest
+ *    over six x, four on every node and two on part of it, n = 777, 1500
+ *    and 3000).
  *  - The ranks stay bounded as n doubles: at most 40 (measured 17-21),
  *    and the products count grows by one level's columns per doubling,
  *    not with n: at most 2 GTOE_RANK_MAX more from 1500 to 3000
