@@ -120,14 +120,13 @@ int gtoe_sym_from(const double *q, const double *aq, int m, int p, double bound,
             if (fabs(ev[k]) > bound) ord[r++] = k;
         f->nrow = f->ncol = m;
         if (r >= p - 1 || gtoe_factors_alloc(f, r)) r = -1;
-        for (k = 0; r > 0 && k < r; k++)   /* v(:, k) = Q W(:, ord k), u = v lambda */
-            for (i = 0; i < m; i++) {
-                const double *wcol = b + (size_t)ord[k] * (size_t)p;
-                double sum = 0;
-                for (j = 0; j < p; j++) sum += q[(size_t)j * (size_t)m + (size_t)i] * wcol[j];
-                f->v[(size_t)k * (size_t)m + (size_t)i] = sum;
-                f->u[(size_t)k * (size_t)m + (size_t)i] = sum * ev[ord[k]];
-            }
+        if (r > 0) {                       /* v = Q W(:, ord), u = v lambda */
+            for (k = 0; k < r; k++)            /* the kept vectors first, in place */
+                if (ord[k] != k) memcpy(b + (size_t)k * (size_t)p, b + (size_t)ord[k] * (size_t)p, (size_t)p * sizeof(double));
+            dgemm_("N", "N", &m, &r, &p, &one, q, &m, b, &p, &zero, f->v, &m);
+            for (k = 0; k < r; k++)
+                for (i = 0; i < m; i++) f->u[(size_t)k * (size_t)m + (size_t)i] = f->v[(size_t)k * (size_t)m + (size_t)i] * ev[ord[k]];
+        }
     }
     free(b); free(ev); free(ord); free(wk);
     return r;
@@ -141,20 +140,17 @@ int gtoe_gen_from(const double *q, double *c, int m, int L, int p, double bound,
 {
     double *sv = malloc((size_t)p * sizeof(double)), *uc = malloc((size_t)L * (size_t)p * sizeof(double));
     double *vt = malloc((size_t)p * (size_t)p * sizeof(double));
-    int i, j, k = -1, r;
+    const double one = 1.0, zero = 0.0;
+    int i, k = -1, r;
     if (sv && uc && vt && !lowrank_svd(L, p, c, sv, uc, vt)) {   /* L >= p */
         for (k = 0; k < p && sv[k] > bound; k++) {}
         f->nrow = m;
         f->ncol = L;
         if (k == p || gtoe_factors_alloc(f, k)) k = -1;
-        for (r = 0; r < k; r++) {     /* u(:, r) = Q Vt(r, :)^T */
-            for (i = 0; i < m; i++) {
-                double sum = 0;
-                for (j = 0; j < p; j++) sum += q[(size_t)j * (size_t)m + (size_t)i] * vt[(size_t)r + (size_t)j * (size_t)p];
-                f->u[(size_t)r * (size_t)m + (size_t)i] = sum;
-            }
+        if (k > 0)                    /* u = Q Vt(0:k, :)^T */
+            dgemm_("N", "T", &m, &k, &p, &one, q, &m, vt, &p, &zero, f->u, &m);
+        for (r = 0; r < k; r++)
             for (i = 0; i < L; i++) f->v[(size_t)r * (size_t)L + (size_t)i] = sv[r] * uc[(size_t)r * (size_t)L + (size_t)i];
-        }
     }
     free(sv); free(uc); free(vt);
     return k;
