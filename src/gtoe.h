@@ -73,12 +73,13 @@ typedef int (*gtoe_apply)(void *arg, int p, const double *x, double *y, char *ms
 
 /* Every factor of a fine zone of ns nodes made now without G, from
  * products G X by apply (gtoe_build.c): the generator from the middle
- * column, a hierarchical scaffold of G peeled from about 2p products a
- * level (log2(ns/128) levels), each segment from two rounds of products
- * with the scaffold, every segment checked on two random vectors against
- * G x before it serves (max error <= 2 tol max|G| |x|_2), a segment that
- * fails built again with twice the columns, up to 128, or from G's own
- * products.  A built t serves every window and column range (none is
+ * column, a nested-basis scaffold of G from one batch of about 3k random
+ * products (k its largest rank; gtoe_hbs.c), or where that fails one
+ * peeled from about 2p products a level (log2(ns/128) levels), each
+ * segment from two rounds of products with the scaffold, every segment
+ * checked on two random vectors against G x before it serves (max error
+ * <= 2 tol max|G| |x|_2), a segment that fails built again with half as
+ * many columns more, up to 128, or from G's own products.  A built t serves every window and column range (none is
  * handed back) and gives G's entries (gtoe_entries).  Returns t; NULL with
  * *info -1 out of memory, GTOE_NO_BUILD (msg says why), or apply's
  * error. */
@@ -88,6 +89,12 @@ gtoe_t *gtoe_build(int ns, double tol, gtoe_apply apply, void *arg, int *info, c
  * ns nodes at tolerance tol (NULL if fp holds another or is damaged). */
 int gtoe_write(const gtoe_t *t, FILE *fp);
 gtoe_t *gtoe_read(int ns, double tol, FILE *fp);
+
+/* Bytes the nested-basis scaffold's build of an ns-node G holds at its
+ * peak, about, with work bytes of the products' own while they run: its
+ * samples, their copies by box and the form (*form bytes), at its first
+ * draw's ranks. */
+double gtoe_hbs_need(int ns, double work, double *form);
 
 /* Bytes a built t holds (its factors, generator and buffers). */
 size_t gtoe_bytes(const gtoe_t *t);

@@ -265,15 +265,18 @@ static int gtoe_built_ready(gtoe_t *t)
     return t->col_x && t->col_y && t->col_z && !gtoe_spectrum_band(t) ? 0 : -1;
 }
 
-/* Segment k's factors from apply's products, *p columns first, doubled
- * until they fit (*p: the columns that did).  0, GTOE_RETRY (none within
+/* Segment k's factors from apply's products, *p columns first, half as
+ * many again (to a multiple of 8) until they fit (*p: the columns that
+ * did), GTOE_RANK_MAX the last try.  0, GTOE_RETRY (none within
  * GTOE_RANK_MAX), -1, or apply's error. */
 static int gtoe_build_one(gtoe_t *t, int k, int *p, gtoe_apply apply, void *arg, char *msg)
 {
     int rc = GTOE_RETRY;
-    for (; *p <= GTOE_RANK_MAX; *p *= 2) {
+    for (;;) {
         rc = gtoe_build_seg(t, t->seg + k, *p, apply, arg, msg);
-        if (rc != GTOE_RETRY) break;
+        if (rc != GTOE_RETRY || *p >= GTOE_RANK_MAX) break;
+        *p = (*p + *p / 2 + 7) / 8 * 8;
+        if (*p > GTOE_RANK_MAX) *p = GTOE_RANK_MAX;
     }
     return rc;
 }
@@ -308,7 +311,8 @@ static int gtoe_build_verify(gtoe_t *t, const char *from_peel, gtoe_apply apply,
 gtoe_t *gtoe_build(int ns, double tol, gtoe_apply apply, void *arg, int *info, char *msg)
 {
     gtoe_t *t;
-    gtoe_peel *h;
+    gtoe_hbs *hb;
+    gtoe_peel *h = NULL;
     char *from_peel, *bad;
     int k, rc = 0, last = 0, p = GTOE_BUILD_COLS, p0;
     *info = -1;
@@ -321,22 +325,26 @@ gtoe_t *gtoe_build(int ns, double tol, gtoe_apply apply, void *arg, int *info, c
     /* the segments from the scaffold's products (no solve each), else, or
      * where they fail, from G's own; each segment's first try with the
      * columns its neighbour needed (their ranks are alike) */
-    h = gtoe_peel_build(ns, GTOE_PEEL_TOL * tol * t->gmax, apply, arg, &rc, msg);
-    if (!h && rc != GTOE_NO_BUILD) { *info = rc; return gtoe_free(t); }
-    if (h) apply(arg, 0, NULL, NULL, msg);   /* no solve until the check */
+    hb = gtoe_hbs_build(ns, GTOE_PEEL_TOL * tol * t->gmax, apply, arg, &rc, msg);
+    if (!hb && rc == GTOE_NO_BUILD)              /* ranks past the samples: peel */
+        h = gtoe_peel_build(ns, GTOE_PEEL_TOL * tol * t->gmax, apply, arg, &rc, msg);
+    if (!hb && !h && rc != GTOE_NO_BUILD) { *info = rc; return gtoe_free(t); }
+    if (hb || h) apply(arg, 0, NULL, NULL, msg);   /* no solve until the check */
     from_peel = calloc(2 * (size_t)t->nseg, 1);
-    if (!from_peel) { gtoe_peel_free(h); return gtoe_free(t); }
+    if (!from_peel) { gtoe_hbs_free(hb); gtoe_peel_free(h); return gtoe_free(t); }
     bad = from_peel + t->nseg;
     for (k = 0, rc = 0; k < t->nseg && !rc; k++) {
         last = k;
         p0 = p;
-        rc = h ? gtoe_build_one(t, k, &p, gtoe_peel_apply, h, msg) : GTOE_RETRY;
+        rc = hb ? gtoe_build_one(t, k, &p, gtoe_hbs_apply, hb, msg)
+           : h ? gtoe_build_one(t, k, &p, gtoe_peel_apply, h, msg) : GTOE_RETRY;
         if (!rc) from_peel[k] = 1;
         else if (rc == GTOE_RETRY) {
             p = p0;
             rc = gtoe_build_one(t, k, &p, apply, arg, msg);
         }
     }
+    hb = gtoe_hbs_free(hb);
     h = gtoe_peel_free(h);
     t->built = 1;
     if (!rc) rc = gtoe_build_verify(t, from_peel, apply, arg, msg, bad);

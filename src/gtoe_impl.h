@@ -118,6 +118,10 @@ void gtoe_toeplitz_seg(gtoe_t *t, int off, int n, const double *x, double *y);
  * columns (its outside factors made, the band spectrum made). */
 void gtoe_seg_mv_all(gtoe_t *t, const gtoe_seg *sg, int i0, int n, const double *x, double *y);
 
+/* Node k of level l of the scaffolds' trees (ns nodes halved l times):
+ * nodes lo .. lo + n - 1.  gtoe_peel.c. */
+void gtoe_tree_node(int ns, int l, int k, int *lo, int *n);
+
 /* The hierarchical scaffold of G built by peeling (gtoe_peel.c): from
  * products G X by apply, its blocks cut at bound (absolute).  NULL with
  * *info -1 out of memory, GTOE_NO_BUILD (a level's ranks past
@@ -132,6 +136,22 @@ int gtoe_peel_apply(void *h, int p, const double *x, double *y, char *msg);
 
 /* The scaffold's largest rank, and its levels in *nlev. */
 int gtoe_peel_rank(const gtoe_peel *h, int *nlev);
+
+/* The nested-basis scaffold of G (gtoe_hbs.c): from batches of random
+ * products G X by apply, its bases cut at bound (absolute), checked on a
+ * few more products to within bound |x|_2.  NULL with *info -1 out of
+ * memory, GTOE_NO_BUILD (its ranks need more than GTOE_HBS_S_MAX samples,
+ * or it fails its check), or apply's error. */
+typedef struct gtoe_hbs gtoe_hbs;
+gtoe_hbs *gtoe_hbs_build(int ns, double bound, gtoe_apply apply, void *arg, int *info, char *msg);
+gtoe_hbs *gtoe_hbs_free(gtoe_hbs *h);
+
+/* gtoe_apply of the nested-basis scaffold: y = H x for p vectors. */
+int gtoe_hbs_apply(void *h, int p, const double *x, double *y, char *msg);
+
+/* The nested-basis scaffold's largest rank, its levels in *nlev and the
+ * samples it took in *s. */
+int gtoe_hbs_rank(const gtoe_hbs *h, int *nlev, int *s);
 
 /* The usable segment centred nearest the window i0..i0+n-1, its factors
  * made; NULL if none. */

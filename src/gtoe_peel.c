@@ -40,8 +40,7 @@ struct gtoe_peel {
     int ncol;                /* the widest batch */
 };
 
-/* Node k of level l: nodes lo .. lo + n - 1. */
-static void gtoe_peel_node(int ns, int l, int k, int *lo, int *n)
+void gtoe_tree_node(int ns, int l, int k, int *lo, int *n)
 {
     *lo = (int)(((long)k * ns) >> l);
     *n = (int)((((long)k + 1) * ns) >> l) - *lo;
@@ -82,8 +81,8 @@ static void gtoe_peel_mv(const gtoe_peel *h, int lmax, int leaves, double alpha,
             const gtoe_factors *f = h->blk + (1 << (l - 1)) - 1 + i;
             int a0, na, b0, nb, r = f->rank;
             if (r <= 0) continue;
-            gtoe_peel_node(ns, l, 2 * i, &a0, &na);
-            gtoe_peel_node(ns, l, 2 * i + 1, &b0, &nb);
+            gtoe_tree_node(ns, l, 2 * i, &a0, &na);
+            gtoe_tree_node(ns, l, 2 * i + 1, &b0, &nb);
             /* rows b: u (v^T x_a); rows a: v (u^T x_b) */
             if (gtoe_peel_clip(a0, na, x0, x1, &j0, &j1)) {
                 nj = j1 - j0;
@@ -101,7 +100,7 @@ static void gtoe_peel_mv(const gtoe_peel *h, int lmax, int leaves, double alpha,
     if (leaves)
         for (i = 0; i < 1 << h->nlev; i++) {
             int k0, nk;
-            gtoe_peel_node(ns, h->nlev, i, &k0, &nk);
+            gtoe_tree_node(ns, h->nlev, i, &k0, &nk);
             if (!gtoe_peel_clip(k0, nk, x0, x1, &j0, &j1)) continue;
             nj = j1 - j0;
             dgemm_("N", "N", &nk, &p, &nj, &alpha, h->leaf[i] + (size_t)(j0 - k0) * (size_t)nk,
@@ -162,7 +161,7 @@ static int gtoe_peel_level(gtoe_peel *h, int l, int p, gtoe_peel_work *w, int *r
     memset(w->x, 0, sz * sizeof(double));
     for (i = 0; i < npair; i++) {                   /* round one: loads on every a */
         int a0, na;
-        gtoe_peel_node(ns, l, 2 * i, &a0, &na);
+        gtoe_tree_node(ns, l, 2 * i, &a0, &na);
         for (k = 0; k < p; k++)
             for (j = 0; j < na; j++) w->x[(size_t)k * (size_t)ns + (size_t)(a0 + j)] = lowrank_rand(&w->seed);
     }
@@ -171,7 +170,7 @@ static int gtoe_peel_level(gtoe_peel *h, int l, int p, gtoe_peel_work *w, int *r
     memset(w->x, 0, sz * sizeof(double));
     for (i = 0; i < npair; i++) {                   /* Q on every b, in place */
         int b0, nb;
-        gtoe_peel_node(ns, l, 2 * i + 1, &b0, &nb);
+        gtoe_tree_node(ns, l, 2 * i + 1, &b0, &nb);
         for (k = 0; k < p; k++)
             memcpy(w->q + (size_t)k * (size_t)nb, w->y + (size_t)k * (size_t)ns + (size_t)b0,
                    (size_t)nb * sizeof(double));
@@ -186,8 +185,8 @@ static int gtoe_peel_level(gtoe_peel *h, int l, int p, gtoe_peel_work *w, int *r
     for (i = 0; i < npair && !rc; i++) {            /* G(a, b) Q -> the factors */
         gtoe_factors *f = h->blk + npair - 1 + i;
         int a0, na, b0, nb;
-        gtoe_peel_node(ns, l, 2 * i, &a0, &na);
-        gtoe_peel_node(ns, l, 2 * i + 1, &b0, &nb);
+        gtoe_tree_node(ns, l, 2 * i, &a0, &na);
+        gtoe_tree_node(ns, l, 2 * i + 1, &b0, &nb);
         for (k = 0; k < p; k++) {
             memcpy(w->q + (size_t)k * (size_t)nb, w->x + (size_t)k * (size_t)ns + (size_t)b0,
                    (size_t)nb * sizeof(double));
@@ -213,7 +212,7 @@ static int gtoe_peel_leaves(gtoe_peel *h, int nmax, gtoe_peel_work *w)
     memset(w->x, 0, (size_t)ns * (size_t)nmax * sizeof(double));
     for (i = 0; i < nleaf; i++) {
         int k0, nk;
-        gtoe_peel_node(ns, h->nlev, i, &k0, &nk);
+        gtoe_tree_node(ns, h->nlev, i, &k0, &nk);
         for (j = 0; j < nk; j++) w->x[(size_t)j * (size_t)ns + (size_t)(k0 + j)] = 1.0;
     }
     if ((rc = w->apply(w->arg, nmax, w->x, w->y, w->msg))) return rc;
@@ -221,7 +220,7 @@ static int gtoe_peel_leaves(gtoe_peel *h, int nmax, gtoe_peel_work *w)
     for (i = 0; i < nleaf; i++) {
         int k0, nk;
         double *d;
-        gtoe_peel_node(ns, h->nlev, i, &k0, &nk);
+        gtoe_tree_node(ns, h->nlev, i, &k0, &nk);
         if (!(d = h->leaf[i] = malloc((size_t)nk * (size_t)nk * sizeof(double)))) return -1;
         for (j = 0; j < nk; j++)
             for (k = 0; k < nk; k++) d[(size_t)j * (size_t)nk + (size_t)k] = w->y[(size_t)j * (size_t)ns + (size_t)(k0 + k)];
@@ -255,7 +254,7 @@ gtoe_peel *gtoe_peel_build(int ns, double bound, gtoe_apply apply, void *arg, in
     w.cb = malloc(half * GTOE_RANK_MAX * sizeof(double));
     if (h->blk && h->leaf && h->c && w.x && w.y && w.q && w.cb) {
         for (l = 1, rc = 0; l <= h->nlev && !rc; l++) {
-            gtoe_peel_node(ns, l, 1, &lo, &n);   /* a level's smallest node: n or n + 1 */
+            gtoe_tree_node(ns, l, 1, &lo, &n);   /* a level's smallest node: n or n + 1 */
             for (;;) {                           /* p doubles until the ranks fit */
                 if (p > n - 1) p = n - 1;
                 if (p > GTOE_RANK_MAX) p = GTOE_RANK_MAX;

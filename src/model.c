@@ -5,6 +5,7 @@
 #include "model_deck.h"
 #include "accuracy.h"
 #include "hodlr.h"
+#include "gtoe.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -146,9 +147,10 @@ int model_nrhs(int ndof, int compressed)
  * worst, a dense tangent on every fine-zone node.  Compressed: the band
  * once (factored in place); the form (about six segments of ns/2 nodes,
  * three blocks each, rank 64 at most); the largest of the build's phases:
- * the peeled scaffold (a level's blocks of rank 32 or so, 128-node
- * leaves) with the banded solves' work (model_nrhs) and the peeling's two
- * batches, the scaffold with the segments' two rounds of products at
+ * the nested scaffold's build (gtoe_hbs_need) with the banded solves'
+ * work (model_nrhs), the peeled scaffold (its fallback: a level's blocks
+ * of rank 32 or so, 128-node leaves) with the work and the peeling's two
+ * batches, either scaffold with the segments' two rounds of products at
  * their widest sketch (the work freed), or, where a segment is built from
  * solves, the work with those rounds; and the window's factor (its LU and
  * G on it, or from 1024 nodes on the HODLR factor, linear in the window),
@@ -157,7 +159,7 @@ int model_nrhs(int ndof, int compressed)
 static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *d, int *compressed)
 {
     const double ns = (double)(me->fine_last - me->fine_first + 1), nd = (double)me->ndof;
-    double win, scaffold, work, rounds;
+    double win, scaffold, work, rounds, nested, form;
     *compressed = model_g_compressed(d, (int)ns);
     if (!*compressed)
         return (d->solver == DECK_FULL ? 16.0 : 8.0) * (me->kd + 1.0) * nd + 20.0 * ns * ns;
@@ -165,8 +167,10 @@ static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *
     scaffold = 8.0 * ns * (32 * ceil(log2(ns / 128.0)) + 128);
     work = 8.0 * nd * model_nrhs(me->ndof, 1);
     rounds = 2 * 8.0 * ns * (3 * 128 + 2);
+    nested = gtoe_hbs_need((int)ns, work, &form);
     return 8.0 * (me->kd + 1.0) * nd + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) +
-           fmax(fmax(work + 2 * 8.0 * ns * 128 + scaffold, rounds + scaffold), work + rounds) +
+           fmax(fmax(fmax(nested, work + 2 * 8.0 * ns * 128 + scaffold),
+                     rounds + fmax(scaffold, form)), work + rounds) +
            hodlr_window_bytes((int)win) +
            8.0 * 64 * ns;
 }

@@ -1,5 +1,5 @@
-/* test_peel.c -- the peeled scaffold of G (src/gtoe_peel.c) against a
- * dense G.
+/* test_peel.c -- the two scaffolds of G, peeled (src/gtoe_peel.c) and
+ * nested (src/gtoe_hbs.c), against a dense G.
  *
  * Objectives, tolerances, and the errors measured when the test was
  * written:
@@ -8,15 +8,22 @@
  *    rank 3 that breaks the translation invariance as a finite substrate
  *    does; the products G X are dense dgemm, counted.  Each block is cut
  *    at bound = tol max G_ii, tol 1e-10 (gtoe_build asks for 1/16 of
- *    its segments' tol); a row meets one block per level, so the product's error is
- *    at most nlev bound |x|_2 (measured: 0.0048-0.0135 of it, the largest
- *    over six x, four on every node and two on part of it, n = 777, 1500
- *    and 3000).
- *  - The ranks stay bounded as n doubles: at most 40 (measured 17-21),
- *    and the products count grows by one level's columns per doubling,
- *    not with n: at most 2 GTOE_RANK_MAX more from 1500 to 3000
- *    (measured: 322, 388 and 462 products, 74 more).
- *  - A bound below round-off has no scaffold: NULL, info GTOE_NO_BUILD.
+ *    its segments' tol).  Errors are the largest over six x, four on
+ *    every node and two on part of it, n = 777, 1500 and 3000.
+ *  - Peeled: a row meets one block per level, so the product's error is
+ *    at most nlev bound |x|_2 (measured: 0.0048-0.0135 of it).  The ranks
+ *    stay bounded as n doubles: at most 40 (measured 17-21), and the
+ *    products count grows by one level's columns per doubling, not with
+ *    n: at most 2 GTOE_RANK_MAX more from 1500 to 3000 (measured: 322,
+ *    388 and 462 products, 74 more).
+ *  - Nested: the error is at most bound |x|_2, the form's own check
+ *    (measured: 0.036-0.063 of it); ranks at most 60 (measured 27-35);
+ *    the products are the same at all three n (measured: 164 each).  With
+ *    a rough term of rank 40 added to G the ranks reach 74, the build
+ *    draws more samples (measured: 260 products) and stays within the
+ *    bound (0.045 of it).
+ *  - A bound below round-off has no scaffold of either kind: NULL, info
+ *    GTOE_NO_BUILD.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -38,11 +45,23 @@ typedef struct {
     long nprod;       /* vectors multiplied */
 } dense_op;
 
-static double g_entry(int n, int i, int j)
+static double rough(int f, int i)
+{
+    double v = sin(12.9898 * (i + 1) + 78.233 * f) * 43758.5453;
+    return 2.0 * (v - floor(v)) - 1.0;
+}
+
+/* G_ij; wide adds a term of rank 40 on every block, sum_f r_f(i) r_f(j)
+ * 1e-3 h with r_f rough (a hash of f and i in [-1, 1]), which needs more
+ * samples than the nested form's first draw. */
+static double g_entry(int n, int i, int j, int wide)
 {
     const double h = 1.0 / n, xi = (i + 0.5) * h, xj = (j + 0.5) * h;
-    return h * (2.0 - log(abs(i - j) * h + 0.5 * h)) +
-           h * (0.3 * xi * xj + 0.2 * cos(xi) * cos(xj) + 0.1 * exp(-xi - xj));
+    double g = h * (2.0 - log(abs(i - j) * h + 0.5 * h)) +
+               h * (0.3 * xi * xj + 0.2 * cos(xi) * cos(xj) + 0.1 * exp(-xi - xj));
+    int f;
+    for (f = 1; wide && f <= 40; f++) g += 1e-3 * h * rough(f, i) * rough(f, j);
+    return g;
 }
 
 static int dense_apply(void *arg, int p, const double *x, double *y, char *msg)
@@ -61,39 +80,49 @@ static double rnd(uint64_t *s)
     return (double)(*s >> 11) / 9007199254740992.0 - 0.5;
 }
 
-/* The scaffold of an n-node G at tol: its error over nlev bound |x|_2
- * (the largest of six x: four on every node, one on nodes n/3..n/2+16 and
- * one on the first n/5, which the product takes as zero elsewhere), its
+/* A scaffold of an n-node G at tol, peeled (hbs 0) or nested (hbs 1):
+ * its error over nlev bound |x|_2 (peeled) or bound |x|_2 (nested), the
+ * largest of six x: four on every node, one on nodes n/3..n/2+16 and one
+ * on the first n/5, which the peeled product takes as zero elsewhere; its
  * largest rank and the products it took. */
-static double peel_ratio(int n, double tol, int *rmax, long *nprod)
+static double scaffold_ratio(int n, double tol, int hbs, int wide, int *rmax, long *nprod)
 {
     dense_op op = { n, malloc((size_t)n * (size_t)n * sizeof(double)), 0 };
     double *x = malloc(3 * (size_t)n * sizeof(double)), gmax = 0, worst = 0;
-    gtoe_peel *h;
+    gtoe_peel *h = NULL;
+    gtoe_hbs *hb = NULL;
     uint64_t s = 2024;
     char msg[GTOE_MSG] = "";
-    int i, j, k, info, nlev;
+    int i, j, k, info, nlev, ns = 0;
     assert_non_null(op.g);
     assert_non_null(x);
     for (j = 0; j < n; j++)
-        for (i = 0; i < n; i++) op.g[(size_t)j * (size_t)n + (size_t)i] = g_entry(n, i, j);
+        for (i = 0; i < n; i++) op.g[(size_t)j * (size_t)n + (size_t)i] = g_entry(n, i, j, wide);
     for (i = 0; i < n; i++) gmax = fmax(gmax, op.g[(size_t)i * (size_t)n + (size_t)i]);
-    h = gtoe_peel_build(n, tol * gmax, dense_apply, &op, &info, msg);
-    assert_non_null(h);
-    *rmax = gtoe_peel_rank(h, &nlev);
+    if (hbs) {
+        hb = gtoe_hbs_build(n, tol * gmax, dense_apply, &op, &info, msg);
+        assert_non_null(hb);
+        *rmax = gtoe_hbs_rank(hb, &nlev, &ns);
+    } else {
+        h = gtoe_peel_build(n, tol * gmax, dense_apply, &op, &info, msg);
+        assert_non_null(h);
+        *rmax = gtoe_peel_rank(h, &nlev);
+    }
     *nprod = op.nprod;
     for (k = 0; k < 6; k++) {
         const int lo = k == 4 ? n / 3 : 0, hi = k == 4 ? n / 2 + 17 : k == 5 ? n / 5 : n;
         double x2 = 0, e = 0;
         for (i = 0; i < n; i++) { x[i] = i >= lo && i < hi ? rnd(&s) : 0; x2 += x[i] * x[i]; }
         dense_apply(&op, 1, x, x + n, msg);
-        gtoe_peel_apply(h, 1, x, x + 2 * n, msg);
+        if (hbs) gtoe_hbs_apply(hb, 1, x, x + 2 * n, msg);
+        else gtoe_peel_apply(h, 1, x, x + 2 * n, msg);
         for (i = 0; i < n; i++) e = fmax(e, fabs(x[2 * n + i] - x[n + i]));
-        worst = fmax(worst, e / (nlev * tol * gmax * sqrt(x2)));
+        worst = fmax(worst, e / ((hbs ? 1 : nlev) * tol * gmax * sqrt(x2)));
     }
-    printf("# n %d: %d levels, rank <= %d, %ld products, error %.3g of nlev bound |x|_2\n", n,
-           nlev, *rmax, *nprod, worst);
+    printf("# %s n %d: %d levels, rank <= %d, %ld products, error %.3g of %sbound |x|_2\n",
+           hbs ? "nested" : "peeled", n, nlev, *rmax, *nprod, worst, hbs ? "" : "nlev ");
     gtoe_peel_free(h);
+    gtoe_hbs_free(hb);
     free(op.g);
     free(x);
     return worst;
@@ -104,11 +133,26 @@ static void test_peel_products(void **state)
     int r777, r1500, r3000;
     long p777, p1500, p3000;
     (void)state;
-    assert_true(peel_ratio(777, 1e-10, &r777, &p777) <= 1.0);
-    assert_true(peel_ratio(1500, 1e-10, &r1500, &p1500) <= 1.0);
-    assert_true(peel_ratio(3000, 1e-10, &r3000, &p3000) <= 1.0);
+    assert_true(scaffold_ratio(777, 1e-10, 0, 0, &r777, &p777) <= 1.0);
+    assert_true(scaffold_ratio(1500, 1e-10, 0, 0, &r1500, &p1500) <= 1.0);
+    assert_true(scaffold_ratio(3000, 1e-10, 0, 0, &r3000, &p3000) <= 1.0);
     assert_true(r777 <= 40 && r1500 <= 40 && r3000 <= 40);
     assert_true(p3000 - p1500 <= 2 * GTOE_RANK_MAX);
+}
+
+static void test_hbs_products(void **state)
+{
+    int r777, r1500, r3000;
+    long p777, p1500, p3000;
+    (void)state;
+    assert_true(scaffold_ratio(777, 1e-10, 1, 0, &r777, &p777) <= 1.0);
+    assert_true(scaffold_ratio(1500, 1e-10, 1, 0, &r1500, &p1500) <= 1.0);
+    assert_true(scaffold_ratio(3000, 1e-10, 1, 0, &r3000, &p3000) <= 1.0);
+    assert_true(r777 <= 60 && r1500 <= 60 && r3000 <= 60);
+    assert_true(p777 == p3000);
+    /* ranks 40 higher: more samples drawn, still within the bound */
+    assert_true(scaffold_ratio(3000, 1e-10, 1, 1, &r3000, &p3000) <= 1.0);
+    assert_true(p3000 > p777);
 }
 
 static void test_peel_no_scaffold(void **state)
@@ -120,8 +164,11 @@ static void test_peel_no_scaffold(void **state)
     (void)state;
     assert_non_null(op.g);
     for (j = 0; j < n; j++)
-        for (i = 0; i < n; i++) op.g[(size_t)j * (size_t)n + (size_t)i] = g_entry(n, i, j);
+        for (i = 0; i < n; i++) op.g[(size_t)j * (size_t)n + (size_t)i] = g_entry(n, i, j, 0);
     assert_null(gtoe_peel_build(n, 1e-30, dense_apply, &op, &info, msg));
+    assert_int_equal(info, GTOE_NO_BUILD);
+    info = 0;
+    assert_null(gtoe_hbs_build(n, 1e-30, dense_apply, &op, &info, msg));
     assert_int_equal(info, GTOE_NO_BUILD);
     free(op.g);
 }
@@ -130,6 +177,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_peel_products),
+        cmocka_unit_test(test_hbs_products),
         cmocka_unit_test(test_peel_no_scaffold),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
