@@ -1,10 +1,11 @@
 /* gtoe_build.c -- gtoe's factors built without G (see gtoe.h): the middle
  * column by one product G x (a banded solve with K1's factor, the
- * caller's), a scaffold of G peeled from about 2p products a level
- * (gtoe_peel.c), then each segment from two rounds of products with the
- * scaffold instead of G, a randomized range finder without forming any
- * block, every segment checked against G itself at the end; and the built
- * form's file format.
+ * caller's), a scaffold of G with nested bases from one batch of random
+ * products (gtoe_hbs.c), or where that fails one peeled from about 2p
+ * products a level (gtoe_peel.c), then each segment from two rounds of
+ * products with the scaffold instead of G, a randomized range finder
+ * without forming any block, every segment checked against G itself at
+ * the end; and the built form's file format.
  *
  * A segment from s0, of len nodes, has three blocks: R = G - T on its own
  * rows (symmetric), and G on the rows before and after it.  Round one:
@@ -16,8 +17,8 @@
  * the few rows of a block too short to factor (kept dense), and two random
  * vectors on the segment that check all three blocks against the products
  * before the segment serves.  A segment that fails (a rank of p - 1 or
- * more, or the check) is built again with twice the columns, up to
- * GTOE_RANK_MAX.  Made from the scaffold, it is checked against G on two
+ * more, or the check) is built again with half as many columns more, up
+ * to GTOE_RANK_MAX.  Made from the scaffold, it is checked against G on two
  * more random loads and built again from G's own products if it fails;
  * past GTOE_RANK_MAX the build fails and the caller keeps G dense.
  */
