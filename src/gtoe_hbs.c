@@ -44,7 +44,8 @@
 #define GTOE_HBS_S_STEP 32   /* samples added at least when a box falls short */
 #define GTOE_HBS_S_MAX 400   /* samples at most (ranks to about 128) */
 #define GTOE_HBS_COLS 32     /* a product's columns at a time: its work is the
-                                boxes' rows (about 3 ns) times this */
+                                rows of the boxes above the leaves (about 2 ns)
+                                times this */
 
 struct gtoe_hbs {
     int ns, nlev;            /* boxes of level l: 2^l, box i at 2^l - 1 + i */
@@ -52,7 +53,6 @@ struct gtoe_hbs {
     int *m, *k;              /* [nbox] a box's rows and rank (the root's: 0) */
     double **u, **d;         /* [nbox] U (m x k) and D (m x m), column-major */
 };
-
 
 gtoe_hbs *gtoe_hbs_free(gtoe_hbs *h)
 {
@@ -104,6 +104,10 @@ static int gtoe_hbs_box(gtoe_hbs *h, int b, int s, double *om, double *ym, doubl
     int i, j, lwork = -1, info = 0, rc = -1;
     *kk = 0;
     if (!(a && r && x && tau && sv && uu && vt && c)) goto done;
+    if (m == 0) {                              /* children of rank 0: nothing here */
+        rc = (h->d[b] = malloc(sizeof(double))) ? 0 : -1;
+        goto done;
+    }
     if (q < (root ? 0 : GTOE_HBS_OVER + 1)) { rc = GTOE_RETRY; goto done; }
     for (j = 0; j < m; j++)                    /* a = om^T = Q1 R */
         for (i = 0; i < s; i++) a[(size_t)j * (size_t)s + (size_t)i] = om[(size_t)i * (size_t)m + (size_t)j];
@@ -174,7 +178,7 @@ static void gtoe_hbs_mv(const gtoe_hbs *h, int p, const double *x, double *y, do
             int mm = h->m[b], kk = h->k[b], mp = h->m[par], ld = l == h->nlev ? ns : mm;
             const double *xb = l == h->nlev ? x : xl + off[b];
             if (l == h->nlev) { gtoe_tree_node(ns, l, i, &lo, &n); xb += lo; }
-            if (kk) dgemm_("T", "N", &kk, &p, &mm, &one, h->u[b], &mm, xb, &ld, &zero,
+            if (kk && mm) dgemm_("T", "N", &kk, &p, &mm, &one, h->u[b], &mm, xb, &ld, &zero,
                            xl + off[par] + r0, &mp);
         }
     for (l = 0; l <= h->nlev; l++)
@@ -184,6 +188,7 @@ static void gtoe_hbs_mv(const gtoe_hbs *h, int p, const double *x, double *y, do
             const double *xb = l == h->nlev ? x : xl + off[b];
             double *wb = l == h->nlev ? y : w + off[b];
             if (l == h->nlev) { gtoe_tree_node(ns, l, i, &lo, &n); xb += lo; wb += lo; }
+            if (!mm) continue;
             dgemm_("N", "N", &mm, &p, &mm, &one, h->d[b], &mm, xb, &ld, &zero, wb, &ld);
             if (l > 0 && kk) {
                 const int par = (b - 1) / 2, r0 = (b & 1) ? 0 : h->k[b - 1];

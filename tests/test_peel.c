@@ -22,6 +22,7 @@
  *    a rough term of rank 40 added to G the ranks reach 74, the build
  *    draws more samples (measured: 260 products) and stays within the
  *    bound (0.045 of it).
+ *  - A diagonal G has a nested form of rank 0, exact (to 1e-12).
  *  - A bound below round-off has no scaffold of either kind: NULL, info
  *    GTOE_NO_BUILD.
  */
@@ -155,6 +156,33 @@ static void test_hbs_products(void **state)
     assert_true(p3000 > p777);
 }
 
+/* A diagonal G: no basis anywhere (every box above the leaves empty), the
+ * nested form exact on the leaves' D. */
+static void test_hbs_diagonal(void **state)
+{
+    const int n = 600;
+    dense_op op = { n, calloc((size_t)n * (size_t)n, sizeof(double)), 0 };
+    double *x = malloc(2 * (size_t)n * sizeof(double)), e = 0;
+    char msg[GTOE_MSG] = "";
+    gtoe_hbs *hb;
+    int i, info = 0, nlev, s;
+    (void)state;
+    assert_non_null(op.g);
+    assert_non_null(x);
+    for (i = 0; i < n; i++) op.g[(size_t)i * (size_t)n + (size_t)i] = 1.0 + (double)i / n;
+    hb = gtoe_hbs_build(n, 1e-10, dense_apply, &op, &info, msg);
+    assert_non_null(hb);
+    assert_int_equal(gtoe_hbs_rank(hb, &nlev, &s), 0);
+    for (i = 0; i < n; i++) x[i] = cos(0.1 * i);
+    assert_int_equal(gtoe_hbs_apply(hb, 1, x, x + n, msg), 0);
+    for (i = 0; i < n; i++) e = fmax(e, fabs(x[n + i] - (1.0 + (double)i / n) * x[i]));
+    printf("# nested, diagonal G: rank 0, error %.3g\n", e);
+    assert_true(e <= 1e-12);
+    gtoe_hbs_free(hb);
+    free(op.g);
+    free(x);
+}
+
 static void test_peel_no_scaffold(void **state)
 {
     const int n = 600;
@@ -178,6 +206,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_peel_products),
         cmocka_unit_test(test_hbs_products),
+        cmocka_unit_test(test_hbs_diagonal),
         cmocka_unit_test(test_peel_no_scaffold),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
