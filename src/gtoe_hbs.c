@@ -85,8 +85,7 @@ static void gtoe_hbs_reduce(const gtoe_hbs *h, int b, int s, double *om, double 
 }
 
 /* Box b's U, D and rank from its samples om, ym (m x s, s > m), which then
- * hold its parent's part (gtoe_hbs_reduce) unless root; a box made in an
- * earlier pass is only reduced.  With Omega_t^T = Q1 R (thin), Y Q1 R^-T
+ * hold its parent's part (gtoe_hbs_reduce) unless root.  With Omega_t^T = Q1 R (thin), Y Q1 R^-T
  * = Y Omega_t^+, and Y - Y Q1 Q1^T = Y P P^T has Y P's singular values
  * and left vectors.  thresh: those kept above.  0, GTOE_RETRY (too few
  * samples: *kk the rank seen), or -1. */
@@ -97,28 +96,21 @@ static int gtoe_hbs_box(gtoe_hbs *h, int b, int s, double *om, double *ym, doubl
     const int m = h->m[b], q = s - m;
     const size_t m1 = m > 0 ? (size_t)m : 1, ms = m1 * (size_t)s;
     double *a = malloc(ms * sizeof(double)), *r = malloc(m1 * m1 * sizeof(double));
-    double *x = malloc(m1 * m1 * sizeof(double)), *tau = malloc(m1 * sizeof(double));
-    double *sv = malloc(m1 * sizeof(double)), *uu = malloc(m1 * m1 * sizeof(double));
-    double *vt = malloc(ms * sizeof(double)), *c = malloc(ms * sizeof(double));
-    double wq, *wk = NULL, *d;
-    int i, j, lwork = -1, info = 0, rc = -1;
+    double *x = malloc(m1 * m1 * sizeof(double)), *sv = malloc(m1 * sizeof(double));
+    double *uu = malloc(m1 * m1 * sizeof(double)), *vt = malloc(ms * sizeof(double));
+    double *c = malloc(ms * sizeof(double)), *d;
+    int i, j, rc = -1;
     *kk = 0;
-    if (!(a && r && x && tau && sv && uu && vt && c)) goto done;
+    if (!(a && r && x && sv && uu && vt && c)) goto done;
     if (m == 0) {                              /* children of rank 0: nothing here */
         rc = (h->d[b] = malloc(sizeof(double))) ? 0 : -1;
         goto done;
     }
     if (q < (root ? 0 : GTOE_HBS_OVER + 1)) { rc = GTOE_RETRY; goto done; }
-    for (j = 0; j < m; j++)                    /* a = om^T = Q1 R */
+    for (j = 0; j < m; j++)                    /* a = om^T = Q1 R: Q1, then R = Q1^T om^T */
         for (i = 0; i < s; i++) a[(size_t)j * (size_t)s + (size_t)i] = om[(size_t)i * (size_t)m + (size_t)j];
-    dgeqrf_(&s, &m, a, &s, tau, &wq, &lwork, &info);
-    lwork = (int)wq > 64 * m ? (int)wq : 64 * m;
-    if (!(wk = malloc((size_t)lwork * sizeof(double)))) goto done;
-    dgeqrf_(&s, &m, a, &s, tau, wk, &lwork, &info);
-    for (j = 0; j < m; j++)
-        for (i = 0; i < m; i++) r[(size_t)j * (size_t)m + (size_t)i] = i <= j ? a[(size_t)j * (size_t)s + (size_t)i] : 0.0;
-    if (!info) dorgqr_(&s, &m, &m, a, &s, tau, wk, &lwork, &info);
-    if (info) goto done;
+    if (lowrank_orth(a, s, m)) goto done;
+    dgemm_("T", "T", &m, &m, &s, &one, a, &s, om, &m, &zero, r, &m);
     dgemm_("N", "N", &m, &m, &s, &one, ym, &m, a, &s, &zero, x, &m);  /* Y Q1 */
     if (!root) {
         memcpy(c, ym, ms * sizeof(double));                           /* Y P P^T */
@@ -153,12 +145,10 @@ done:
     free(a);
     free(r);
     free(x);
-    free(tau);
     free(sv);
     free(uu);
     free(vt);
     free(c);
-    free(wk);
     return rc;
 }
 
