@@ -79,8 +79,9 @@ typedef int (*gtoe_apply)(void *arg, int p, const double *x, double *y, char *ms
  * segment from two rounds of products with the scaffold, every segment
  * checked on two random vectors against G x before it serves (max error
  * <= 2 tol max|G| |x|_2), a segment that fails built again with half as
- * many columns more, up to 128, or from G's own products.  A built t serves every window and column range (none is
- * handed back) and gives G's entries (gtoe_entries).  Returns t; NULL with
+ * many columns more, up to 128, or from G's own products.  A built t
+ * serves every window and column range (none is handed back) and gives
+ * G's entries (gtoe_entries).  Returns t; NULL with
  * *info -1 out of memory, GTOE_NO_BUILD (msg says why), or apply's
  * error. */
 gtoe_t *gtoe_build(int ns, double tol, gtoe_apply apply, void *arg, int *info, char *msg);

@@ -33,8 +33,8 @@
 #define GTOE_BUILD_COLS 32    /* the first sketch's columns: the ranks measured at
                                  1e-10 are 10-21 (R) and 23-26 (outside) */
 #define GTOE_FORMAT 1         /* gtoe_write's layout */
-#define GTOE_PEEL_TOL 0.0625  /* the scaffold's cut, of the segments' (tol max|G|):
-                                 its error stays well inside theirs */
+#define GTOE_SCAFFOLD_TOL 0.0625 /* the scaffold's cut, of the segments' (tol max|G|):
+                                    its error stays well inside theirs */
 
 /* The two rounds' work for one segment with p columns. */
 typedef struct {
@@ -326,9 +326,9 @@ gtoe_t *gtoe_build(int ns, double tol, gtoe_apply apply, void *arg, int *info, c
     /* the segments from the scaffold's products (no solve each), else, or
      * where they fail, from G's own; each segment's first try with the
      * columns its neighbour needed (their ranks are alike) */
-    hb = gtoe_hbs_build(ns, GTOE_PEEL_TOL * tol * t->gmax, apply, arg, &rc, msg);
+    hb = gtoe_hbs_build(ns, GTOE_SCAFFOLD_TOL * tol * t->gmax, apply, arg, &rc, msg);
     if (!hb && rc == GTOE_NO_BUILD)              /* ranks past the samples: peel */
-        h = gtoe_peel_build(ns, GTOE_PEEL_TOL * tol * t->gmax, apply, arg, &rc, msg);
+        h = gtoe_peel_build(ns, GTOE_SCAFFOLD_TOL * tol * t->gmax, apply, arg, &rc, msg);
     if (!hb && !h && rc != GTOE_NO_BUILD) { *info = rc; return gtoe_free(t); }
     if (hb || h) apply(arg, 0, NULL, NULL, msg);   /* no solve until the check */
     from_peel = calloc(2 * (size_t)t->nseg, 1);
