@@ -129,31 +129,36 @@ static double scaffold_ratio(int n, double tol, int hbs, int wide, int *rmax, lo
     return worst;
 }
 
+/* A scaffold (hbs 0 peeled, 1 nested) of G at n = 777, 1500 and 3000,
+ * each within its bound: its largest ranks r[] and products p[]. */
+static void three_sizes(int hbs, int r[3], long p[3])
+{
+    const int n[3] = { 777, 1500, 3000 };
+    int i;
+    for (i = 0; i < 3; i++) assert_true(scaffold_ratio(n[i], 1e-10, hbs, 0, r + i, p + i) <= 1.0);
+}
+
 static void test_peel_products(void **state)
 {
-    int r777, r1500, r3000;
-    long p777, p1500, p3000;
+    int r[3];
+    long p[3];
     (void)state;
-    assert_true(scaffold_ratio(777, 1e-10, 0, 0, &r777, &p777) <= 1.0);
-    assert_true(scaffold_ratio(1500, 1e-10, 0, 0, &r1500, &p1500) <= 1.0);
-    assert_true(scaffold_ratio(3000, 1e-10, 0, 0, &r3000, &p3000) <= 1.0);
-    assert_true(r777 <= 40 && r1500 <= 40 && r3000 <= 40);
-    assert_true(p3000 - p1500 <= 2 * GTOE_RANK_MAX);
+    three_sizes(0, r, p);
+    assert_true(r[0] <= 40 && r[1] <= 40 && r[2] <= 40);
+    assert_true(p[2] - p[1] <= 2 * GTOE_RANK_MAX);
 }
 
 static void test_hbs_products(void **state)
 {
-    int r777, r1500, r3000;
-    long p777, p1500, p3000;
+    int r[3], r_wide;
+    long p[3], p_wide;
     (void)state;
-    assert_true(scaffold_ratio(777, 1e-10, 1, 0, &r777, &p777) <= 1.0);
-    assert_true(scaffold_ratio(1500, 1e-10, 1, 0, &r1500, &p1500) <= 1.0);
-    assert_true(scaffold_ratio(3000, 1e-10, 1, 0, &r3000, &p3000) <= 1.0);
-    assert_true(r777 <= 60 && r1500 <= 60 && r3000 <= 60);
-    assert_true(p777 == p3000);
+    three_sizes(1, r, p);
+    assert_true(r[0] <= 60 && r[1] <= 60 && r[2] <= 60);
+    assert_true(p[0] == p[2]);
     /* ranks 40 higher: more samples drawn, still within the bound */
-    assert_true(scaffold_ratio(3000, 1e-10, 1, 1, &r3000, &p3000) <= 1.0);
-    assert_true(p3000 > p777);
+    assert_true(scaffold_ratio(3000, 1e-10, 1, 1, &r_wide, &p_wide) <= 1.0);
+    assert_true(p_wide > p[0]);
 }
 
 /* A diagonal G: no basis anywhere (every box above the leaves empty), the
