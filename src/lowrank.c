@@ -4,6 +4,7 @@
 #include "lapack.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 double lowrank_rand(uint64_t *s)
 {
@@ -25,6 +26,36 @@ int lowrank_orth(double *q, int L, int p)
     if (!info) dorgqr_(&L, &p, &p, q, &L, tau, wk, &lwork, &info);
     free(wk);
     free(tau);
+    return info ? -1 : 0;
+}
+
+int lowrank_range(double *q, int L, int p, double cut, int *r)
+{
+    const double one = 1.0, zero = 0.0;
+    double wq, *tau = malloc((size_t)p * sizeof(double)), *wk = NULL;
+    double *rr = calloc((size_t)p * (size_t)p, sizeof(double)), *s = malloc((size_t)p * sizeof(double));
+    double *u = malloc((size_t)p * (size_t)p * sizeof(double)), *vt = malloc((size_t)p * (size_t)p * sizeof(double));
+    double *qu = malloc((size_t)L * (size_t)p * sizeof(double));
+    int lwork = -1, info = -1, i, j;
+    *r = 0;
+    if (tau && rr && s && u && vt && qu) {
+        dgeqrf_(&L, &p, q, &L, tau, &wq, &lwork, &info);
+        lwork = (int)wq > p * 64 ? (int)wq : p * 64;
+        if (!(wk = malloc((size_t)lwork * sizeof(double)))) info = -1;
+        else dgeqrf_(&L, &p, q, &L, tau, wk, &lwork, &info);
+    }
+    if (!info) {
+        for (j = 0; j < p; j++)         /* R, before dorgqr overwrites it */
+            for (i = 0; i <= j; i++) rr[(size_t)j * (size_t)p + (size_t)i] = q[(size_t)j * (size_t)L + (size_t)i];
+        dorgqr_(&L, &p, &p, q, &L, tau, wk, &lwork, &info);
+    }
+    if (!info) info = lowrank_svd(p, p, rr, s, u, vt);
+    if (!info) {                        /* q = Q U: R's left singular vectors */
+        dgemm_("N", "N", &L, &p, &p, &one, q, &L, u, &p, &zero, qu, &L);
+        memcpy(q, qu, (size_t)L * (size_t)p * sizeof(double));
+        while (*r < p && s[*r] > cut) (*r)++;
+    }
+    free(tau); free(wk); free(rr); free(s); free(u); free(vt); free(qu);
     return info ? -1 : 0;
 }
 

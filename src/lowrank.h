@@ -14,6 +14,12 @@ double lowrank_rand(uint64_t *s);
  * L), by QR.  0, or -1 (out of memory or a LAPACK error). */
 int lowrank_orth(double *q, int L, int p);
 
+/* q (L x p, L >= p) = an orthonormal basis of its columns' range, in the
+ * order of the columns' singular values (QR, then the SVD of R): *r of
+ * them pass cut, and q's first *r columns span those directions.  0, or
+ * -1 (out of memory or a LAPACK error). */
+int lowrank_range(double *q, int L, int p, double cut, int *r);
+
 /* a (m x n, leading dimension m) = u diag(s) vt, the thin SVD by dgesdd
  * (k = min(m, n)): s [k] descending, u [m x k] (leading dimension m), vt
  * [k x n] (leading dimension k); a overwritten.  0, -1 (out of memory or
