@@ -102,16 +102,17 @@ $(BUILD)/test_%: tests/test_%.c $(OBJ) tests/*.h src/*.h | $(BUILD)
 # Hunter's steady-sliding oracle (check_hunter, tools/verif/hunter.sh),
 # the LJ half-space solver and the 2D Maugis-Dugdale model (tools/verif;
 # built without $(WARN): lj2d.c has sign conversions).  G's structure from
-# a cache file (check_gcache) is compiled with src/gtoe.c, the products it
-# checks; the BLAS-rate probe (make bench) links recip's objects.
+# a cache file (check_gcache) is compiled with src/gtoe*.c, the products it
+# checks, and the two modules they call (lowrank, big); the BLAS-rate probe
+# (make bench) links recip's objects.
 REFOPT   := -O2 -g
 REFBIN   := $(BUILD)/hunter $(BUILD)/gstruct
 $(BUILD)/hunter: tests/hunter.c | $(BUILD)
 	$(CC) $(STD) $(WARN) $(REFOPT) -o $@ $< $(LIBS)
 $(BUILD)/lj2d $(BUILD)/md2d: $(BUILD)/%: tools/verif/%.c | $(BUILD)
 	$(CC) $(STD) $(REFOPT) -o $@ $< $(LIBS)
-$(BUILD)/gstruct: tools/gstruct.c src/gtoe.c src/gtoe_make.c src/gtoe_build.c src/gtoe_peel.c src/gtoe_hbs.c src/lowrank.c src/gtoe.h src/gtoe_impl.h src/lowrank.h | $(BUILD)
-	$(CC) $(STD) $(WARN) $(REFOPT) -Isrc -o $@ tools/gstruct.c src/gtoe.c src/gtoe_make.c src/gtoe_build.c src/gtoe_peel.c src/gtoe_hbs.c src/lowrank.c $(LIBS)
+$(BUILD)/gstruct: tools/gstruct.c src/gtoe.c src/gtoe_make.c src/gtoe_build.c src/gtoe_peel.c src/gtoe_hbs.c src/lowrank.c src/big.c src/gtoe.h src/gtoe_impl.h src/lowrank.h src/big.h | $(BUILD)
+	$(CC) $(STD) $(WARN) $(REFOPT) -Isrc -o $@ tools/gstruct.c src/gtoe.c src/gtoe_make.c src/gtoe_build.c src/gtoe_peel.c src/gtoe_hbs.c src/lowrank.c src/big.c $(LIBS)
 $(BUILD)/blasrate: tools/blasrate.c $(OBJ) src/*.h | $(BUILD)
 	$(CC) $(CFLAGS) -Isrc -o $@ $< $(OBJ) $(LIBS)
 

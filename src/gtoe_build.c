@@ -10,11 +10,15 @@
  * A segment from s0, of len nodes, has three blocks: R = G - T on its own
  * rows (symmetric), and G on the rows before and after it.  Round one:
  * Y = G Omega for p random columns on the segment gives every block's
- * sketch at once (R's less T Omega, by FFT); their ranges Q by QR.  Round
- * two, one batch: G Q_R (R's projection Q_R^T R Q_R, hence its symmetric
- * factors), G^T Q_B = G Q_B on the segment's rows for each outside block
- * (G is symmetric: an SVD of it gives the block's factors), unit loads on
- * the few rows of a block too short to factor (kept dense), and two random
+ * sketch at once (R's less T Omega, by FFT); their ranges Q, in the order
+ * of the sketch's singular values (lowrank_range), an outside block's cut
+ * to its sketch's rank (its spectrum falls fast: about 30 of p = 112 at
+ * 64 831 nodes).  A sketch too full
+ * for p draws more columns, the products made kept.  Round two, one
+ * batch: G Q_R (R's projection Q_R^T R Q_R, hence its symmetric factors),
+ * G^T Q_B = G Q_B on the segment's rows for each outside block (G is
+ * symmetric: an SVD of it gives the block's factors), unit loads on the
+ * few rows of a block too short to factor (kept dense), and two random
  * vectors on the segment that check all three blocks against the products
  * before the segment serves.  A segment that fails (a rank of p - 1 or
  * more, or the check) is built again with half as many columns more, up
@@ -23,6 +27,7 @@
  * past GTOE_RANK_MAX the build fails and the caller keeps G dense.
  */
 #include "gtoe_impl.h"
+#include "big.h"
 #include "lowrank.h"
 #include "lapack.h"
 
@@ -33,24 +38,57 @@
 #define GTOE_BUILD_COLS 32    /* the first sketch's columns: the ranks measured at
                                  1e-10 are 10-21 (R) and 23-26 (outside) */
 #define GTOE_FORMAT 1         /* gtoe_write's layout */
+#define GTOE_SKETCH_CUT 0.25  /* an outside block's range keeps the directions of its
+                                 sketch past this much of bound sqrt(p/3), and two
+                                 more: with p uniform columns (variance 1/3) the
+                                 sketch's singular values are the block's times
+                                 sqrt(p/3) at most, less in its tail; the check
+                                 guards what is left out */
+#define GTOE_SKETCH_FULL 1.0  /* the segment's own block keeps all p directions (its
+                                 spectrum falls slowly), but a sketch with more than
+                                 p - GTOE_SKETCH_SPARE of them past this much of
+                                 bound sqrt(p/3) is too full: more columns before
+                                 round two, whose factors would not fit */
+#define GTOE_SKETCH_SPARE 8
 #define GTOE_SCAFFOLD_TOL 0.0625 /* the scaffold's cut, of the segments' (tol max|G|):
                                     its error stays well inside theirs */
 
-/* The two rounds' work for one segment with p columns. */
+/* The two rounds' work, made once for the widest sketch and kept from
+ * segment to segment: its pages are touched once. */
 typedef struct {
     int p, nq;          /* sketch columns; round two's columns */
-    double *x, *y;      /* [ns * (3p + 2)] products' operands and results */
-    double *q[3];       /* [rows * p] the blocks' ranges: before, remainder, after */
+    int have;           /* round one's products already made, kept while its
+                           sketch grows (0: none, a new draw) */
+    uint64_t seed;      /* the draw's random numbers */
+    int nc[3];          /* each block's range: its columns kept after round one */
+    double *x, *y;      /* [ns * (3 GTOE_RANK_MAX + 2)] products' operands and results */
+    double *qbuf;       /* [ns * GTOE_RANK_MAX] the blocks' ranges, by their rows */
+    double *q[3];       /* into qbuf, or NULL (no block, or kept dense) */
     double *tq;         /* [len] T times a column */
 } gtoe_round;
 
 static void gtoe_round_free(gtoe_round *r)
 {
-    int b;
-    free(r->x);
-    free(r->y);
-    for (b = 0; b < 3; b++) free(r->q[b]);
+    r->x = big_free(r->x);
+    r->y = big_free(r->y);
+    r->qbuf = big_free(r->qbuf);
     free(r->tq);
+    r->tq = NULL;
+}
+
+/* The rounds' room for every segment of t.  0 or -1 (r freed). */
+static int gtoe_round_alloc(const gtoe_t *t, gtoe_round *r)
+{
+    const size_t ns = (size_t)t->ns;
+    const size_t ncol = 3 * (size_t)(GTOE_RANK_MAX > GTOE_COLS_OUTSIDE ? GTOE_RANK_MAX : GTOE_COLS_OUTSIDE) + 2;
+    memset(r, 0, sizeof *r);
+    r->x = big_calloc(ns * ncol, sizeof(double));
+    r->y = big_calloc(ns * ncol, sizeof(double));
+    r->qbuf = big_calloc(ns * GTOE_RANK_MAX, sizeof(double));
+    r->tq = malloc((size_t)t->seg_len * sizeof(double));
+    if (r->x && r->y && r->qbuf && r->tq) return 0;
+    gtoe_round_free(r);
+    return -1;
 }
 
 /* The rows of block b (0 before, 1 the segment's, 2 after) of segment sg. */
@@ -87,22 +125,29 @@ static int gtoe_dense_from(const gtoe_t *t, const gtoe_seg *sg, const double *y,
     return nrow;
 }
 
-/* Round one: Y = G Omega on the segment's columns; the blocks' ranges.
- * 0, -1 out of memory, or the operator's error. */
-static int gtoe_round_one(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, uint64_t *seed,
-                          gtoe_apply apply, void *arg, char *msg)
+/* Round one: Y = G Omega on the segment's columns (r->have of them made
+ * before); each block's range, an outside block's kept to the directions
+ * past GTOE_SKETCH_CUT of the bound and two more.  0, GTOE_RETRY (a
+ * block's sketch too full for p: more columns, these kept), -1 out of
+ * memory, or the operator's error. */
+static int gtoe_round_one(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, gtoe_apply apply, void *arg,
+                          char *msg)
 {
-    const int ns = t->ns, L = t->seg_len, p = r->p;
-    int b, k, i, rc;
-    memset(r->x, 0, (size_t)ns * (size_t)p * sizeof(double));
-    for (k = 0; k < p; k++)
-        for (i = 0; i < L; i++) r->x[(size_t)k * (size_t)ns + (size_t)(sg->s0 + i)] = lowrank_rand(seed);
-    if ((rc = apply(arg, p, r->x, r->y, msg))) return rc;
+    const int ns = t->ns, L = t->seg_len, p = r->p, h = r->have;
+    int b, k, i, rc, rank;
+    memset(r->x + (size_t)h * (size_t)ns, 0, (size_t)ns * (size_t)(p - h) * sizeof(double));
+    for (k = h; k < p; k++)
+        for (i = 0; i < L; i++) r->x[(size_t)k * (size_t)ns + (size_t)(sg->s0 + i)] = lowrank_rand(&r->seed);
+    if ((rc = apply(arg, p - h, r->x + (size_t)h * (size_t)ns, r->y + (size_t)h * (size_t)ns, msg)))
+        return rc;
+    r->have = p;
     for (b = 0; b < 3; b++) {
         int first, n;
         gtoe_rows(t, sg, b, &first, &n);
+        r->q[b] = NULL;
+        r->nc[b] = n;                             /* unit loads on a block kept dense */
         if (n == 0 || (b != 1 && !gtoe_factored(n, p))) continue;
-        if (!(r->q[b] = malloc((size_t)n * (size_t)p * sizeof(double)))) return -1;
+        r->q[b] = r->qbuf + (size_t)first * (size_t)p;
         for (k = 0; k < p; k++) {
             double *qk = r->q[b] + (size_t)k * (size_t)n;
             memcpy(qk, r->y + (size_t)k * (size_t)ns + (size_t)first, (size_t)n * sizeof(double));
@@ -111,7 +156,11 @@ static int gtoe_round_one(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, uint64_t *seed
                 for (i = 0; i < n; i++) qk[i] -= r->tq[i];
             }
         }
-        if (lowrank_orth(r->q[b], n, p)) return -1;
+        if (lowrank_range(r->q[b], n, p, (b == 1 ? GTOE_SKETCH_FULL : GTOE_SKETCH_CUT) *
+                          sqrt(p / 3.0) * t->tol * t->gmax, &rank))
+            return -1;
+        if (rank > p - GTOE_SKETCH_SPARE) return GTOE_RETRY;
+        r->nc[b] = b == 1 ? p : rank + 2;
     }
     return 0;
 }
@@ -119,16 +168,15 @@ static int gtoe_round_one(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, uint64_t *seed
 /* Round two's operands: Q_R on the segment, each outside block's Q (or
  * unit loads on its rows), two check vectors on the segment; r->nq set,
  * col[b] where block b's columns start. */
-static void gtoe_round_two_x(gtoe_t *t, const gtoe_seg *sg, gtoe_round *r, uint64_t *seed,
-                             int col[4])
+static void gtoe_round_two_x(gtoe_t *t, const gtoe_seg *sg, gtoe_round *r, int col[4])
 {
-    const int ns = t->ns, p = r->p;
+    const int ns = t->ns;
     int b, k, i, c = 0;
     for (b = 0; b < 3; b++) {
         int first, n, nc;
         gtoe_rows(t, sg, b, &first, &n);
         col[b] = c;
-        nc = n == 0 ? 0 : r->q[b] ? p : n;
+        nc = n == 0 ? 0 : r->nc[b];
         memset(r->x + (size_t)c * (size_t)ns, 0, (size_t)nc * (size_t)ns * sizeof(double));
         for (k = 0; k < nc; k++) {
             double *xk = r->x + (size_t)(c + k) * (size_t)ns + (size_t)first;
@@ -140,7 +188,7 @@ static void gtoe_round_two_x(gtoe_t *t, const gtoe_seg *sg, gtoe_round *r, uint6
     col[3] = c;
     memset(r->x + (size_t)c * (size_t)ns, 0, 2 * (size_t)ns * sizeof(double));
     for (k = 0; k < 2; k++)
-        for (i = 0; i < t->seg_len; i++) r->x[(size_t)(c + k) * (size_t)ns + (size_t)(sg->s0 + i)] = lowrank_rand(seed);
+        for (i = 0; i < t->seg_len; i++) r->x[(size_t)(c + k) * (size_t)ns + (size_t)(sg->s0 + i)] = lowrank_rand(&r->seed);
     r->nq = c + 2;
 }
 
@@ -148,12 +196,12 @@ static void gtoe_round_two_x(gtoe_t *t, const gtoe_seg *sg, gtoe_round *r, uint6
  * high for p, no room). */
 static int gtoe_round_two_factors(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, const int col[4])
 {
-    const int ns = t->ns, L = t->seg_len, p = r->p;
+    const int ns = t->ns, L = t->seg_len;
     const double bound = t->tol * t->gmax;
     gtoe_factors *f[3] = { &sg->before, &sg->remainder, &sg->after };
     int b, k, i;
     for (b = 0; b < 3; b++) {
-        int first, n;
+        int first, n, p = r->nc[b];
         double *yb = r->y + (size_t)col[b] * (size_t)ns;
         gtoe_rows(t, sg, b, &first, &n);
         f[b]->rank = 0;
@@ -205,29 +253,21 @@ static int gtoe_round_check(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, const int co
     return 0;
 }
 
-/* Segment sg's factors with p columns.  0; GTOE_RETRY a rank too high
- * for p or a failed check (sg's factors freed); -1 out of memory; or the
- * operator's error (msg). */
-static int gtoe_build_seg(gtoe_t *t, gtoe_seg *sg, int p, gtoe_apply apply, void *arg, char *msg)
+/* Segment sg's factors with p columns, in the rounds' room r.  0;
+ * GTOE_RETRY a sketch too full for p, a rank too high or a failed check
+ * (sg's factors freed); -1 out of memory; or the operator's error (msg). */
+static int gtoe_build_seg(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, int p, gtoe_apply apply,
+                          void *arg, char *msg)
 {
-    const size_t ns = (size_t)t->ns;
-    uint64_t seed = (uint64_t)0x9e3779b97f4a7c15 ^ (uint64_t)(unsigned)sg->s0 ^ ((uint64_t)p << 40);
-    gtoe_round r;
     int col[4], rc;
-    /* round two: at most 3 max(p, the rows of a block kept dense) + 2 columns */
-    const size_t ncol = 3 * (size_t)(p > GTOE_COLS_OUTSIDE ? p : GTOE_COLS_OUTSIDE) + 2;
-    memset(&r, 0, sizeof r);
-    r.p = p;
-    r.x = malloc(ns * ncol * sizeof(double));
-    r.y = malloc(ns * ncol * sizeof(double));
-    r.tq = malloc((size_t)t->seg_len * sizeof(double));
-    if (!r.x || !r.y || !r.tq) rc = -1;
-    else if (!(rc = gtoe_round_one(t, sg, &r, &seed, apply, arg, msg))) {
-        gtoe_round_two_x(t, sg, &r, &seed, col);
-        if (!(rc = apply(arg, r.nq, r.x, r.y, msg)))
-            rc = gtoe_round_two_factors(t, sg, &r, col) || gtoe_round_check(t, sg, &r, col) ? GTOE_RETRY : 0;
+    if (!r->have) r->seed = (uint64_t)0x9e3779b97f4a7c15 ^ (uint64_t)(unsigned)sg->s0 ^ ((uint64_t)p << 40);
+    r->p = p;
+    if (!(rc = gtoe_round_one(t, sg, r, apply, arg, msg))) {
+        r->have = 0;                              /* round two overwrites them */
+        gtoe_round_two_x(t, sg, r, col);
+        if (!(rc = apply(arg, r->nq, r->x, r->y, msg)))
+            rc = gtoe_round_two_factors(t, sg, r, col) || gtoe_round_check(t, sg, r, col) ? GTOE_RETRY : 0;
     }
-    gtoe_round_free(&r);
     if (rc) {
         gtoe_factors_free(&sg->remainder);
         gtoe_factors_free(&sg->before);
@@ -270,11 +310,13 @@ static int gtoe_built_ready(gtoe_t *t)
  * many again (to a multiple of 8) until they fit (*p: the columns that
  * did), GTOE_RANK_MAX the last try.  0, GTOE_RETRY (none within
  * GTOE_RANK_MAX), -1, or apply's error. */
-static int gtoe_build_one(gtoe_t *t, int k, int *p, gtoe_apply apply, void *arg, char *msg)
+static int gtoe_build_one(gtoe_t *t, int k, gtoe_round *r, int *p, gtoe_apply apply, void *arg,
+                          char *msg)
 {
     int rc = GTOE_RETRY;
+    r->have = 0;
     for (;;) {
-        rc = gtoe_build_seg(t, t->seg + k, *p, apply, arg, msg);
+        rc = gtoe_build_seg(t, t->seg + k, r, *p, apply, arg, msg);
         if (rc != GTOE_RETRY || *p >= GTOE_RANK_MAX) break;
         *p = (*p + *p / 2 + 7) / 8 * 8;
         if (*p > GTOE_RANK_MAX) *p = GTOE_RANK_MAX;
@@ -314,6 +356,7 @@ gtoe_t *gtoe_build(int ns, double tol, gtoe_apply apply, void *arg, int *info, c
     gtoe_t *t;
     gtoe_hbs *hb;
     gtoe_peel *h = NULL;
+    gtoe_round r;
     char *from_peel, *bad;
     int k, rc = 0, last = 0, p = GTOE_BUILD_COLS, p0;
     *info = -1;
@@ -332,29 +375,37 @@ gtoe_t *gtoe_build(int ns, double tol, gtoe_apply apply, void *arg, int *info, c
     if (!hb && !h && rc != GTOE_NO_BUILD) { *info = rc; return gtoe_free(t); }
     if (hb || h) apply(arg, 0, NULL, NULL, msg);   /* no solve until the check */
     from_peel = calloc(2 * (size_t)t->nseg, 1);
-    if (!from_peel) { gtoe_hbs_free(hb); gtoe_peel_free(h); return gtoe_free(t); }
+    if (!from_peel || gtoe_round_alloc(t, &r)) {
+        free(from_peel);
+        gtoe_hbs_free(hb);
+        gtoe_peel_free(h);
+        return gtoe_free(t);
+    }
     bad = from_peel + t->nseg;
     for (k = 0, rc = 0; k < t->nseg && !rc; k++) {
         last = k;
         p0 = p;
-        rc = hb ? gtoe_build_one(t, k, &p, gtoe_hbs_apply, hb, msg)
-           : h ? gtoe_build_one(t, k, &p, gtoe_peel_apply, h, msg) : GTOE_RETRY;
+        rc = hb ? gtoe_build_one(t, k, &r, &p, gtoe_hbs_apply, hb, msg)
+           : h ? gtoe_build_one(t, k, &r, &p, gtoe_peel_apply, h, msg) : GTOE_RETRY;
         if (!rc) from_peel[k] = 1;
         else if (rc == GTOE_RETRY) {
             p = p0;
-            rc = gtoe_build_one(t, k, &p, apply, arg, msg);
+            rc = gtoe_build_one(t, k, &r, &p, apply, arg, msg);
         }
     }
     hb = gtoe_hbs_free(hb);
     h = gtoe_peel_free(h);
+    gtoe_round_free(&r);                          /* the check's solves need the room */
     t->built = 1;
     if (!rc) rc = gtoe_build_verify(t, from_peel, apply, arg, msg, bad);
     for (k = 0; k < t->nseg && !rc; k++)
         if (bad[k]) {
             p = GTOE_BUILD_COLS;
-            rc = gtoe_build_one(t, last = k, &p, apply, arg, msg);
+            if (!r.x && gtoe_round_alloc(t, &r)) rc = -1;
+            else rc = gtoe_build_one(t, last = k, &r, &p, apply, arg, msg);
         }
     free(from_peel);
+    gtoe_round_free(&r);
     if (rc == GTOE_RETRY)
         snprintf(msg, GTOE_MSG, "the compressed G: segment %d (nodes %d-%d) has no factors "
                  "of rank below %d within %.3g of max|G|", last + 1, t->seg[last].s0,
