@@ -48,7 +48,8 @@
                                  spectrum falls slowly), but a sketch with more than
                                  p - GTOE_SKETCH_SPARE of them past this much of
                                  bound sqrt(p/3) is too full: more columns before
-                                 round two, whose factors would not fit */
+                                 round two, whose factors would not fit (below
+                                 GTOE_RANK_MAX columns) */
 #define GTOE_SKETCH_SPARE 8
 #define GTOE_SCAFFOLD_TOL 0.0625 /* the scaffold's cut, of the segments' (tol max|G|):
                                     its error stays well inside theirs */
@@ -159,8 +160,9 @@ static int gtoe_round_one(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, gtoe_apply app
         if (lowrank_range(r->q[b], n, p, (b == 1 ? GTOE_SKETCH_FULL : GTOE_SKETCH_CUT) *
                           sqrt(p / 3.0) * t->tol * t->gmax, &rank))
             return -1;
-        if (rank > p - GTOE_SKETCH_SPARE) return GTOE_RETRY;
-        r->nc[b] = b == 1 ? p : rank + 2;
+        /* too full for p: more columns, but at the widest round two judges */
+        if (rank > p - GTOE_SKETCH_SPARE && p < GTOE_RANK_MAX) return GTOE_RETRY;
+        r->nc[b] = b == 1 || rank + 2 > p ? p : rank + 2;
     }
     return 0;
 }
