@@ -12,7 +12,7 @@
 #   mu_T = 10 sliding scene with G dense (PRODUCT FFT) and compressed (AUTO),
 #   a stroke of 4000 eps at mu_T = 6.08 (one cycle), mu_T = 20 static and
 #   sliding at V_hat 1.25 on the automatic mesh, and the setup of the
-#   compressed G at three fine-zone sizes (tools/gsetup.c); CPU and peak
+#   compressed G at five fine-zone sizes (tools/gsetup.c); CPU and peak
 #   memory into output/bench/extremes.dat (long: about 1.5 hours on one core)
 #   BENCH_REUSE=1: keep the runs already in output/bench whose deck is the
 #   same (only the table and the plot are made again)
@@ -114,11 +114,11 @@ extremes() {
     m20="${base}ADHESION        20.0\nLOAD            0.01\n"
     extreme mu20-static "$(printf "${m20}END\n")"
     extreme mu20-slide "$(printf "${m20}SLIDING         1.25      60.0         1\nEND\n")"
-    # the setup at four fine-zone sizes: the form's banded solves and CPU
+    # the setup at five fine-zone sizes: the form's banded solves and CPU
     objs=$(ls build/opt/[a-z]*.o | grep -v main.o)
     if cc -std=c99 -D_XOPEN_SOURCE=700 -O2 -Isrc -DRECIP_VERSION='"gsetup"' -o "$out/gsetup" tools/gsetup.c \
           $objs -llapack -lblas -lm 2>/dev/null; then
-        for f in 250 500 1000 4000; do
+        for f in 250 500 1000 2000 4000; do
             printf "${base}ADHESION        6.08       4.0\nLOAD           0.012\nMESH               0         0         0       1.3%10s\nEND\n" \
                 "$f" >"$out/x-setup-$f.deck"
             printf '# setup FINE/EPS %s: ' "$f" >>"$out/extremes.dat"
