@@ -14,48 +14,45 @@ double lowrank_rand(uint64_t *s)
     return (double)(*s >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
-int lowrank_orth(double *q, int L, int p)
+/* q = Q of q's QR, and r (p x p, leading dimension p, zero below its
+ * diagonal: the caller's) = R unless r is NULL.  0 or -1. */
+static int lowrank_qr(double *q, int L, int p, double *r)
 {
     double wq, *tau = malloc((size_t)p * sizeof(double)), *wk;
-    int lwork = -1, info;
+    int lwork = -1, info, i, j;
     if (!tau) return -1;
     dgeqrf_(&L, &p, q, &L, tau, &wq, &lwork, &info);
     lwork = (int)wq > p * 64 ? (int)wq : p * 64;
     if (!(wk = malloc((size_t)lwork * sizeof(double)))) { free(tau); return -1; }
     dgeqrf_(&L, &p, q, &L, tau, wk, &lwork, &info);
+    for (j = 0; r && !info && j < p; j++)   /* R, before dorgqr overwrites it */
+        for (i = 0; i <= j; i++) r[(size_t)j * (size_t)p + (size_t)i] = q[(size_t)j * (size_t)L + (size_t)i];
     if (!info) dorgqr_(&L, &p, &p, q, &L, tau, wk, &lwork, &info);
     free(wk);
     free(tau);
     return info ? -1 : 0;
 }
 
+int lowrank_orth(double *q, int L, int p)
+{
+    return lowrank_qr(q, L, p, NULL);
+}
+
 int lowrank_range(double *q, int L, int p, double cut, int *r)
 {
     const double one = 1.0, zero = 0.0;
-    double wq, *tau = malloc((size_t)p * sizeof(double)), *wk = NULL;
     double *rr = calloc((size_t)p * (size_t)p, sizeof(double)), *s = malloc((size_t)p * sizeof(double));
     double *u = malloc((size_t)p * (size_t)p * sizeof(double)), *vt = malloc((size_t)p * (size_t)p * sizeof(double));
     double *qu = malloc((size_t)L * (size_t)p * sizeof(double));
-    int lwork = -1, info = -1, i, j;
+    int info = -1;
     *r = 0;
-    if (tau && rr && s && u && vt && qu) {
-        dgeqrf_(&L, &p, q, &L, tau, &wq, &lwork, &info);
-        lwork = (int)wq > p * 64 ? (int)wq : p * 64;
-        if (!(wk = malloc((size_t)lwork * sizeof(double)))) info = -1;
-        else dgeqrf_(&L, &p, q, &L, tau, wk, &lwork, &info);
-    }
-    if (!info) {
-        for (j = 0; j < p; j++)         /* R, before dorgqr overwrites it */
-            for (i = 0; i <= j; i++) rr[(size_t)j * (size_t)p + (size_t)i] = q[(size_t)j * (size_t)L + (size_t)i];
-        dorgqr_(&L, &p, &p, q, &L, tau, wk, &lwork, &info);
-    }
-    if (!info) info = lowrank_svd(p, p, rr, s, u, vt);
+    if (rr && s && u && vt && qu && !lowrank_qr(q, L, p, rr)) info = lowrank_svd(p, p, rr, s, u, vt);
     if (!info) {                        /* q = Q U: R's left singular vectors */
         dgemm_("N", "N", &L, &p, &p, &one, q, &L, u, &p, &zero, qu, &L);
         memcpy(q, qu, (size_t)L * (size_t)p * sizeof(double));
         while (*r < p && s[*r] > cut) (*r)++;
     }
-    free(tau); free(wk); free(rr); free(s); free(u); free(vt); free(qu);
+    free(rr); free(s); free(u); free(vt); free(qu);
     return info ? -1 : 0;
 }
 
