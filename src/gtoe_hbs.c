@@ -1,8 +1,9 @@
 /* gtoe_hbs.c -- a nested-basis (HBS) form of G from batches of random
  * products (doc/theory.md sec. 8): the scaffold gtoe_build takes its
  * segments from.  Its banded solves number about 3 k, k its largest
- * rank, which grows by about 10 for each doubling of the fine zone
- * (peeling's, gtoe_peel.c, grow by a level's 2 p, about 90).
+ * rank, which grows by about 4 for each doubling of the fine zone, so
+ * the solves by about 14 (peeling's, gtoe_peel.c, grow by a level's 2 p,
+ * about 90).
  *
  * The fine zone is halved level by level down to leaves of at most
  * GTOE_HBS_LEAF nodes.  Every box t but the root has a basis U_t (m_t x
@@ -38,9 +39,12 @@
 #define GTOE_HBS_CHECK 4     /* random products the form is checked on */
 #define GTOE_HBS_CUT 0.5     /* Y P's singular values kept: above this share of the
                                 cut, times Omega P's scale sqrt(q / 3) */
-#define GTOE_HBS_S_FIRST 160 /* samples first drawn to 8192 nodes, and 32 more for
-                                each doubling beyond (measured need at tol 1e-10: 160
-                                to 8 105 nodes, 192 at 16 209, 256 at 64 831) */
+#define GTOE_HBS_NOISE 2.0   /* and above this many times the top singular value
+                                that the children's tails put into Y P */
+#define GTOE_HBS_S_FIRST 160 /* samples first drawn to 8192 nodes */
+#define GTOE_HBS_S_DOUBLE 16 /* and this many more for each doubling beyond
+                                (measured need at tol 1e-10: 131 at 4053 nodes,
+                                143, 157, 170 and 183 at 8105 to 64 831) */
 #define GTOE_HBS_S_STEP 32   /* samples added at least when a box falls short */
 #define GTOE_HBS_S_MAX 400   /* samples at most (ranks to about 128) */
 #define GTOE_HBS_COLS 32     /* a product's columns at a time: its work is the
@@ -51,6 +55,8 @@ struct gtoe_hbs {
     int ns, nlev;            /* boxes of level l: 2^l, box i at 2^l - 1 + i */
     int s;                   /* the samples it was made from */
     int *m, *k;              /* [nbox] a box's rows and rank (the root's: 0) */
+    double *tail;            /* [nbox] its cut's residual, |(I - U U^T) G(t, rest)|_F
+                                as its sketch estimates it */
     double **u, **d;         /* [nbox] U (m x k) and D (m x m), column-major */
 };
 
@@ -66,6 +72,7 @@ gtoe_hbs *gtoe_hbs_free(gtoe_hbs *h)
     free(h->d);
     free(h->m);
     free(h->k);
+    free(h->tail);
     free(h);
     return NULL;
 }
@@ -118,6 +125,8 @@ static int gtoe_hbs_box(gtoe_hbs *h, int b, int s, double *om, double *ym, doubl
         if (lowrank_svd(m, s, c, sv, uu, vt)) goto done;
         for (; *kk < m && sv[*kk] > thresh; ++*kk) {}
         if (*kk > q - GTOE_HBS_OVER) { rc = GTOE_RETRY; goto done; }
+        for (i = *kk, h->tail[b] = 0; i < m; i++) h->tail[b] += sv[i] * sv[i];
+        h->tail[b] = sqrt(h->tail[b] / (q / 3.0));
     }
     dtrsm_("R", "U", "T", "N", &m, &m, &one, r, &m, x, &m);          /* X = Y Omega_t^+ */
     h->k[b] = *kk;
@@ -217,6 +226,26 @@ int gtoe_hbs_apply(void *arg, int p, const double *x, double *y, char *msg)
     return rc;
 }
 
+/* Box b's cut (level l, m rows, q = s - m null-space columns): the
+ * bound at Omega P's scale, or the top singular value of what its
+ * children's bases left out, if larger.  Those tails reach b's sketch
+ * through the rows of Omega on its children (the sibling's rows of
+ * G(child, rest) that U_child does not hold), energy (tail1^2 + tail2^2)
+ * q / 3, spread over min(m, q) directions; kept, they would be noise
+ * in b's basis, not G's (their ranks at 64 831 nodes: 87, against 60). */
+static double gtoe_hbs_thresh(const gtoe_hbs *h, int b, int l, int m, int q, double bound)
+{
+    const double t = GTOE_HBS_CUT * bound * sqrt(q / 3.0);
+    double e, nu;
+    int mn, mx;
+    if (l == h->nlev || m <= 0 || q <= 0) return t;
+    mn = m < q ? m : q;
+    mx = m < q ? q : m;
+    e = (h->tail[2 * b + 1] * h->tail[2 * b + 1] + h->tail[2 * b + 2] * h->tail[2 * b + 2]) * q / 3.0;
+    nu = sqrt(e / mn) * (1 + sqrt((double)mn / mx));
+    return fmax(t, GTOE_HBS_NOISE * nu);
+}
+
 /* One pass over the tree, leaves up, with the s samples om, ym (ld ns):
  * every box's U, D and rank.  0, -1, or GTOE_RETRY with *need the samples
  * the box that fell short would want. */
@@ -231,6 +260,7 @@ static int gtoe_hbs_pass(gtoe_hbs *h, int s, const double *om, const double *ym,
         free(h->d[b]);
         h->u[b] = h->d[b] = NULL;
         h->k[b] = 0;
+        h->tail[b] = 0;
     }
     for (l = h->nlev; !rc && l >= 0; l--)
         for (i = 0; i < 1 << l && !rc; i++) {
@@ -259,7 +289,7 @@ static int gtoe_hbs_pass(gtoe_hbs *h, int s, const double *om, const double *ym,
                     free(yb[ch]);
                     ob[ch] = yb[ch] = NULL;
                 }
-            rc = gtoe_hbs_box(h, b, s, o, y, GTOE_HBS_CUT * bound * sqrt((s - m) / 3.0), l == 0, &kk);
+            rc = gtoe_hbs_box(h, b, s, o, y, gtoe_hbs_thresh(h, b, l, m, s - m, bound), l == 0, &kk);
             if (rc == GTOE_RETRY) *need = m + kk + 2 * GTOE_HBS_OVER;
         }
     for (b = 0; ob && yb && b < nbox; b++) {
@@ -294,7 +324,7 @@ static double gtoe_hbs_err(gtoe_hbs *h, int nc, const double *x, const double *g
 static int gtoe_hbs_first(int ns)
 {
     int want = GTOE_HBS_CHECK + GTOE_HBS_S_FIRST;
-    if (ns > 8192) want += GTOE_HBS_S_STEP * (int)ceil(log2(ns / 8192.0));
+    if (ns > 8192) want += GTOE_HBS_S_DOUBLE * (int)ceil(log2(ns / 8192.0));
     return want < GTOE_HBS_CHECK + GTOE_HBS_S_MAX ? want : GTOE_HBS_CHECK + GTOE_HBS_S_MAX;
 }
 
@@ -324,11 +354,12 @@ gtoe_hbs *gtoe_hbs_build(int ns, double bound, gtoe_apply apply, void *arg, int 
     h->ns = ns;
     h->m = calloc((size_t)nbox, sizeof(int));
     h->k = calloc((size_t)nbox, sizeof(int));
+    h->tail = calloc((size_t)nbox, sizeof(double));
     h->u = calloc((size_t)nbox, sizeof *h->u);
     h->d = calloc((size_t)nbox, sizeof *h->d);
     /* columns 0 .. GTOE_HBS_CHECK-1 check the form, the rest are its samples;
        more are drawn, and the tree made again, while a box falls short */
-    while (h->m && h->k && h->u && h->d) {
+    while (h->m && h->k && h->tail && h->u && h->d) {
         rc = -1;
         if (!(t = realloc(om, n * (size_t)want * sizeof(double)))) break;
         om = t;
