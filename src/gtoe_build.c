@@ -12,8 +12,9 @@
  * Y = G Omega for p random columns on the segment gives every block's
  * sketch at once (R's less T Omega, by FFT); their ranges Q, in the order
  * of the sketch's singular values (lowrank_range), an outside block's cut
- * to its sketch's rank (its spectrum falls fast: about 30 of p = 112 at
- * 64 831 nodes).  A sketch too full
+ * to its sketch's rank (its spectrum falls fast: about 30 at 64 831 nodes)
+ * and taken from the first 48 of the p columns, all p where those are too
+ * full.  A sketch too full
  * for p draws more columns, the products made kept.  Round two, one
  * batch: G Q_R (R's projection Q_R^T R Q_R, hence its symmetric factors),
  * G^T Q_B = G Q_B on the segment's rows for each outside block (G is
@@ -51,6 +52,10 @@
                                  round two, whose factors would not fit (below
                                  GTOE_RANK_MAX columns) */
 #define GTOE_SKETCH_SPARE 8
+#define GTOE_SKETCH_OUTSIDE 48 /* an outside block's range from this many of the
+                                  sketch's columns first: its rank is 23-33 to
+                                  64 831 nodes, and an SVD of the whole sketch
+                                  (p = 112 there) would cost (p / 48)^2 times as much */
 #define GTOE_SCAFFOLD_TOL 0.0625 /* the scaffold's cut, of the segments' (tol max|G|):
                                     its error stays well inside theirs */
 
@@ -126,16 +131,37 @@ static int gtoe_dense_from(const gtoe_t *t, const gtoe_seg *sg, const double *y,
     return nrow;
 }
 
+/* Block b's range (rows first..first+n) from the first q columns of round
+ * one's sketch, R's less T Omega; *rank its directions past the cut.  0
+ * or -1. */
+static int gtoe_block_range(gtoe_t *t, const gtoe_seg *sg, gtoe_round *r, int b, int first,
+                            int n, int q, int *rank)
+{
+    const int ns = t->ns, L = t->seg_len;
+    int k, i;
+    for (k = 0; k < q; k++) {
+        double *qk = r->q[b] + (size_t)k * (size_t)n;
+        memcpy(qk, r->y + (size_t)k * (size_t)ns + (size_t)first, (size_t)n * sizeof(double));
+        if (b == 1) {                             /* R Omega = G Omega - T Omega */
+            gtoe_toeplitz_seg(t, 0, L, r->x + (size_t)k * (size_t)ns + (size_t)sg->s0, r->tq);
+            for (i = 0; i < n; i++) qk[i] -= r->tq[i];
+        }
+    }
+    return lowrank_range(r->q[b], n, q, (b == 1 ? GTOE_SKETCH_FULL : GTOE_SKETCH_CUT) *
+                         sqrt(q / 3.0) * t->tol * t->gmax, rank);
+}
+
 /* Round one: Y = G Omega on the segment's columns (r->have of them made
- * before); each block's range, an outside block's kept to the directions
- * past GTOE_SKETCH_CUT of the bound and two more.  0, GTOE_RETRY (a
- * block's sketch too full for p: more columns, these kept), -1 out of
- * memory, or the operator's error. */
+ * before); each block's range, an outside block's from the first
+ * GTOE_SKETCH_OUTSIDE columns (all p if they do not suffice), kept to the
+ * directions past GTOE_SKETCH_CUT of the bound and two more.  0,
+ * GTOE_RETRY (a block's sketch too full for p: more columns, these
+ * kept), -1 out of memory, or the operator's error. */
 static int gtoe_round_one(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, gtoe_apply apply, void *arg,
                           char *msg)
 {
     const int ns = t->ns, L = t->seg_len, p = r->p, h = r->have;
-    int b, k, i, rc, rank;
+    int b, k, i, rc, rank, q;
     memset(r->x + (size_t)h * (size_t)ns, 0, (size_t)ns * (size_t)(p - h) * sizeof(double));
     for (k = h; k < p; k++)
         for (i = 0; i < L; i++) r->x[(size_t)k * (size_t)ns + (size_t)(sg->s0 + i)] = lowrank_rand(&r->seed);
@@ -149,20 +175,15 @@ static int gtoe_round_one(gtoe_t *t, gtoe_seg *sg, gtoe_round *r, gtoe_apply app
         r->nc[b] = n;                             /* unit loads on a block kept dense */
         if (n == 0 || (b != 1 && !gtoe_factored(n, p))) continue;
         r->q[b] = r->qbuf + (size_t)first * (size_t)p;
-        for (k = 0; k < p; k++) {
-            double *qk = r->q[b] + (size_t)k * (size_t)n;
-            memcpy(qk, r->y + (size_t)k * (size_t)ns + (size_t)first, (size_t)n * sizeof(double));
-            if (b == 1) {                         /* R Omega = G Omega - T Omega */
-                gtoe_toeplitz_seg(t, 0, L, r->x + (size_t)k * (size_t)ns + (size_t)sg->s0, r->tq);
-                for (i = 0; i < n; i++) qk[i] -= r->tq[i];
-            }
+        q = b == 1 || p < GTOE_SKETCH_OUTSIDE ? p : GTOE_SKETCH_OUTSIDE;
+        if (gtoe_block_range(t, sg, r, b, first, n, q, &rank)) return -1;
+        if (rank > q - GTOE_SKETCH_SPARE && q < p) {
+            q = p;                                /* not enough: the whole sketch */
+            if (gtoe_block_range(t, sg, r, b, first, n, q, &rank)) return -1;
         }
-        if (lowrank_range(r->q[b], n, p, (b == 1 ? GTOE_SKETCH_FULL : GTOE_SKETCH_CUT) *
-                          sqrt(p / 3.0) * t->tol * t->gmax, &rank))
-            return -1;
         /* too full for p: more columns, but at the widest round two judges */
         if (rank > p - GTOE_SKETCH_SPARE && p < GTOE_RANK_MAX) return GTOE_RETRY;
-        r->nc[b] = b == 1 || rank + 2 > p ? p : rank + 2;
+        r->nc[b] = b == 1 || rank + 2 > q ? q : rank + 2;
     }
     return 0;
 }
