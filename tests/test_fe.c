@@ -43,6 +43,7 @@
 #include "model_deck.h"
 #include "surf.h"
 #include "gtoe.h"
+#include "gtoe_check.h"
 #include "lapack.h"
 
 /* Deterministic pseudo-random numbers in [-1, 1]. */
@@ -324,39 +325,6 @@ static void test_gtoe(void **state)
     free(d);
 }
 
-/* The largest error of the compressed form of sf against the dense G g
- * (ld ns) over max|G| |x|_2: entries (x = e_j), windows and all rows. */
-static double build_error(surf_t *sf, const double *g, double gmax, double *worst_all)
-{
-    const int ns = sf->ns, inc = 1;
-    const double one = 1, zero = 0;
-    double *x = malloc(3 * (size_t)ns * sizeof(double)), *y = x + ns, *z = y + ns, e = 0;
-    unsigned seed = 777;
-    int i, j, c;
-    assert_non_null(x);
-    *worst_all = 0;
-    for (j = 0; j < ns; j += 7) {                      /* entries, every 7th column */
-        assert_int_equal(gtoe_entries(sf->cg, 0, ns, j, 1, y, ns), 0);
-        for (i = 0; i < ns; i++) e = fmax(e, fabs(y[i] - g[(size_t)j * (size_t)ns + (size_t)i]) / gmax);
-    }
-    for (c = 0; c < 24; c++) {
-        int n = 1 + (int)((ns - 1) * (0.5 + 0.5 * rnd(&seed))), i0, k;
-        double x2 = 0, ew = 0, ea = 0;
-        i0 = (int)((ns - n) * (0.5 + 0.5 * rnd(&seed)));
-        for (k = 0; k < n; k++) { x[k] = rnd(&seed); x2 += x[k] * x[k]; }
-        assert_int_equal(gtoe_mv(sf->cg, i0, n, x, y, NULL, NULL), 0);  /* built: never handed back */
-        dgemv_("N", &n, &n, &one, g + (size_t)i0 * (size_t)ns + (size_t)i0, &ns, x, &inc, &zero, z, &inc);
-        for (k = 0; k < n; k++) ew = fmax(ew, fabs(y[k] - z[k]));
-        assert_int_equal(gtoe_cols(sf->cg, i0, n, x, y), 0);
-        dgemv_("N", &ns, &n, &one, g + (size_t)i0 * (size_t)ns, &ns, x, &inc, &zero, z, &inc);
-        for (k = 0; k < ns; k++) ea = fmax(ea, fabs(y[k] - z[k]));
-        e = fmax(e, ew / (gmax * sqrt(x2)));
-        *worst_all = fmax(*worst_all, ea / (gmax * sqrt(x2)));
-    }
-    free(x);
-    return e;
-}
-
 static void test_gtoe_build(void **state)
 {
     const double tol = 1e-10;
@@ -383,7 +351,7 @@ static void test_gtoe_build(void **state)
     for (j = 0; j < ns * ns; j++) gmax = fmax(gmax, fabs(dense->g[j]));
     if (surf_need_compressed(sf, msg)) fail_msg("surf_need_compressed: %s", msg);
     assert_true(sf->compressed && sf->cg && !sf->g);
-    e = build_error(sf, dense->g, gmax, &e_all);
+    e = gtoe_check_form(sf->cg, ns, dense->g, gmax, &e_all);
     printf("# compressed G on %d nodes from %ld banded solves, %zu bytes (dense %zu): entries and "
            "windows %.2e, all rows %.2e of max|G| |x|_2 (bounds %.0e, %.0e)\n", ns, sf->ncol,
            gtoe_bytes(sf->cg), (size_t)ns * (size_t)ns * sizeof(double), e, e_all, 2 * tol, 4 * tol);

@@ -29,7 +29,7 @@
  *    first, and an outside block the rough term reaches needs the whole
  *    sketch (rank above 48, measured 63).  Entries and windows within
  *    2 tol max|G| |x|_2, all rows within 3 tol, as the build's own check
- *    (measured 1.05e-12 both, tol 1e-10).
+ *    (measured 1.41e-12 both, tol 1e-10).
  *  - A bound below round-off has no scaffold of either kind: NULL, info
  *    GTOE_NO_BUILD.
  */
@@ -45,6 +45,7 @@
 
 #include "check.h"
 #include "gtoe_impl.h"
+#include "gtoe_check.h"
 #include "lapack.h"
 
 typedef struct {
@@ -221,17 +222,15 @@ static void test_peel_no_scaffold(void **state)
  * windows and all rows within 2 tol max|G| |x|_2, as gtoe_build checks. */
 static void test_build_wide(void **state)
 {
-    const int n = 3000, q = n / 4, inc = 1;
-    const double tol = 1e-10, one = 1.0, zero = 0.0;
+    const int n = 3000, q = n / 4;
+    const double tol = 1e-10;
     dense_op op = { n, malloc((size_t)n * (size_t)n * sizeof(double)), 0 };
-    double *x = malloc(3 * (size_t)n * sizeof(double)), *y = x + n, *z = y + n, gmax = 0, e = 0, ea = 0;
-    uint64_t seed = 99;
+    double gmax = 0, e, ea;
     char msg[GTOE_MSG] = "";
     gtoe_t *t;
-    int i, j, k, c, f, info = 0, rr = 0, rout = 0;
+    int i, j, k, f, info = 0, rr = 0, rout = 0;
     (void)state;
     assert_non_null(op.g);
-    assert_non_null(x);
     for (j = 0; j < n; j++)
         for (i = 0; i < n; i++) {
             double g = g_entry(n, i, j, 0);
@@ -246,24 +245,7 @@ static void test_build_wide(void **state)
         rout = t->seg[k].before.rank > rout ? t->seg[k].before.rank : rout;
         rout = t->seg[k].after.rank > rout ? t->seg[k].after.rank : rout;
     }
-    for (j = 0; j < n; j += 7) {
-        assert_int_equal(gtoe_entries(t, 0, n, j, 1, y, n), 0);
-        for (i = 0; i < n; i++) e = fmax(e, fabs(y[i] - op.g[(size_t)j * (size_t)n + (size_t)i]));
-    }
-    e /= gmax;
-    for (c = 0; c < 16; c++) {
-        int w = 1 + (int)((n - 1) * (0.5 + rnd(&seed))), i0 = (int)((n - w) * (0.5 + rnd(&seed)));
-        double x2 = 0, ew = 0, eall = 0;
-        for (k = 0; k < w; k++) { x[k] = rnd(&seed); x2 += x[k] * x[k]; }
-        assert_int_equal(gtoe_mv(t, i0, w, x, y, NULL, NULL), 0);
-        dgemv_("N", &w, &w, &one, op.g + (size_t)i0 * (size_t)n + (size_t)i0, &n, x, &inc, &zero, z, &inc);
-        for (k = 0; k < w; k++) ew = fmax(ew, fabs(y[k] - z[k]));
-        assert_int_equal(gtoe_cols(t, i0, w, x, y), 0);
-        dgemv_("N", &n, &w, &one, op.g + (size_t)i0 * (size_t)n, &n, x, &inc, &zero, z, &inc);
-        for (k = 0; k < n; k++) eall = fmax(eall, fabs(y[k] - z[k]));
-        e = fmax(e, ew / (gmax * sqrt(x2)));
-        ea = fmax(ea, eall / (gmax * sqrt(x2)));
-    }
+    e = gtoe_check_form(t, n, op.g, gmax, &ea);
     printf("# built, rough first quarter: remainder rank <= %d, outside <= %d, %ld products; "
            "entries and windows %.2e, all rows %.2e of max|G| |x|_2 (bounds %.0e, %.0e)\n",
            rr, rout, op.nprod, e, ea, 2 * tol, 3 * tol);
@@ -273,7 +255,6 @@ static void test_build_wide(void **state)
     assert_true(ea <= 3 * tol);
     gtoe_free(t);
     free(op.g);
-    free(x);
 }
 
 int main(void)
