@@ -174,6 +174,94 @@ static int band_solve_blocked(const band_t *b, double *x, int nrhs)
     return 0;
 }
 
+/* Prefetch n doubles from p: the next block's factor and right-hand
+ * sides, while the BLAS works on this one (the stream it reads is known,
+ * and each block is too short for the hardware to learn it). */
+static void band_prefetch(const double *p, size_t n)
+{
+#ifdef __GNUC__
+    size_t k;
+    for (k = 0; k < n; k += 8) __builtin_prefetch(p + k, 0, 3);
+#else
+    (void)p;
+    (void)n;
+#endif
+}
+
+/* The blocked solve of band_solve_blocked on x^T: xt is nrhs x n
+ * (leading dimension nrhs), so each block of rows is one contiguous
+ * stretch, read as one stream.  By the same blocks, on the right:
+ *   forward  Y_R^T = (X_R^T - Y_P^T U_PR) U_RR^-1
+ *   backward X_R^T = (Y_R^T - X_N^T U_RN^T) U_RR^-T */
+static int band_solve_rows(const band_t *b, double *xt, int nrhs)
+{
+    const int n = b->n, kd = b->kd, nb = b->kd, w = nrhs;
+    const size_t wb = (size_t)nb * (size_t)w, lda = (size_t)kd + 1;
+    const double one = 1.0, mone = -1.0, *ab = b->ab;
+    double *t = malloc(wb * sizeof(double));
+    size_t i;
+    int r0;
+    if (!t) return -2;
+    for (r0 = 0; r0 < n; r0 += nb) {                 /* forward */
+        int m = n - r0 < nb ? n - r0 : nb, p0 = r0 - nb, a = r0 + 2 * nb;
+        double *xr = xt + (size_t)r0 * (size_t)w;
+        if (a < n) {
+            int ma = n - a < nb ? n - a : nb;
+            band_prefetch(ab + (size_t)a * lda, (size_t)ma * lda);
+            band_prefetch(xt + (size_t)a * (size_t)w, (size_t)ma * (size_t)w);
+        }
+        if (p0 >= 0) {
+            const double *v = ab + kd + p0 + (size_t)r0 * (size_t)kd; /* U_PR, nb x m */
+            const double *xp = xt + (size_t)p0 * (size_t)w;
+            memcpy(t, xp, wb * sizeof(double));
+            dtrmm_("R", "L", "N", "N", &w, &m, &one, v, &kd, t, &w);
+            if (nb > m) {
+                int q = nb - m;
+                dgemm_("N", "N", &w, &m, &q, &mone, xp + (size_t)m * (size_t)w, &w, v + m, &kd,
+                       &one, xr, &w);
+            }
+            for (i = 0; i < (size_t)m * (size_t)w; i++) xr[i] -= t[i];
+        }
+        dtrsm_("R", "U", "N", "N", &w, &m, &one, ab + kd + r0 + (size_t)r0 * (size_t)kd, &kd,
+               xr, &w);
+    }
+    for (r0 = ((n - 1) / nb) * nb; r0 >= 0; r0 -= nb) { /* backward */
+        int m = n - r0 < nb ? n - r0 : nb, n0 = r0 + nb, a = r0 - 2 * nb;
+        double *xr = xt + (size_t)r0 * (size_t)w;
+        if (a >= 0) {
+            band_prefetch(ab + (size_t)a * lda, (size_t)nb * lda);
+            band_prefetch(xt + (size_t)a * (size_t)w, wb);
+        }
+        if (n0 < n) {
+            int k = n - n0 < nb ? n - n0 : nb;
+            const double *v = ab + kd + r0 + (size_t)n0 * (size_t)kd; /* U_RN, m x k */
+            const double *xn = xt + (size_t)n0 * (size_t)w;
+            memcpy(t, xn, (size_t)k * (size_t)w * sizeof(double));
+            dtrmm_("R", "L", "T", "N", &w, &k, &one, v, &kd, t, &w);
+            for (i = 0; i < (size_t)k * (size_t)w; i++) xr[i] -= t[i];
+            if (m > k) {
+                int q = m - k;
+                dgemm_("N", "T", &w, &q, &k, &mone, xn, &w, v + k, &kd, &one,
+                       xr + (size_t)k * (size_t)w, &w);
+            }
+        }
+        dtrsm_("R", "U", "T", "N", &w, &m, &one, ab + kd + r0 + (size_t)r0 * (size_t)kd, &kd,
+               xr, &w);
+    }
+    free(t);
+    return 0;
+}
+
+int band_solve_t(const band_t *b, double *xt, int nrhs)
+{
+    size_t i;
+    if (!b->factored || b->general || nrhs < 1) return -1;
+    if (b->kd > 0) return band_solve_rows(b, xt, nrhs);
+    for (i = 0; i < (size_t)b->n * (size_t)nrhs; i++)   /* A = diag(U)^2 */
+        xt[i] /= b->ab[i / (size_t)nrhs] * b->ab[i / (size_t)nrhs];
+    return 0;
+}
+
 int band_solve_pbtrs(const band_t *b, double *x, int nrhs)
 {
     int info = 0;

@@ -58,6 +58,12 @@ int band_factor(band_t *b);
 #define BAND_NRHS_BLOCKED 4
 int band_solve(const band_t *b, double *x, int nrhs);
 
+/* The same on x^T for a symmetric factor: xt holds the nrhs right-hand
+ * sides row by row, xt[i*nrhs + c] = x(i, c), so that a block of rows is
+ * contiguous.  Returns 0, -1 (b not a factored symmetric band, or nrhs <
+ * 1), -2 out of memory.  For the many right-hand sides of G's build. */
+int band_solve_t(const band_t *b, double *xt, int nrhs);
+
 /* The same with dpbtrs always (the reference for the blocked solve). */
 int band_solve_pbtrs(const band_t *b, double *x, int nrhs);
 

@@ -411,8 +411,9 @@ static double *surf_work(surf_t *s)
 
 /* gtoe_apply for the build: y = G x, p vectors, by banded solves with
  * K1's factor, nrhs at a time (loads on the surface y dofs of the fine
- * zone, displacements read there); p = 0 frees the work until the next
- * solve (the build's products come from its scaffold for a while). */
+ * zone, displacements read there; the work holds them row by row,
+ * band_solve_t); p = 0 frees the work until the next solve (the build's
+ * products come from its scaffold for a while). */
 static int surf_apply(void *arg, int p, const double *x, double *y, char *msg)
 {
     surf_t *s = arg;
@@ -433,16 +434,16 @@ static int surf_apply(void *arg, int p, const double *x, double *y, char *msg)
         memset(s->work, 0, (size_t)nd * (size_t)nb * sizeof(double));
         for (b = 0; b < nb; b++)
             for (i = 0; i < ns; i++)
-                s->work[(size_t)b * (size_t)nd + (size_t)mesh_sdof(me, me->fine_first + i, 1)] =
+                s->work[(size_t)mesh_sdof(me, me->fine_first + i, 1) * (size_t)nb + (size_t)b] =
                     x[(size_t)(c + b) * (size_t)ns + (size_t)i];
-        if (band_solve(s->m->k1f, s->work, nb)) {
+        if (band_solve_t(s->m->k1f, s->work, nb)) {
             snprintf(msg, MODEL_MSG, "out of memory in the banded solves for the compressed G");
             return -1;
         }
         for (b = 0; b < nb; b++)
             for (i = 0; i < ns; i++)
                 y[(size_t)(c + b) * (size_t)ns + (size_t)i] =
-                    s->work[(size_t)b * (size_t)nd + (size_t)mesh_sdof(me, me->fine_first + i, 1)];
+                    s->work[(size_t)mesh_sdof(me, me->fine_first + i, 1) * (size_t)nb + (size_t)b];
         s->ncol += nb;
     }
     return 0;

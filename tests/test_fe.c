@@ -105,11 +105,13 @@ static void test_band_storage(void **state)
 
 /* The blocked solve (kd-by-kd blocks, level 3, read in place from the
  * band storage) equals dpbtrs, for n a multiple of kd and not (a last
- * block of 5 rows and of kd - 1), and for kd = 1. */
+ * block of 5 rows and of kd - 1), and for kd = 1; so does the solve on
+ * x^T (band_solve_t), also for one or two right-hand sides and kd = 0. */
 static void test_band_blocked(void **state)
 {
     static const int cases[][3] = { { 60, 6, 9 }, { 61, 6, 5 }, { 37, 1, 4 }, { 50, 12, 33 },
-                                     { 200, 65, 16 }, { 259, 65, 4 } };
+                                     { 200, 65, 16 }, { 259, 65, 4 }, { 61, 6, 1 },
+                                     { 131, 65, 2 }, { 40, 0, 3 } };
     unsigned seed = 11;
     size_t c;
     (void)state;
@@ -118,21 +120,29 @@ static void test_band_blocked(void **state)
         band_t *s = band_alloc(n, kd, 0);
         double *x = malloc((size_t)n * (size_t)nrhs * sizeof(double));
         double *y = malloc((size_t)n * (size_t)nrhs * sizeof(double)), err = 0, big = 0;
+        double *xt = malloc((size_t)n * (size_t)nrhs * sizeof(double)), errt = 0;
         assert_non_null(s);
         assert_non_null(x);
         assert_non_null(y);
+        assert_non_null(xt);
         for (j = 0; j < n; j++)
             for (i = j - kd < 0 ? 0 : j - kd; i <= j; i++)
                 band_add(s, i, j, i == j ? 4.0 * kd + 1.0 + rnd(&seed) : rnd(&seed));
         assert_int_equal(band_factor(s), 0);
         for (i = 0; i < n * nrhs; i++) x[i] = y[i] = rnd(&seed);
+        for (j = 0; j < nrhs; j++)
+            for (i = 0; i < n; i++) xt[i * nrhs + j] = x[j * n + i];
         assert_int_equal(band_solve(s, x, nrhs), 0);
         assert_int_equal(band_solve_pbtrs(s, y, nrhs), 0);
+        assert_int_equal(band_solve_t(s, xt, nrhs), 0);
         for (i = 0; i < n * nrhs; i++) {
             err = fmax(err, fabs(x[i] - y[i]));
+            errt = fmax(errt, fabs(xt[(i % n) * nrhs + i / n] - y[i]));
             big = fmax(big, fabs(y[i]));
         }
         assert_true(err <= 1e-13 * big);
+        assert_true(errt <= 1e-13 * big);
+        free(xt);
         free(x);
         free(y);
         band_free(s);
