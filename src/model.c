@@ -140,39 +140,56 @@ int model_nrhs(int ndof, int compressed)
     return (int)fmin(MODEL_NRHS_MAX, fmax(compressed ? 16.0 : 4.0, 32.0 * 1048576.0 / (double)ndof));
 }
 
+/* The compressed build's bytes beside K1's band, by phase, for ns
+ * fine-zone nodes and nd unknowns with the first batch's solves nbatch
+ * wide (the others model_nrhs).  The nested scaffold's batch
+ * (gtoe_hbs_need) and the peeled scaffold (its fallback: a level's blocks
+ * of rank 32 or so, 128-node leaves, with the work and the peeling's two
+ * batches) come before any segment; the segments (about six of ns/2 nodes,
+ * three blocks each, rank 64 at most) are made beside either scaffold and
+ * the two rounds of products at their widest sketch (the work freed), or,
+ * where a segment is built from solves, beside the work and those
+ * rounds. */
+static double model_build_bytes(double ns, double nd, int nbatch)
+{
+    const double work = 8.0 * nd * model_nrhs((int)nd, 1);
+    const double scaffold = 8.0 * ns * (32 * ceil(log2(ns / 128.0)) + 128);
+    const double rounds = 2 * 8.0 * ns * (3 * 128 + 2), segs = 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns);
+    double form, nested = gtoe_hbs_need((int)ns, 8.0 * nd * nbatch, &form);
+    return fmax(fmax(nested, work + 2 * 8.0 * ns * 128 + scaffold),
+                segs + fmax(rounds + fmax(scaffold, form), work + rounds));
+}
+
+int model_nrhs_batch(int ns, int ndof)
+{
+    const int w0 = model_nrhs(ndof, 1);
+    const double room = model_build_bytes(ns, ndof, w0);
+    int w = w0;
+    while (w < MODEL_NRHS_MAX && model_build_bytes(ns, ndof, w + 1) <= room) w++;
+    return w;
+}
+
 /* The memory a run of deck d on mesh me needs, about, in bytes, and
  * whether G is compressed (model_g_compressed).  Dense: the band of K1
  * (twice on the FULL path: K1 and its factor; the SURFACE path factors
  * it in place), G in double and single precision and, at
  * worst, a dense tangent on every fine-zone node.  Compressed: the band
- * once (factored in place); the form (about six segments of ns/2 nodes,
- * three blocks each, rank 64 at most); the largest of the build's phases:
- * the nested scaffold's build (gtoe_hbs_need) with the banded solves'
- * work (model_nrhs), the peeled scaffold (its fallback: a level's blocks
- * of rank 32 or so, 128-node leaves) with the work and the peeling's two
- * batches, either scaffold with the segments' two rounds of products at
- * their widest sketch (the work freed), or, where a segment is built from
- * solves, the work with those rounds; and the window's factor (its LU and
- * G on it, or from 1024 nodes on the HODLR factor, linear in the window),
- * for a window 1.2 times the contact's estimated width with the cutoff's
+ * once (factored in place), the build's largest phase
+ * (model_build_bytes), and the window's factor (its LU and G on it, or
+ * from 1024 nodes on the HODLR factor, linear in the window), for a
+ * window 1.2 times the contact's estimated width with the cutoff's
  * reach. */
 static double model_need_mesh(const model_t *m, const mesh_t *me, const deck_t *d, int *compressed)
 {
     const double ns = (double)(me->fine_last - me->fine_first + 1), nd = (double)me->ndof;
-    double win, scaffold, work, rounds, nested, form;
+    double win;
     *compressed = model_g_compressed(d, (int)ns);
     if (!*compressed)
         return (d->solver == DECK_FULL ? 16.0 : 8.0) * (me->kd + 1.0) * nd + 20.0 * ns * ns;
     win = fmin(ns, 2.4 * (m->a_est + m->cutoff) / me->h + 128.0);
-    scaffold = 8.0 * ns * (32 * ceil(log2(ns / 128.0)) + 128);
-    work = 8.0 * nd * model_nrhs(me->ndof, 1);
-    rounds = 2 * 8.0 * ns * (3 * 128 + 2);
-    nested = gtoe_hbs_need((int)ns, work, &form);
-    return 8.0 * (me->kd + 1.0) * nd + 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns) +
-           fmax(fmax(fmax(nested, work + 2 * 8.0 * ns * 128 + scaffold),
-                     rounds + fmax(scaffold, form)), work + rounds) +
-           hodlr_window_bytes((int)win) +
-           8.0 * 64 * ns;
+    return 8.0 * (me->kd + 1.0) * nd +
+           model_build_bytes(ns, nd, model_nrhs_batch((int)ns, me->ndof)) +
+           hodlr_window_bytes((int)win) + 8.0 * 64 * ns;
 }
 
 /* The deck's word w of field name of card (the schema's), "?" if none. */

@@ -75,6 +75,12 @@ void model_release(model_t *m);
  * unknown, 8 cost 1.7 times as much as 32, 16 1.25 times). */
 int model_nrhs(int ndof, int compressed);
 
+/* The same for the first batch of a compressed build on ns fine-zone
+ * nodes (the nested scaffold's, most of its solves): the widest, to
+ * MODEL_NRHS_MAX, whose phase fits the room the build's largest phase
+ * takes at model_nrhs, so that the peak stays. */
+int model_nrhs_batch(int ns, int ndof);
+
 /* The automatic fine element size of the scene of m (what MESH H/EPS 0
  * gives), whatever the deck set. */
 double model_h_auto(const model_t *m);

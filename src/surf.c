@@ -377,10 +377,13 @@ surf_t *surf_alloc(model_t *m, const surf_opts *o)
     s->ns = m->mesh->fine_last - m->mesh->fine_first + 1;
     s->compressed = o && o->compressed && o->tol > 0 && s->ns >= GTOE_BUILD_MIN;
     s->tol = s->compressed ? o->tol : 0;
-    s->nrhs = model_nrhs(m->mesh->ndof, s->compressed);
+    /* a compressed build's first batch solves wider (model_nrhs_batch), in
+       a work made when it is needed (its form may come from the cache) */
+    s->nrhs = s->compressed ? model_nrhs_batch(s->ns, m->mesh->ndof) : model_nrhs(m->mesh->ndof, 0);
     s->done = calloc((size_t)s->ns, 1);
-    s->work = big_calloc((size_t)m->mesh->ndof * (size_t)s->nrhs, sizeof(double));
-    if (!s->done || !s->work || (!s->compressed && surf_dense_arrays(s))) return surf_free(s);
+    if (!s->compressed)
+        s->work = big_calloc((size_t)m->mesh->ndof * (size_t)s->nrhs, sizeof(double));
+    if (!s->done || (!s->compressed && (!s->work || surf_dense_arrays(s)))) return surf_free(s);
     s->key = surf_key(m);
     if (s->compressed) s->key = surf_key_compressed(s->key, s->tol);
     s->by_propagation = surf_can_propagate(s);
@@ -413,7 +416,8 @@ static double *surf_work(surf_t *s)
  * K1's factor, nrhs at a time (loads on the surface y dofs of the fine
  * zone, displacements read there; the work holds them row by row,
  * band_solve_t); p = 0 frees the work until the next solve (the build's
- * products come from its scaffold for a while). */
+ * products come from its scaffold for a while), and the solves after it
+ * are model_nrhs wide. */
 static int surf_apply(void *arg, int p, const double *x, double *y, char *msg)
 {
     surf_t *s = arg;
@@ -422,6 +426,7 @@ static int surf_apply(void *arg, int p, const double *x, double *y, char *msg)
     int c, b, i, nb, info;
     if (p == 0) {
         s->work = big_free(s->work);
+        s->nrhs = model_nrhs(nd, 1);
         return 0;
     }
     if ((info = model_factor(s->m, msg))) return info;
