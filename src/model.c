@@ -165,7 +165,7 @@ int model_nrhs_batch(int ns, int ndof)
     const int w0 = model_nrhs(ndof, 1);
     const double room = model_build_bytes(ns, ndof, w0);
     int w = w0;
-    while (w < MODEL_NRHS_MAX && model_build_bytes(ns, ndof, w + 1) <= room) w++;
+    while (w < MODEL_NRHS_BATCH && model_build_bytes(ns, ndof, w + 1) <= room) w++;
     return w;
 }
 
