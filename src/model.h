@@ -76,10 +76,10 @@ void model_release(model_t *m);
 int model_nrhs(int ndof, int compressed);
 
 /* The same for the first batch of a compressed build on ns fine-zone
- * nodes (the nested scaffold's, most of its solves): MODEL_NRHS_BATCH at
- * least, where the phase of that width fits the room the build's largest
- * phase takes at model_nrhs (so that the estimate stays); model_nrhs
- * where that is wider. */
+ * nodes (the nested scaffold's, most of its solves): model_nrhs widened
+ * towards MODEL_NRHS_BATCH as far as the batch's phase fits the room the
+ * build's largest phase takes at model_nrhs, so that the estimate
+ * stays. */
 #define MODEL_NRHS_BATCH 32 /* per right-hand side on 4 million unknowns, 16 at a time
                                cost 1.18 times as much as 32, and 36 no less */
 int model_nrhs_batch(int ns, int ndof);
