@@ -256,6 +256,7 @@ int band_solve_t(const band_t *b, double *xt, int nrhs)
 {
     size_t i;
     if (!b->factored || b->general || nrhs < 1) return -1;
+    if (nrhs == 1) return band_solve_pbtrs(b, xt, 1);   /* x^T = x */
     if (b->kd > 0) return band_solve_rows(b, xt, nrhs);
     for (i = 0; i < (size_t)b->n * (size_t)nrhs; i++)   /* A = diag(U)^2 */
         xt[i] /= b->ab[i / (size_t)nrhs] * b->ab[i / (size_t)nrhs];
