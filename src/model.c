@@ -157,7 +157,7 @@ static double model_build_bytes(double ns, double nd, int nbatch)
     const double rounds = 2 * 8.0 * ns * (3 * 128 + 2), segs = 8.0 * 6 * 3 * 2 * 64 * (0.5 * ns);
     double form, nested = gtoe_hbs_need((int)ns, 8.0 * nd * nbatch, &form);
     return fmax(fmax(nested, work + 2 * 8.0 * ns * 128 + scaffold),
-                segs + fmax(rounds + fmax(scaffold, form), work + rounds));
+                segs + rounds + fmax(fmax(scaffold, form), work));
 }
 
 int model_nrhs_batch(int ns, int ndof)
