@@ -423,7 +423,7 @@ static int surf_apply(void *arg, int p, const double *x, double *y, char *msg)
     surf_t *s = arg;
     const mesh_t *me = s->m->mesh;
     const int nd = me->ndof, ns = s->ns;
-    int c, b, i, nb, info;
+    int c, b, i, nb, nbat, w, info;
     if (p == 0) {
         s->work = big_free(s->work);
         s->nrhs = model_nrhs(nd, 1);
@@ -434,8 +434,17 @@ static int surf_apply(void *arg, int p, const double *x, double *y, char *msg)
         snprintf(msg, MODEL_MSG, "out of memory in the banded solves for the compressed G");
         return -1;
     }
-    for (c = 0; c < p; c += nb) {
-        nb = p - c < s->nrhs ? p - c : s->nrhs;
+    /* each solve streams the whole factor: the columns shared evenly among
+     * the fewest solves of at most w, not a narrow one last, and in fours,
+     * which the BLAS kernels take at full speed and alike (a width of 4 j
+     * + 1 cost 5% more a column, and moved the form's last bits) */
+    w = s->nrhs >= 4 ? s->nrhs / 4 * 4 : s->nrhs;
+    nbat = (p + w - 1) / w;
+    for (c = 0; c < p; c += nb, nbat--) {
+        nb = (p - c + nbat - 1) / nbat;
+        nb = (nb + 3) / 4 * 4;
+        if (nb > w) nb = w;
+        if (nb > p - c) nb = p - c;
         memset(s->work, 0, (size_t)nd * (size_t)nb * sizeof(double));
         for (b = 0; b < nb; b++)
             for (i = 0; i < ns; i++)
