@@ -367,6 +367,15 @@ static int surf_dense_arrays(surf_t *s)
     return 0;
 }
 
+/* A compressed build's solve width: w down to a multiple of 4, which the
+ * BLAS kernels take at full speed and alike (33 wide cost 5% more a
+ * column than 32, and a width of 4 j + 1 or 2 moved the form's last
+ * bits). */
+static int surf_fours(int w)
+{
+    return w >= 4 ? w / 4 * 4 : w;
+}
+
 surf_t *surf_alloc(model_t *m, const surf_opts *o)
 {
     surf_t *s;
@@ -379,7 +388,8 @@ surf_t *surf_alloc(model_t *m, const surf_opts *o)
     s->tol = s->compressed ? o->tol : 0;
     /* a compressed build's first batch solves wider (model_nrhs_batch), in
        a work made when it is needed (its form may come from the cache) */
-    s->nrhs = s->compressed ? model_nrhs_batch(s->ns, m->mesh->ndof) : model_nrhs(m->mesh->ndof, 0);
+    s->nrhs = s->compressed ? surf_fours(model_nrhs_batch(s->ns, m->mesh->ndof))
+                            : model_nrhs(m->mesh->ndof, 0);
     s->done = calloc((size_t)s->ns, 1);
     if (!s->compressed)
         s->work = big_calloc((size_t)m->mesh->ndof * (size_t)s->nrhs, sizeof(double));
@@ -417,16 +427,16 @@ static double *surf_work(surf_t *s)
  * zone, displacements read there; the work holds them row by row,
  * band_solve_t); p = 0 frees the work until the next solve (the build's
  * products come from its scaffold for a while), and the solves after it
- * are model_nrhs wide. */
+ * are model_nrhs wide (in fours). */
 static int surf_apply(void *arg, int p, const double *x, double *y, char *msg)
 {
     surf_t *s = arg;
     const mesh_t *me = s->m->mesh;
     const int nd = me->ndof, ns = s->ns;
-    int c, b, i, nb, nbat, w, info;
+    int c, b, i, nb, nbat, info;
     if (p == 0) {
         s->work = big_free(s->work);
-        s->nrhs = model_nrhs(nd, 1);
+        s->nrhs = surf_fours(model_nrhs(nd, 1));
         return 0;
     }
     if ((info = model_factor(s->m, msg))) return info;
@@ -435,15 +445,13 @@ static int surf_apply(void *arg, int p, const double *x, double *y, char *msg)
         return -1;
     }
     /* each solve streams the whole factor: the columns shared evenly among
-     * the fewest solves of at most w, not a narrow one last, and in fours,
-     * which the BLAS kernels take at full speed and alike (a width of 4 j
-     * + 1 cost 5% more a column, and moved the form's last bits) */
-    w = s->nrhs >= 4 ? s->nrhs / 4 * 4 : s->nrhs;
-    nbat = (p + w - 1) / w;
+     * the fewest solves of at most nrhs, not a narrow one last, each in
+     * fours (surf_fours) but the last where p is not */
+    nbat = (p + s->nrhs - 1) / s->nrhs;
     for (c = 0; c < p; c += nb, nbat--) {
         nb = (p - c + nbat - 1) / nbat;
         nb = (nb + 3) / 4 * 4;
-        if (nb > w) nb = w;
+        if (nb > s->nrhs) nb = s->nrhs;
         if (nb > p - c) nb = p - c;
         memset(s->work, 0, (size_t)nd * (size_t)nb * sizeof(double));
         for (b = 0; b < nb; b++)
