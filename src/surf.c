@@ -369,8 +369,8 @@ static int surf_dense_arrays(surf_t *s)
 
 /* A compressed build's solve width: w down to a multiple of 4, which the
  * BLAS kernels take at full speed and alike (33 wide cost 5% more a
- * column than 32, and a width of 4 j + 1 or 2 moved the form's last
- * bits). */
+ * column than 32, and widths not in fours gave the form other last bits
+ * than widths in fours, which agree with each other). */
 static int surf_fours(int w)
 {
     return w >= 4 ? w / 4 * 4 : w;
